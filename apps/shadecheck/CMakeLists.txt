@@ -1,0 +1,16 @@
+# The command-line program and the harness behind `run`.
+add_library(shadecheck_harness STATIC
+    run.cpp
+    worker.cpp
+)
+target_include_directories(shadecheck_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadecheck_harness
+    PUBLIC shadecheck_backends shadecheck_reports shadecheck_image_io
+    PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(shadecheck_harness PRIVATE SHADECHECK_VERSION="${SHADECHECK_VERSION}")
+
+add_executable(shadecheck main.cpp)
+target_link_libraries(shadecheck PRIVATE shadecheck_harness CLI11::CLI11)
+target_compile_definitions(shadecheck PRIVATE
+    SHADECHECK_VERSION="${SHADECHECK_VERSION}"
+    SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")

@@ -1,0 +1,159 @@
+// shadecheck: the command line (DESIGN.md fixes its subcommands and options).
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+
+#include "backend.h"
+#include "case_parser.h"
+#include "image_io.h"
+#include "run.h"
+
+namespace {
+
+using namespace shadecheck;
+
+// ./cases when run from the project's root, else the cases of the source tree it was
+// built from.
+std::string defaultCasesDir() {
+    if (std::filesystem::is_directory("cases")) return "cases";
+    return SHADECHECK_SOURCE_CASES;
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+    std::vector<std::string> out;
+    std::string item;
+    for (char ch : s + ",") {
+        if (ch != ',') {
+            item += ch;
+            continue;
+        }
+        if (!item.empty()) out.push_back(item);
+        item.clear();
+    }
+    return out;
+}
+
+// --backends a,b,...: names, or "all" for every backend this build knows except the
+// reference.
+Result<std::vector<std::string>> backendList(const std::string& arg) {
+    std::vector<std::string> known = knownBackendNames(), names;
+    for (const std::string& n : splitList(arg)) {
+        if (n == "all") {
+            for (const std::string& k : known)
+                if (k != "reference") names.push_back(k);
+            continue;
+        }
+        if (std::find(known.begin(), known.end(), n) == known.end()) {
+            std::string list;
+            for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+            return Error{"unknown backend '" + n + "' (known: " + list + ", all)"};
+        }
+        names.push_back(n);
+    }
+    if (names.empty()) return Error{"--backends names no backend"};
+    return names;
+}
+
+int listCases(const std::string& dir) {
+    Result<std::vector<CaseFile>> files = findCaseFiles(dir);
+    if (!files) {
+        std::cerr << files.error().message << "\n";
+        return 2;
+    }
+    int code = 0;
+    for (const CaseFile& f : *files) {
+        Result<Case> c = parseCaseFile(f.path, f.id);
+        if (!c) {
+            std::cerr << c.error().message << "\n";
+            code = 2;
+            continue;
+        }
+        std::cout << f.id << "\n";
+    }
+    return code;
+}
+
+int renderCase(const std::string& path, const std::string& backendName, const std::string& out) {
+    std::string id = std::filesystem::path(path).stem().string();
+    Result<Case> c = parseCaseFile(path, id);
+    if (!c) {
+        std::cerr << c.error().message << "\n";
+        return 2;
+    }
+    Result<std::unique_ptr<Backend>> backend = createBackend(backendName);
+    if (!backend) {
+        std::cerr << backendName << ": " << backend.error().message << "\n";
+        return 2;
+    }
+    if (auto why = (*backend)->unsupportedReason(*c)) {
+        std::cerr << backendName << " cannot render " << path << ": " << *why << "\n";
+        return 1;
+    }
+    Result<Image> image = (*backend)->render(*c, buildGeometry(*c));
+    if (!image) {
+        std::cerr << backendName << ": " << image.error().message << "\n";
+        return 1;
+    }
+    Result<bool> written = writePng(out, *image);
+    if (!written) {
+        std::cerr << written.error().message << "\n";
+        return 2;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"shadecheck: a conformance suite for OpenGL and Vulkan lighting and texturing"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", std::string(SHADECHECK_VERSION));
+
+    std::string casesDir = defaultCasesDir();
+    CLI::App* list = app.add_subcommand("list", "Print the case ids, one a line");
+    list->add_option("--cases", casesDir, "The folder of cases")->capture_default_str();
+
+    std::string casePath, backendName, imagePath;
+    CLI::App* render = app.add_subcommand("render", "Render one case with one backend to a PNG");
+    render->add_option("--case", casePath, "The case file")->required();
+    render->add_option("--backend", backendName, "The backend: reference, gl-llvmpipe, ...")
+        ->required();
+    render->add_option("--out", imagePath, "The PNG file to write")->required();
+
+    RunOptions run;
+    run.casesDir = casesDir;
+    run.outDir = "shadecheck-out";
+    std::string backends = "gl-llvmpipe";
+    CLI::App* runCmd = app.add_subcommand("run", "Run the cases and write the report");
+    runCmd->add_option("--cases", run.casesDir, "The folder of cases")->capture_default_str();
+    runCmd->add_option("--backends", backends, "Backends, comma-separated, or 'all'")
+        ->capture_default_str();
+    runCmd->add_option("--filter", run.filter,
+                       "Only cases whose id matches this regular expression");
+    runCmd->add_option("--out", run.outDir, "The folder to write the report to")
+        ->capture_default_str();
+    runCmd->add_flag("--strict", run.strict,
+                     "Judge against the correctly rounded nominal value, not the band");
+    runCmd->add_option("--timeout", run.timeoutSeconds, "Seconds a backend may take for one case")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // CLI11 exits 0 for --help and --version, 106/109/... for errors: bad usage is 2.
+        int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+
+    if (*list) return listCases(casesDir);
+    if (*render) return renderCase(casePath, backendName, imagePath);
+    Result<std::vector<std::string>> names = backendList(backends);
+    if (!names) {
+        std::cerr << names.error().message << "\n";
+        return 2;
+    }
+    run.backends = *names;
+    return runCases(run, std::cout, std::cerr);
+}

@@ -1,0 +1,268 @@
+#include "worker.h"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+namespace shadecheck {
+
+namespace {
+
+// One message each way: a fixed header, then `textLength` bytes of text, then
+// width * height * 4 bytes of pixels.
+enum class MessageKind : std::uint32_t { ready, startFailed, image, unsupported, error };
+struct Header {
+    MessageKind kind;
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::uint32_t textLength = 0;
+    double timeMs = 0.0;
+};
+
+bool writeAll(int fd, const void* data, std::size_t size) {
+    const char* p = static_cast<const char*>(data);
+    while (size > 0) {
+        ssize_t n = send(fd, p, size, MSG_NOSIGNAL);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        p += n;
+        size -= static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
+bool sendMessage(int fd, MessageKind kind, const std::string& text, const Image* image = nullptr,
+                 double timeMs = 0.0) {
+    Header h{kind, image ? static_cast<std::uint32_t>(image->width) : 0u,
+             image ? static_cast<std::uint32_t>(image->height) : 0u,
+             static_cast<std::uint32_t>(text.size()), timeMs};
+    return writeAll(fd, &h, sizeof h) && writeAll(fd, text.data(), text.size()) &&
+           (!image || writeAll(fd, image->rgba.data(), image->rgba.size()));
+}
+
+// Reads exactly `size` bytes before the deadline. false: end of file, error or time out
+// (timedOut says which).
+bool readAll(int fd, void* data, std::size_t size, std::chrono::steady_clock::time_point deadline,
+             bool& timedOut) {
+    char* p = static_cast<char*>(data);
+    timedOut = false;
+    while (size > 0) {
+        auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
+        if (left.count() <= 0) return !(timedOut = true);
+        pollfd pfd{fd, POLLIN, 0};
+        int r = poll(&pfd, 1, static_cast<int>(left.count()));
+        if (r < 0 && errno == EINTR) continue;
+        if (r == 0) return !(timedOut = true);
+        if (r < 0) return false;
+        ssize_t n = read(fd, p, size);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        p += n;
+        size -= static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
+nlohmann::json infoJson(const BackendInfo& i) {
+    return {{"name", i.name},
+            {"api", i.api},
+            {"driver", i.driver},
+            {"renderer", i.renderer},
+            {"version", i.version},
+            {"subpixel_bits", i.precision.subpixelBits},
+            {"subtexel_bits", i.precision.subtexelBits},
+            {"color_bits", i.precision.colorBits},
+            {"relative_error", i.precision.relativeError},
+            {"reason", i.precision.reason}};
+}
+
+BackendInfo infoFromJson(const nlohmann::json& j) {
+    BackendInfo i;
+    i.name = j.at("name");
+    i.api = j.at("api");
+    i.driver = j.at("driver");
+    i.renderer = j.at("renderer");
+    i.version = j.at("version");
+    i.precision.subpixelBits = j.at("subpixel_bits");
+    i.precision.subtexelBits = j.at("subtexel_bits");
+    i.precision.colorBits = j.at("color_bits");
+    i.precision.relativeError = j.at("relative_error");
+    i.precision.reason = j.at("reason");
+    return i;
+}
+
+// The child: start the backend, then answer requests until the parent hangs up.
+[[noreturn]] void childMain(int fd, const std::string& name,
+                            const std::vector<PreparedCase>& cases) {
+    Result<std::unique_ptr<Backend>> backend = createBackend(name);
+    if (!backend) {
+        sendMessage(fd, MessageKind::startFailed, backend.error().message);
+        _exit(0);
+    }
+    if (!sendMessage(fd, MessageKind::ready, infoJson((*backend)->describe()).dump())) _exit(0);
+    for (;;) {
+        std::uint32_t index = 0;
+        bool timedOut = false;
+        if (!readAll(fd, &index, sizeof index, std::chrono::steady_clock::time_point::max(),
+                     timedOut) ||
+            index >= cases.size())
+            _exit(0);
+        const PreparedCase& pc = cases[index];
+        if (auto why = (*backend)->unsupportedReason(pc.c)) {
+            sendMessage(fd, MessageKind::unsupported, *why);
+            continue;
+        }
+        auto t0 = std::chrono::steady_clock::now();
+        Result<Image> image = (*backend)->render(pc.c, pc.geometry);
+        double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                        .count();
+        bool sent = image ? sendMessage(fd, MessageKind::image, "", &*image, ms)
+                          : sendMessage(fd, MessageKind::error, image.error().message, nullptr, ms);
+        if (!sent) _exit(0);
+    }
+}
+
+}  // namespace
+
+Result<std::unique_ptr<BackendWorker>> BackendWorker::start(const std::string& backendName,
+                                                            const std::vector<PreparedCase>& cases,
+                                                            double startTimeoutSeconds) {
+    std::unique_ptr<BackendWorker> w(new BackendWorker(backendName, cases));
+    Result<bool> ok = w->spawn(startTimeoutSeconds);
+    if (!ok) return ok.error();
+    return w;
+}
+
+BackendWorker::~BackendWorker() {
+    stop(false);
+}
+
+Result<bool> BackendWorker::spawn(double startTimeoutSeconds) {
+    int fds[2];
+    if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
+        return Error{std::string("socketpair: ") + std::strerror(errno)};
+    pid_t pid = fork();
+    if (pid < 0) {
+        close(fds[0]);
+        close(fds[1]);
+        return Error{std::string("fork: ") + std::strerror(errno)};
+    }
+    if (pid == 0) {
+        // Keep only the standard streams and this worker's socket: a copy of another
+        // worker's socket here would keep that worker from seeing its parent hang up.
+        int fd = fds[1];
+        if (fd != 3) {
+            dup2(fd, 3);
+            fd = 3;
+        }
+        close_range(4, ~0u, 0);
+        childMain(fd, name_, cases_);
+    }
+    close(fds[1]);
+    pid_ = pid;
+    fd_ = fds[0];
+
+    auto deadline = std::chrono::steady_clock::now() +
+                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                        std::chrono::duration<double>(startTimeoutSeconds));
+    Header h{};
+    bool timedOut = false;
+    std::string text;
+    bool got = readAll(fd_, &h, sizeof h, deadline, timedOut);
+    if (got) {
+        text.resize(h.textLength);
+        got = readAll(fd_, text.data(), text.size(), deadline, timedOut);
+    }
+    if (!got) {
+        std::string why = timedOut
+                              ? "did not start within " + std::to_string(startTimeoutSeconds) + " s"
+                              : "crashed while starting";
+        stop(true);
+        std::string reaped = reapReason();
+        return Error{why + (reaped.empty() ? "" : " (" + reaped + ")")};
+    }
+    if (h.kind != MessageKind::ready) {
+        stop(false);
+        return Error{text};
+    }
+    info_ = infoFromJson(nlohmann::json::parse(text));
+    return true;
+}
+
+void BackendWorker::stop(bool kill) {
+    if (fd_ >= 0) close(fd_);
+    fd_ = -1;
+    if (pid_ > 0) {
+        if (kill) ::kill(pid_, SIGKILL);
+        int status = 0;
+        waitpid(pid_, &status, 0);
+        lastStatus_ = status;
+    }
+    pid_ = -1;
+}
+
+std::string BackendWorker::reapReason() {
+    int s = lastStatus_;
+    if (WIFSIGNALED(s))
+        return "killed by signal " + std::to_string(WTERMSIG(s)) + " (" + strsignal(WTERMSIG(s)) +
+               ")";
+    if (WIFEXITED(s) && WEXITSTATUS(s) != 0) return "exit status " + std::to_string(WEXITSTATUS(s));
+    return "";
+}
+
+RenderReply BackendWorker::render(std::size_t index, double timeoutSeconds) {
+    RenderReply reply;
+    if (fd_ < 0) {
+        Result<bool> restarted = spawn(timeoutSeconds);
+        if (!restarted) {
+            reply.kind = RenderReply::Kind::crash;
+            reply.message = "the backend could not be restarted: " + restarted.error().message;
+            return reply;
+        }
+    }
+    auto t0 = std::chrono::steady_clock::now();
+    auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(timeoutSeconds));
+    std::uint32_t request = static_cast<std::uint32_t>(index);
+    Header h{};
+    bool timedOut = false;
+    bool got =
+        writeAll(fd_, &request, sizeof request) && readAll(fd_, &h, sizeof h, deadline, timedOut);
+    std::string text;
+    if (got) {
+        text.resize(h.textLength);
+        got = readAll(fd_, text.data(), text.size(), deadline, timedOut);
+    }
+    if (got && h.kind == MessageKind::image) {
+        reply.image = Image(static_cast<int>(h.width), static_cast<int>(h.height));
+        got = readAll(fd_, reply.image.rgba.data(), reply.image.rgba.size(), deadline, timedOut);
+    }
+    if (!got) {
+        double waited =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        stop(timedOut);
+        std::string reaped = reapReason();
+        reply.kind = timedOut ? RenderReply::Kind::timeout : RenderReply::Kind::crash;
+        reply.message = timedOut ? "no answer within " +
+                                       std::to_string(static_cast<int>(timeoutSeconds)) +
+                                       " s; the worker was killed"
+                                 : "the worker died" + (reaped.empty() ? "" : ": " + reaped);
+        reply.timeMs = waited * 1000.0;
+        return reply;
+    }
+    reply.timeMs = h.timeMs;
+    reply.message = text;
+    reply.kind = h.kind == MessageKind::image         ? RenderReply::Kind::image
+                 : h.kind == MessageKind::unsupported ? RenderReply::Kind::unsupported
+                                                      : RenderReply::Kind::error;
+    return reply;
+}
+
+}  // namespace shadecheck

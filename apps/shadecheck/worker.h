@@ -1,0 +1,60 @@
+// Isolation: each backend renders in a child process of its own, created once and reused
+// for every case, so that a driver that crashes or hangs costs one case, not the run.
+#pragma once
+
+#include <sys/types.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "backend.h"
+
+namespace shadecheck {
+
+// What the parent and the child share: the cases, parsed and tessellated before the fork.
+struct PreparedCase {
+    Case c;
+    SceneGeometry geometry;
+};
+
+struct RenderReply {
+    enum class Kind { image, unsupported, error, crash, timeout };
+    Kind kind = Kind::error;
+    Image image;
+    std::string message;  // the reason for anything but an image
+    double timeMs = 0.0;  // the render call itself, measured in the child
+};
+
+class BackendWorker {
+  public:
+    // Forks a child that starts the backend; an error says why it could not start.
+    static Result<std::unique_ptr<BackendWorker>> start(const std::string& backendName,
+                                                        const std::vector<PreparedCase>& cases,
+                                                        double startTimeoutSeconds);
+    ~BackendWorker();
+    BackendWorker(const BackendWorker&) = delete;
+    BackendWorker& operator=(const BackendWorker&) = delete;
+
+    const BackendInfo& info() const { return info_; }
+
+    // Renders case `index` within the time limit. After a crash or a timeout the child is
+    // gone; the next call starts a fresh one.
+    RenderReply render(std::size_t index, double timeoutSeconds);
+
+  private:
+    BackendWorker(std::string name, const std::vector<PreparedCase>& cases)
+        : name_(std::move(name)), cases_(cases) {}
+    Result<bool> spawn(double startTimeoutSeconds);
+    void stop(bool kill);
+    std::string reapReason();
+
+    std::string name_;
+    const std::vector<PreparedCase>& cases_;
+    BackendInfo info_;
+    pid_t pid_ = -1;
+    int fd_ = -1;
+    int lastStatus_ = 0;  // the wait status of the last child reaped
+};
+
+}  // namespace shadecheck

@@ -1,0 +1,20 @@
+#include "backend.h"
+#include "osmesa_backend.h"
+#include "reference_backend.h"
+
+namespace shadecheck {
+
+std::vector<std::string> knownBackendNames() {
+    return {"reference", "gl-llvmpipe", "gl-softpipe"};
+}
+
+Result<std::unique_ptr<Backend>> createBackend(const std::string& name) {
+    if (name == "reference") return createReferenceBackend();
+    if (name == "gl-llvmpipe") return createOsmesaBackend("llvmpipe");
+    if (name == "gl-softpipe") return createOsmesaBackend("softpipe");
+    std::string known;
+    for (const std::string& n : knownBackendNames()) known += (known.empty() ? "" : ", ") + n;
+    return Error{"unknown backend '" + name + "' (known: " + known + ")"};
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,413 @@
+// The OSMesa backend: one compatibility-profile context per backend object, reused for every
+// case, with all the state a case controls set again before each draw.
+
+// glext.h declares the post-1.1 entry points only with this defined (platform-notes.md), and
+// it must come before the first GL header, whichever header includes it.
+#define GL_GLEXT_PROTOTYPES
+#include "osmesa_backend.h"
+
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "camera.h"
+
+namespace shadecheck {
+namespace {
+
+// The drivers OSMesa's Gallium frontend can load on this platform; any other GALLIUM_DRIVER
+// value makes OSMesaCreateContextAttribs crash instead of returning NULL.
+bool isKnownDriver(const std::string& driver) {
+    return driver == "llvmpipe" || driver == "softpipe";
+}
+
+std::array<GLfloat, 4> toGl(const Vec4d& v) {
+    return {static_cast<GLfloat>(v.x), static_cast<GLfloat>(v.y), static_cast<GLfloat>(v.z),
+            static_cast<GLfloat>(v.w)};
+}
+
+std::array<GLfloat, 3> toGl(const Vec3d& v) {
+    return {static_cast<GLfloat>(v.x), static_cast<GLfloat>(v.y), static_cast<GLfloat>(v.z)};
+}
+
+// Column-major doubles for glLoadMatrixd (GL 2.1 section 2.11.2: m[col * 4 + row]).
+std::array<GLdouble, 16> toGl(const Mat4& m) {
+    std::array<GLdouble, 16> a{};
+    for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 4; ++row) a[col * 4 + row] = m.at(row, col);
+    return a;
+}
+
+std::string glErrorName(GLenum error) {
+    switch (error) {
+        case GL_INVALID_ENUM:
+            return "GL_INVALID_ENUM";
+        case GL_INVALID_VALUE:
+            return "GL_INVALID_VALUE";
+        case GL_INVALID_OPERATION:
+            return "GL_INVALID_OPERATION";
+        case GL_STACK_OVERFLOW:
+            return "GL_STACK_OVERFLOW";
+        case GL_STACK_UNDERFLOW:
+            return "GL_STACK_UNDERFLOW";
+        case GL_OUT_OF_MEMORY:
+            return "GL_OUT_OF_MEMORY";
+        default:
+            break;
+    }
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%04X", error);
+    return std::string("GL error ") + hex;
+}
+
+std::string glString(GLenum name) {
+    const GLubyte* s = glGetString(name);
+    return s ? reinterpret_cast<const char*>(s) : "";
+}
+
+// Errors left by an earlier case are not this case's: glGetError returns and resets one
+// recorded error a call, and there are at most a few (GL 2.1 section 2.5).
+void clearErrors() {
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) continue;
+}
+
+GLenum lightEnum(int index) {
+    return static_cast<GLenum>(GL_LIGHT0 + index);
+}
+
+// Where each number of the profile comes from, per driver.
+std::string precisionReason(const std::string& driver, const PrecisionProfile& p) {
+    std::string queried = "subpixel " + std::to_string(p.subpixelBits) +
+                          ": GL_SUBPIXEL_BITS as the driver reports it; color " +
+                          std::to_string(p.colorBits) +
+                          ": GL_RED/GREEN/BLUE_BITS of the OSMESA_RGBA buffer; ";
+    std::string vertex =
+        "; relative error 1e-5: GL 2.1 section 2.1.1 (\"about 1 part in 10^5\"), the driver "
+        "evaluating the vertex pipeline in float32.";
+    if (driver == "llvmpipe")
+        return queried +
+               "llvmpipe's rasterizer snaps vertices to a fixed-point grid of 1/256 pixel "
+               "(FIXED_ORDER 8, lp_rast.h), which is the 8 it reports; subtexel 8: GL has no "
+               "query for it, and llvmpipe's fast AoS sampling path weighs texels with 8 "
+               "fraction bits (lp_bld_sample_aos.c; measured bilinear error up to ~1.3 LSB)" +
+               vertex;
+    return queried +
+           "softpipe reports the GL 2.1 minimum, 4, while its setup (sp_setup.c) walks edges "
+           "in float32 without snapping, so it is at least as precise as it claims and the "
+           "band takes the claim; subtexel 8: GL has no query for it, and softpipe filters "
+           "with float32 weights (sp_tex_sample.c), so it is at least as precise as the 8 "
+           "that llvmpipe and lavapipe are judged by (measured: correctly rounded)" +
+           vertex;
+}
+
+class OsmesaBackend final : public Backend {
+  public:
+    explicit OsmesaBackend(OSMesaContext context) : context_(context) {}
+    ~OsmesaBackend() override { OSMesaDestroyContext(context_); }
+    OsmesaBackend(const OsmesaBackend&) = delete;
+    OsmesaBackend& operator=(const OsmesaBackend&) = delete;
+
+    // Reads the renderer, version and precision, and checks that Mesa loaded `driver`.
+    std::optional<Error> start(const std::string& driver);
+
+    const BackendInfo& describe() const override { return info_; }
+    // Fixed function expresses everything case.h can state.
+    std::optional<std::string> unsupportedReason(const Case&) const override {
+        return std::nullopt;
+    }
+    Result<Image> render(const Case& c, const SceneGeometry& geometry) override;
+
+  private:
+    std::optional<Error> bind(int width, int height);
+    Error fail(const std::string& message) const { return Error{info_.name + ": " + message}; }
+
+    OSMesaContext context_;
+    BackendInfo info_;
+    int maxWidth_ = 1;
+    int maxHeight_ = 1;
+    std::vector<std::uint8_t> framebuffer_;  // OSMesa's color buffer, row 0 at the bottom
+};
+
+// Makes the context current on a fresh width x height RGBA8 buffer.
+std::optional<Error> OsmesaBackend::bind(int width, int height) {
+    framebuffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
+    if (!OSMesaMakeCurrent(context_, framebuffer_.data(), GL_UNSIGNED_BYTE, width, height))
+        return fail("OSMesaMakeCurrent failed for a " + std::to_string(width) + "x" +
+                    std::to_string(height) + " buffer");
+    return std::nullopt;
+}
+
+std::optional<Error> OsmesaBackend::start(const std::string& driver) {
+    info_.name = "gl-" + driver;
+    info_.api = "opengl";
+    info_.driver = driver;
+    if (auto error = bind(1, 1)) return error;
+
+    info_.renderer = glString(GL_RENDERER);
+    info_.version = glString(GL_VERSION);
+    // Mesa picks the Gallium driver once per process: a second driver shows as the first.
+    if (info_.renderer.find(driver) == std::string::npos)
+        return fail("GL_RENDERER is \"" + info_.renderer + "\", not " + driver +
+                    " (OSMesa loads one Gallium driver per process; run each GL backend in "
+                    "its own process)");
+
+    // The precision the driver advertises.
+    GLint subpixelBits = 0, redBits = 0, greenBits = 0, blueBits = 0;
+    glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
+    glGetIntegerv(GL_RED_BITS, &redBits);
+    glGetIntegerv(GL_GREEN_BITS, &greenBits);
+    glGetIntegerv(GL_BLUE_BITS, &blueBits);
+    info_.precision.subpixelBits = subpixelBits;
+    info_.precision.subtexelBits = 8;
+    info_.precision.colorBits = std::min({redBits, greenBits, blueBits});
+    info_.precision.relativeError = 1e-5;
+    info_.precision.reason = precisionReason(driver, info_.precision);
+
+    // The largest buffer a case may ask for.
+    GLint viewportDims[2] = {0, 0};
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewportDims);
+    GLint osmesaWidth = 0, osmesaHeight = 0;
+    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &osmesaWidth);
+    OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &osmesaHeight);
+    maxWidth_ = std::min(viewportDims[0], osmesaWidth);
+    maxHeight_ = std::min(viewportDims[1], osmesaHeight);
+
+    if (GLenum error = glGetError(); error != GL_NO_ERROR)
+        return fail(glErrorName(error) + " while starting");
+    return std::nullopt;
+}
+
+// State the suite never varies, set each case to GL's initial values (GL 2.1 chapter 6)
+// with two exceptions: dithering is off, since an enabled dither may choose either
+// neighbouring value (section 4.1.9) and the suite compares exact images, and GL_NORMALIZE
+// is on, so that normals stay unit length whatever eyeFromWorld does to them (2.11.3).
+void setFixedState() {
+    glDisable(GL_DITHER);
+    glDisable(GL_BLEND);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_FOG);
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_COLOR_MATERIAL);  // the material comes from glMaterial, not the color array
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_NORMALIZE);
+    glFrontFace(GL_CCW);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glDepthRange(0.0, 1.0);
+    glClearDepth(1.0);
+    glDepthFunc(GL_LESS);
+}
+
+// Light i's position and spot direction go through the modelview current now (GL 2.1
+// section 2.14.2): the caller chooses which by the light's space.
+void setLightGeometry(int index, const Light& light) {
+    const GLenum id = lightEnum(index);
+    const auto position = toGl(light.position);
+    const auto spotDirection = toGl(light.spotDirection);
+    glLightfv(id, GL_POSITION, position.data());
+    glLightfv(id, GL_SPOT_DIRECTION, spotDirection.data());
+}
+
+// The rest of light i (GL 2.1 section 2.14.2, table 2.10).
+void setLightColors(int index, const Light& light) {
+    const GLenum id = lightEnum(index);
+    const auto ambient = toGl(light.ambient);
+    const auto diffuse = toGl(light.diffuse);
+    const auto specular = toGl(light.specular);
+    glLightfv(id, GL_AMBIENT, ambient.data());
+    glLightfv(id, GL_DIFFUSE, diffuse.data());
+    glLightfv(id, GL_SPECULAR, specular.data());
+    glLightf(id, GL_SPOT_EXPONENT, static_cast<GLfloat>(light.spotExponent));
+    glLightf(id, GL_SPOT_CUTOFF, static_cast<GLfloat>(light.spotCutoff));
+    glLightf(id, GL_CONSTANT_ATTENUATION, static_cast<GLfloat>(light.constantAttenuation));
+    glLightf(id, GL_LINEAR_ATTENUATION, static_cast<GLfloat>(light.linearAttenuation));
+    glLightf(id, GL_QUADRATIC_ATTENUATION, static_cast<GLfloat>(light.quadraticAttenuation));
+}
+
+// The light model (GL 2.1 section 2.14.2, glLightModel).
+void setLightModel(const LightModel& model) {
+    const auto ambient = toGl(model.ambient);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient.data());
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, model.localViewer ? GL_TRUE : GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, model.twoSide ? GL_TRUE : GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, model.colorControl == ColorControl::separateSpecular
+                                                    ? GL_SEPARATE_SPECULAR_COLOR
+                                                    : GL_SINGLE_COLOR);
+}
+
+// One face's material (GL 2.1 section 2.14.2, glMaterial).
+void setMaterial(GLenum face, const Material& material) {
+    const auto ambient = toGl(material.ambient);
+    const auto diffuse = toGl(material.diffuse);
+    const auto specular = toGl(material.specular);
+    const auto emission = toGl(material.emission);
+    glMaterialfv(face, GL_AMBIENT, ambient.data());
+    glMaterialfv(face, GL_DIFFUSE, diffuse.data());
+    glMaterialfv(face, GL_SPECULAR, specular.data());
+    glMaterialfv(face, GL_EMISSION, emission.data());
+    glMaterialf(face, GL_SHININESS, static_cast<GLfloat>(material.shininess));
+}
+
+void setEnabled(GLenum capability, bool enabled) {
+    if (enabled)
+        glEnable(capability);
+    else
+        glDisable(capability);
+}
+
+// A case the context cannot draw as given: checked before any GL call.
+std::optional<std::string> invalidReason(const Case& c, const SceneGeometry& geometry, int maxWidth,
+                                         int maxHeight) {
+    if (c.width < 1 || c.height < 1 || c.width > maxWidth || c.height > maxHeight)
+        return "image size " + std::to_string(c.width) + "x" + std::to_string(c.height) +
+               " is outside 1x1 to " + std::to_string(maxWidth) + "x" + std::to_string(maxHeight);
+    if (c.lights.size() > static_cast<std::size_t>(kMaxLights))
+        return std::to_string(c.lights.size()) + " lights, more than GL_MAX_LIGHTS " +
+               std::to_string(kMaxLights);
+    constexpr auto kMaxCount = static_cast<std::size_t>(std::numeric_limits<GLsizei>::max());
+    if (geometry.vertices.size() > kMaxCount) return "too many vertices for glDrawArrays";
+    for (std::size_t i = 0; i < geometry.draws.size(); ++i) {
+        const Draw& draw = geometry.draws[i];
+        const std::string which = "draw " + std::to_string(i) + ": ";
+        if (draw.objectIndex >= c.objects.size())
+            return which + "object " + std::to_string(draw.objectIndex) + " does not exist";
+        if (draw.vertexCount % 3 != 0)
+            return which + std::to_string(draw.vertexCount) + " vertices, not whole triangles";
+        if (draw.firstVertex > geometry.vertices.size() ||
+            draw.vertexCount > geometry.vertices.size() - draw.firstVertex)
+            return which + "vertices past the end of the vertex list";
+    }
+    return std::nullopt;
+}
+
+Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry) {
+    if (auto reason = invalidReason(c, geometry, maxWidth_, maxHeight_))
+        return fail("case " + c.id + ": " + *reason);
+    if (auto error = bind(c.width, c.height)) return *error;
+    clearErrors();
+
+    setFixedState();
+
+    // Viewport and clear (GL 2.1 sections 2.11.1 and 4.2.3).
+    glViewport(0, 0, c.width, c.height);
+    glClearColor(static_cast<GLfloat>(c.background.x), static_cast<GLfloat>(c.background.y),
+                 static_cast<GLfloat>(c.background.z), static_cast<GLfloat>(c.background.w));
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    // Rasterization state: depth test (4.1.6) and shade model (2.14.7).
+    setEnabled(GL_DEPTH_TEST, c.render.depthTest);
+    glShadeModel(c.render.shadeModel == ShadeModel::flat ? GL_FLAT : GL_SMOOTH);
+    setEnabled(GL_LIGHTING, c.render.lighting);
+
+    // Projection (2.11.2).
+    const CameraMatrices camera = cameraMatrices(c.camera, c.width, c.height);
+    const auto clipFromEye = toGl(camera.clipFromEye);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(clipFromEye.data());
+
+    // Lights: a position is transformed by the modelview current at glLightfv(GL_POSITION)
+    // and stored in eye coordinates (2.14.2; lecture section 6). Eye-space lights are set
+    // under the identity, world-space lights under the camera's eyeFromWorld.
+    const int lightCount = static_cast<int>(c.lights.size());
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    for (int i = 0; i < lightCount; ++i)
+        if (c.lights[i].space == LightSpace::eye) setLightGeometry(i, c.lights[i]);
+    const auto eyeFromWorld = toGl(camera.eyeFromWorld);
+    glLoadMatrixd(eyeFromWorld.data());
+    for (int i = 0; i < lightCount; ++i)
+        if (c.lights[i].space == LightSpace::world) setLightGeometry(i, c.lights[i]);
+    for (int i = 0; i < kMaxLights; ++i) {
+        if (i < lightCount) setLightColors(i, c.lights[i]);
+        setEnabled(lightEnum(i), i < lightCount);
+    }
+    setLightModel(c.lightModel);
+
+    // Vertex arrays over the shared interleaved list (2.8); positions and normals are in
+    // world space, so eyeFromWorld stays the modelview while drawing.
+    const GLsizei stride = sizeof(Vertex);
+    const bool haveVertices = !geometry.vertices.empty();
+    if (haveVertices) {
+        const Vertex* v = geometry.vertices.data();
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glVertexPointer(3, GL_FLOAT, stride, v->position);
+        glNormalPointer(GL_FLOAT, stride, v->normal);
+        glColorPointer(4, GL_FLOAT, stride, v->color);
+        glTexCoordPointer(2, GL_FLOAT, stride, v->texcoord);
+    }
+
+    // Each draw with its object's material, back faces from backMaterial when given.
+    for (const Draw& draw : geometry.draws) {
+        const Object& object = c.objects[draw.objectIndex];
+        setMaterial(GL_FRONT, object.material);
+        setMaterial(GL_BACK, object.backMaterial ? *object.backMaterial : object.material);
+        if (draw.vertexCount > 0)
+            glDrawArrays(GL_TRIANGLES, static_cast<GLint>(draw.firstVertex),
+                         static_cast<GLsizei>(draw.vertexCount));
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+
+    // The client buffer holds the image only after glFinish (platform-notes.md).
+    glFinish();
+    if (GLenum error = glGetError(); error != GL_NO_ERROR)
+        return fail("case " + c.id + ": " + glErrorName(error));
+
+    // OSMesa's row 0 is the bottom row (OSMESA_Y_UP); the Image's row 0 is the top.
+    Image image(c.width, c.height);
+    const std::size_t rowBytes = static_cast<std::size_t>(c.width) * 4;
+    for (int y = 0; y < c.height; ++y)
+        std::memcpy(image.pixel(0, y),
+                    framebuffer_.data() + static_cast<std::size_t>(c.height - 1 - y) * rowBytes,
+                    rowBytes);
+    return image;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Backend>> createOsmesaBackend(const std::string& driver) {
+    // The name first: Mesa crashes on a GALLIUM_DRIVER it does not know.
+    if (!isKnownDriver(driver))
+        return Error{"OSMesa driver \"" + driver + "\" is not llvmpipe or softpipe"};
+    if (setenv("GALLIUM_DRIVER", driver.c_str(), 1) != 0)
+        return Error{"gl-" + driver + ": setenv(GALLIUM_DRIVER) failed"};
+
+    // One RGBA context with a 24-bit depth buffer, compatibility profile for fixed function.
+    // clang-format off
+    const int attributes[] = {
+        OSMESA_FORMAT,                OSMESA_RGBA,
+        OSMESA_DEPTH_BITS,            24,
+        OSMESA_STENCIL_BITS,          0,
+        OSMESA_ACCUM_BITS,            0,
+        OSMESA_PROFILE,               OSMESA_COMPAT_PROFILE,
+        OSMESA_CONTEXT_MAJOR_VERSION, 2,
+        OSMESA_CONTEXT_MINOR_VERSION, 1,
+        0};
+    // clang-format on
+    OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (!context)
+        return Error{"gl-" + driver + ": OSMesaCreateContextAttribs failed (GL 2.1 compatibility)"};
+
+    auto backend = std::make_unique<OsmesaBackend>(context);  // owns the context from here
+    if (auto error = backend->start(driver)) return *error;
+    return std::unique_ptr<Backend>(std::move(backend));
+}
+
+}  // namespace shadecheck

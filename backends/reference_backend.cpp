@@ -1,0 +1,35 @@
+#include "reference_backend.h"
+
+#include "raster.h"
+
+namespace shadecheck {
+
+namespace {
+
+class ReferenceBackend final : public Backend {
+  public:
+    ReferenceBackend() {
+        info_.name = "reference";
+        info_.api = "reference";
+        info_.driver = "shadecheck";
+        info_.renderer = "shadecheck exact reference (double precision)";
+        info_.version = SHADECHECK_VERSION;
+        info_.precision.reason = "exact: the nominal value, correctly rounded";
+    }
+    const BackendInfo& describe() const override { return info_; }
+    std::optional<std::string> unsupportedReason(const Case&) const override { return {}; }
+    Result<Image> render(const Case& c, const SceneGeometry& geometry) override {
+        return renderReference(c, geometry, info_.precision).nominalImage();
+    }
+
+  private:
+    BackendInfo info_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> createReferenceBackend() {
+    return std::make_unique<ReferenceBackend>();
+}
+
+}  // namespace shadecheck

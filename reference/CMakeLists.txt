@@ -1,0 +1,17 @@
+# The exact pipeline: no GPU API in here.
+add_library(shadecheck_reference STATIC
+    band.cpp
+    camera.cpp
+    case.cpp
+    case_parser.cpp
+    geometry.cpp
+    image.cpp
+    judge.cpp
+    raster.cpp
+    vec.cpp
+)
+target_include_directories(shadecheck_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadecheck_reference PUBLIC PkgConfig::TOMLPP)
+
+add_library(shadecheck_image_io STATIC image_io.cpp)
+target_link_libraries(shadecheck_image_io PUBLIC shadecheck_reference PRIVATE PkgConfig::OIIO)

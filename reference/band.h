@@ -1,0 +1,49 @@
+// The reference's output: for every pixel and channel the nominal value and the band of
+// values a conformant implementation may produce (DESIGN.md, "the band").
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "image.h"
+
+namespace shadecheck {
+
+// Why a pixel's band is as wide as it is, and so which bound a value outside it broke.
+enum class Cause : std::uint8_t {
+    none = 0,
+    color = 1,     // the lighting or interpolation of a covered pixel
+    coverage = 2,  // the pixel center is within snapping distance of an edge
+    depth = 3,     // two surfaces at nearly the same depth
+    texture = 4,   // texel selection or filter weights
+};
+const char* causeName(Cause c);
+
+struct BandImage {
+    int width = 0;
+    int height = 0;
+    // Per pixel, RGBA, in [0, 1]; row 0 is the top row.
+    std::vector<float> nominal;  // the exact value, unrounded
+    std::vector<float> lo;       // the band's lower bound
+    std::vector<float> hi;       // the band's upper bound
+    std::vector<Cause> widest;   // per pixel: what widened its band most (none: nominal only)
+    std::vector<std::uint8_t> coverageAmbiguous;  // per pixel: 1 if either side may cover it
+
+    BandImage() = default;
+    BandImage(int w, int h)
+        : width(w),
+          height(h),
+          nominal(size() * 4, 0.f),
+          lo(size() * 4, 0.f),
+          hi(size() * 4, 0.f),
+          widest(size(), Cause::none),
+          coverageAmbiguous(size(), 0) {}
+    std::size_t size() const { return static_cast<std::size_t>(width) * height; }
+    std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
+
+    // The correctly rounded nominal image.
+    Image nominalImage() const;
+};
+
+}  // namespace shadecheck

@@ -1,0 +1,28 @@
+// The camera's matrices, by the formulas of glFrustum/gluPerspective, glOrtho and gluLookAt
+// (GL 2.1 section 2.11.2), and the viewport transform (section 2.11.1).
+#pragma once
+
+#include "case.h"
+
+namespace shadecheck {
+
+struct CameraMatrices {
+    Mat4 eyeFromWorld;  // the view part of the modelview
+    Mat4 clipFromEye;   // the projection
+};
+
+CameraMatrices cameraMatrices(const Camera& camera, int width, int height);
+
+// Window coordinates of a clip-space point: x, y in pixels with y up from the bottom row
+// (GL's convention), z in [0, 1] for the default depth range; w is 1 / w_clip.
+Vec4d windowFromClip(const Vec4d& clip, int width, int height);
+
+// A light's position and spot direction in eye space, as glLightfv stores them: transformed
+// by the modelview current at the call (identity for LightSpace::eye, eyeFromWorld for world).
+struct EyeLight {
+    Vec4d position;
+    Vec3d spotDirection;
+};
+EyeLight eyeLight(const Light& light, const Mat4& eyeFromWorld);
+
+}  // namespace shadecheck

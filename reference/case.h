@@ -1,0 +1,143 @@
+// A conformance case: one declarative scene, as read from cases/<topic>/<name>.toml.
+// Every default is OpenGL's initial state (GL 2.1 table 2.10 and chapter 6), so that a case
+// that leaves a key out means what a GL program that never sets that state means.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "vec.h"
+
+namespace shadecheck {
+
+constexpr int kMaxLights = 8;
+
+struct Material {
+    Vec4d ambient{0.2, 0.2, 0.2, 1.0};
+    Vec4d diffuse{0.8, 0.8, 0.8, 1.0};
+    Vec4d specular{0.0, 0.0, 0.0, 1.0};
+    Vec4d emission{0.0, 0.0, 0.0, 1.0};
+    double shininess = 0.0;  // [0, 128]
+};
+
+// Which modelview is current when glLightfv(GL_POSITION) is issued (lecture section 6):
+// `eye` sets the position under the identity, so the light moves with the camera; `world`
+// sets it after the camera transform, so it stays fixed in the scene.
+enum class LightSpace { eye, world };
+
+struct Light {
+    LightSpace space = LightSpace::eye;
+    Vec4d position{0.0, 0.0, 1.0, 0.0};
+    Vec4d ambient{0.0, 0.0, 0.0, 1.0};
+    Vec4d diffuse{0.0, 0.0, 0.0, 1.0};   // light 0: (1, 1, 1, 1)
+    Vec4d specular{0.0, 0.0, 0.0, 1.0};  // light 0: (1, 1, 1, 1)
+    Vec3d spotDirection{0.0, 0.0, -1.0};
+    double spotExponent = 0.0;  // [0, 128]
+    double spotCutoff = 180.0;  // [0, 90] or 180
+    double constantAttenuation = 1.0;
+    double linearAttenuation = 0.0;
+    double quadraticAttenuation = 0.0;
+
+    // GL's initial state of light i.
+    static Light defaults(int index);
+};
+
+enum class ColorControl { singleColor, separateSpecular };
+
+struct LightModel {
+    Vec4d ambient{0.2, 0.2, 0.2, 1.0};
+    bool localViewer = false;
+    bool twoSide = false;
+    ColorControl colorControl = ColorControl::singleColor;
+};
+
+enum class ShadeModel { flat, smooth };
+
+struct Perspective {
+    double fovyDegrees = 45.0;
+    double near = 0.1;
+    double far = 100.0;
+};
+struct Orthographic {
+    double left = -1.0, right = 1.0, bottom = -1.0, top = 1.0, near = -1.0, far = 1.0;
+};
+
+struct Camera {
+    std::variant<Perspective, Orthographic> projection = Orthographic{};
+    Vec3d eye{0.0, 0.0, 0.0};
+    Vec3d center{0.0, 0.0, -1.0};
+    Vec3d up{0.0, 1.0, 0.0};
+};
+
+// The lecture's torus (section 4): P(phi) = (R1 cos phi, 0, R1 sin phi), tube radius R2,
+// an (N1 + 1) x (N2 + 1) grid of vertices.
+struct Torus {
+    double R1 = 1.0;
+    double R2 = 0.25;
+    int N1 = 32;
+    int N2 = 16;
+};
+struct Sphere {
+    double radius = 1.0;
+    int slices = 32;  // around the y axis
+    int stacks = 16;  // from pole to pole
+};
+// Which diagonal splits the quad into two triangles.
+enum class Diagonal { bottomLeftToTopRight, topLeftToBottomRight };
+struct Quad {
+    Vec2d size{2.0, 2.0};  // in the xy plane, centered at the origin, normal +z
+    Diagonal diagonal = Diagonal::bottomLeftToTopRight;
+};
+struct PlaneGrid {
+    Vec2d size{2.0, 2.0};  // in the xy plane, centered at the origin, normal +z
+    int cellsX = 8;
+    int cellsY = 8;
+};
+using Shape = std::variant<Torus, Sphere, Quad, PlaneGrid>;
+
+struct Transform {
+    Vec3d translate{0.0, 0.0, 0.0};
+    double rotateDegrees = 0.0;  // glRotate(angle, axis)
+    Vec3d rotateAxis{0.0, 0.0, 1.0};
+    Vec3d scale{1.0, 1.0, 1.0};
+
+    // T * R * S, the order of glTranslate; glRotate; glScale.
+    Mat4 worldFromObject() const;
+};
+
+struct Object {
+    Shape shape;
+    Transform transform;
+    Material material;                     // front (and back unless two-sided)
+    std::optional<Material> backMaterial;  // two-sided lighting only
+    Vec4d color{1.0, 1.0, 1.0, 1.0};       // the current color, used when lighting is off
+};
+
+struct RenderState {
+    bool lighting = false;
+    bool depthTest = false;
+    ShadeModel shadeModel = ShadeModel::smooth;
+};
+
+enum class Expectation { pass, fail };
+
+struct Case {
+    std::string id;    // the dotted path below cases/: lighting/torus.toml is "lighting.torus"
+    std::string path;  // the file it came from
+    std::string summary;
+    Expectation expect = Expectation::pass;
+
+    int width = 64;
+    int height = 64;
+    Vec4d background{0.0, 0.0, 0.0, 0.0};  // glClearColor
+
+    Camera camera;
+    RenderState render;
+    LightModel lightModel;
+    std::vector<Light> lights;  // light i is GL_LIGHTi, enabled
+    std::vector<Object> objects;
+};
+
+}  // namespace shadecheck

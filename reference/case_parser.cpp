@@ -1,0 +1,487 @@
+#include "case_parser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace shadecheck {
+
+namespace {
+
+// Walks one table: every key must be read exactly once by the schema, or it is reported as
+// unknown (or as unused, where the schema knows why).
+class TableReader {
+  public:
+    TableReader(const toml::table& table, std::string context, std::vector<std::string>& errors,
+                const std::string& path)
+        : table_(table), context_(std::move(context)), errors_(errors), path_(path) {}
+
+    ~TableReader() = default;
+    TableReader(const TableReader&) = delete;
+    TableReader& operator=(const TableReader&) = delete;
+
+    bool has(const std::string& key) const { return table_.contains(key); }
+    const toml::node* node(const std::string& key) {
+        used_.insert(key);
+        return table_.get(key);
+    }
+
+    void error(const toml::source_region& where, const std::string& message) {
+        std::ostringstream s;
+        s << path_ << ":" << where.begin.line << ":" << where.begin.column << ": " << message;
+        errors_.push_back(s.str());
+    }
+    void error(const std::string& key, const std::string& message) {
+        const toml::node* n = table_.get(key);
+        error(n ? n->source() : table_.source(), message);
+    }
+    std::string where(const std::string& key) const {
+        return context_.empty() ? key : context_ + "." + key;
+    }
+
+    // A number (integer or float) in [lo, hi]; `what` explains the range in messages.
+    void number(const std::string& key, double& out, double lo, double hi,
+                const std::string& rangeText) {
+        const toml::node* n = node(key);
+        if (!n) return;
+        std::optional<double> v =
+            n->is_integer() ? std::optional<double>(static_cast<double>(*n->value<std::int64_t>()))
+                            : n->value_exact<double>();
+        if (!v) return error(n->source(), "'" + where(key) + "' must be a number");
+        if (!(*v >= lo && *v <= hi) || !std::isfinite(*v))
+            return error(n->source(),
+                         "'" + where(key) + "' = " + format(*v) + " is out of range: " + rangeText);
+        out = *v;
+    }
+    void integer(const std::string& key, int& out, int lo, int hi) {
+        const toml::node* n = node(key);
+        if (!n) return;
+        auto v = n->value_exact<std::int64_t>();
+        if (!v) return error(n->source(), "'" + where(key) + "' must be an integer");
+        if (*v < lo || *v > hi)
+            return error(n->source(), "'" + where(key) + "' = " + std::to_string(*v) +
+                                          " is out of range: it must be in [" + std::to_string(lo) +
+                                          ", " + std::to_string(hi) + "]");
+        out = static_cast<int>(*v);
+    }
+    void boolean(const std::string& key, bool& out) {
+        const toml::node* n = node(key);
+        if (!n) return;
+        auto v = n->value_exact<bool>();
+        if (!v) return error(n->source(), "'" + where(key) + "' must be true or false");
+        out = *v;
+    }
+    void string(const std::string& key, std::string& out) {
+        const toml::node* n = node(key);
+        if (!n) return;
+        auto v = n->value_exact<std::string>();
+        if (!v) return error(n->source(), "'" + where(key) + "' must be a string");
+        out = *v;
+    }
+    // One of a closed set of names.
+    template <class E>
+    void choice(const std::string& key, E& out,
+                const std::vector<std::pair<std::string, E>>& names) {
+        const toml::node* n = node(key);
+        if (!n) return;
+        auto v = n->value_exact<std::string>();
+        std::string list;
+        for (const auto& [name, value] : names)
+            list += (list.empty() ? "" : ", ") + ("\"" + name + "\"");
+        if (v)
+            for (const auto& [name, value] : names)
+                if (*v == name) {
+                    out = value;
+                    return;
+                }
+        error(n->source(), "'" + where(key) + "' must be one of " + list);
+    }
+    // An array of `count` numbers (or, with alternativeCount, that many), each in [lo, hi].
+    bool numbers(const std::string& key, std::vector<double>& out, std::size_t count,
+                 std::size_t alternativeCount = 0, double lo = -1e30, double hi = 1e30) {
+        const toml::node* n = node(key);
+        if (!n) return false;
+        const toml::array* a = n->as_array();
+        std::string expected = std::to_string(count) +
+                               (alternativeCount ? " or " + std::to_string(alternativeCount) : "");
+        if (!a || (a->size() != count && a->size() != alternativeCount)) {
+            error(n->source(), "'" + where(key) + "' must be an array of " + expected + " numbers");
+            return false;
+        }
+        out.clear();
+        for (const toml::node& e : *a) {
+            std::optional<double> v =
+                e.is_integer()
+                    ? std::optional<double>(static_cast<double>(*e.value<std::int64_t>()))
+                    : e.value_exact<double>();
+            if (!v || !std::isfinite(*v)) {
+                error(e.source(), "'" + where(key) + "' must hold numbers only");
+                return false;
+            }
+            if (*v < lo || *v > hi) {
+                error(e.source(), "'" + where(key) + "' holds " + format(*v) +
+                                      ", out of range: each must be in [" + format(lo) + ", " +
+                                      format(hi) + "]");
+                return false;
+            }
+            out.push_back(*v);
+        }
+        return true;
+    }
+    void vec3(const std::string& key, Vec3d& out) {
+        std::vector<double> v;
+        if (numbers(key, v, 3)) out = {v[0], v[1], v[2]};
+    }
+    void vec4(const std::string& key, Vec4d& out) {
+        std::vector<double> v;
+        if (numbers(key, v, 4)) out = {v[0], v[1], v[2], v[3]};
+    }
+    // RGB or RGBA; a missing alpha is 1.
+    void color(const std::string& key, Vec4d& out) {
+        std::vector<double> v;
+        if (numbers(key, v, 4, 3)) out = {v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0};
+    }
+    // A sub-table, or nullptr (with an error if the key holds something else).
+    const toml::table* table(const std::string& key) {
+        const toml::node* n = node(key);
+        if (!n) return nullptr;
+        if (!n->is_table()) error(n->source(), "'" + where(key) + "' must be a table");
+        return n->as_table();
+    }
+    const toml::array* arrayOfTables(const std::string& key) {
+        const toml::node* n = node(key);
+        if (!n) return nullptr;
+        if (!n->is_array_of_tables()) {
+            error(n->source(),
+                  "'" + where(key) + "' must be an array of tables ([[" + where(key) + "]])");
+            return nullptr;
+        }
+        return n->as_array();
+    }
+
+    // Keys that are valid in general but mean nothing here, with the reason.
+    void unused(const std::string& key, const std::string& why) {
+        if (has(key) && !used_.count(key)) {
+            used_.insert(key);
+            error(key, "'" + where(key) + "' is unused: " + why);
+        }
+    }
+    // Reports every key not read.
+    void finish() {
+        for (const auto& [key, value] : table_)
+            if (!used_.count(std::string(key.str())))
+                error(key.source(), "unknown key '" + where(std::string(key.str())) + "'");
+    }
+
+    const std::string& path() const { return path_; }
+    std::vector<std::string>& errors() { return errors_; }
+
+  private:
+    static std::string format(double v) {
+        std::ostringstream s;
+        s << v;
+        return s.str();
+    }
+
+    const toml::table& table_;
+    std::string context_;
+    std::vector<std::string>& errors_;
+    const std::string& path_;
+    std::set<std::string> used_;
+};
+
+void readMaterial(TableReader& parent, const std::string& key, const toml::table& t, Material& m) {
+    TableReader r(t, parent.where(key), parent.errors(), parent.path());
+    r.color("ambient", m.ambient);
+    r.color("diffuse", m.diffuse);
+    r.color("specular", m.specular);
+    r.color("emission", m.emission);
+    // GL rejects a shininess outside [0, 128] (GL 2.1 table 2.10).
+    r.number("shininess", m.shininess, 0.0, 128.0, "the shininess must be in [0, 128]");
+    r.finish();
+}
+
+void readLight(TableReader& r, Light& l) {
+    r.choice<LightSpace>("space", l.space,
+                         {{"eye", LightSpace::eye}, {"world", LightSpace::world}});
+    r.vec4("position", l.position);
+    r.color("ambient", l.ambient);
+    r.color("diffuse", l.diffuse);
+    r.color("specular", l.specular);
+    r.vec3("spot_direction", l.spotDirection);
+    r.number("spot_exponent", l.spotExponent, 0.0, 128.0, "the spot exponent must be in [0, 128]");
+    if (const toml::node* n = r.node("spot_cutoff")) {
+        std::optional<double> v =
+            n->is_integer() ? std::optional<double>(static_cast<double>(*n->value<std::int64_t>()))
+                            : n->value_exact<double>();
+        if (!v)
+            r.error(n->source(), "'" + r.where("spot_cutoff") + "' must be a number");
+        else if (!((*v >= 0.0 && *v <= 90.0) || *v == 180.0))
+            r.error(n->source(), "'" + r.where("spot_cutoff") +
+                                     "' is out of range: a spot cutoff "
+                                     "must be in [0, 90], or 180 (no spot)");
+        else
+            l.spotCutoff = *v;
+    }
+    const double inf = std::numeric_limits<double>::max();
+    r.number("constant_attenuation", l.constantAttenuation, 0.0, inf, "it must be >= 0");
+    r.number("linear_attenuation", l.linearAttenuation, 0.0, inf, "it must be >= 0");
+    r.number("quadratic_attenuation", l.quadraticAttenuation, 0.0, inf, "it must be >= 0");
+    if (l.position.w != 0.0 && l.constantAttenuation == 0.0 && l.linearAttenuation == 0.0 &&
+        l.quadraticAttenuation == 0.0)
+        r.error(r.has("constant_attenuation") ? "constant_attenuation" : "position",
+                "the attenuation coefficients of a positional light are all 0: its attenuation "
+                "1 / (k_c + k_l d + k_q d^2) is undefined");
+    if (std::abs(l.position.x) + std::abs(l.position.y) + std::abs(l.position.z) == 0.0 &&
+        l.position.w == 0.0)
+        r.error("position", "a directional light (w = 0) needs a non-zero direction");
+    r.finish();
+}
+
+void readShape(TableReader& r, Object& o, const std::string& shapeName) {
+    if (shapeName == "torus") {
+        Torus t;
+        r.number("R1", t.R1, 1e-9, 1e9, "R1 must be > 0");
+        r.number("R2", t.R2, 1e-9, 1e9, "R2 must be > 0");
+        r.integer("N1", t.N1, 3, 4096);
+        r.integer("N2", t.N2, 3, 4096);
+        o.shape = t;
+    } else if (shapeName == "sphere") {
+        Sphere s;
+        r.number("radius", s.radius, 1e-9, 1e9, "the radius must be > 0");
+        r.integer("slices", s.slices, 3, 4096);
+        r.integer("stacks", s.stacks, 2, 4096);
+        o.shape = s;
+    } else if (shapeName == "quad") {
+        Quad q;
+        std::vector<double> v;
+        if (r.numbers("size", v, 2, 0, 1e-9, 1e9)) q.size = {v[0], v[1]};
+        r.choice<Diagonal>(
+            "diagonal", q.diagonal,
+            {{"bl-tr", Diagonal::bottomLeftToTopRight}, {"tl-br", Diagonal::topLeftToBottomRight}});
+        o.shape = q;
+    } else if (shapeName == "plane") {
+        PlaneGrid p;
+        std::vector<double> v;
+        if (r.numbers("size", v, 2, 0, 1e-9, 1e9)) p.size = {v[0], v[1]};
+        if (r.numbers("cells", v, 2, 0, 1, 4096)) {
+            if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
+                r.error("cells", "'" + r.where("cells") + "' must hold integers");
+            p.cellsX = static_cast<int>(v[0]);
+            p.cellsY = static_cast<int>(v[1]);
+        }
+        o.shape = p;
+    }
+}
+
+void readObject(TableReader& r, Object& o, const Case& c) {
+    std::string shapeName;
+    if (!r.has("shape"))
+        r.error("shape", "'" + r.where("shape") + "' is missing: an object needs a shape");
+    r.string("shape", shapeName);
+    static const std::set<std::string> shapes = {"torus", "sphere", "quad", "plane"};
+    if (r.has("shape") && !shapes.count(shapeName))
+        r.error("shape", "'" + r.where("shape") +
+                             "' must be one of \"torus\", \"sphere\", \"quad\", \"plane\"");
+    readShape(r, o, shapeName);
+    r.vec3("translate", o.transform.translate);
+    std::vector<double> rot;
+    if (r.numbers("rotate", rot, 4)) {
+        o.transform.rotateDegrees = rot[0];
+        o.transform.rotateAxis = {rot[1], rot[2], rot[3]};
+        if (length(o.transform.rotateAxis) == 0.0)
+            r.error("rotate",
+                    "'" + r.where("rotate") + "' = [angle, x, y, z] needs a non-zero axis");
+    }
+    r.vec3("scale", o.transform.scale);
+    if (c.render.lighting) {
+        if (const toml::table* t = r.table("material")) readMaterial(r, "material", *t, o.material);
+        if (c.lightModel.twoSide) {
+            if (const toml::table* t = r.table("back_material")) {
+                Material back;
+                readMaterial(r, "back_material", *t, back);
+                o.backMaterial = back;
+            }
+        }
+        r.unused("back_material", "it is used only with light_model.two_side = true");
+        r.unused("color", "with lighting on, the color comes from the material");
+    } else {
+        r.color("color", o.color);
+        r.unused("material", "lighting is off (render.lighting = false)");
+        r.unused("back_material", "lighting is off (render.lighting = false)");
+    }
+    r.finish();
+}
+
+void readCamera(TableReader& r, Camera& cam) {
+    std::string projection = "ortho";
+    r.choice<std::string>("projection", projection,
+                          {{"perspective", "perspective"}, {"ortho", "ortho"}});
+    if (projection == "perspective") {
+        Perspective p;
+        r.number("fovy", p.fovyDegrees, 1e-6, 179.999,
+                 "the field of view must be in (0, 180) degrees");
+        r.number("near", p.near, 1e-9, 1e9, "near must be > 0");
+        r.number("far", p.far, 1e-9, 1e9, "far must be > 0");
+        if (p.far <= p.near)
+            r.error(r.has("far") ? "far" : "near", "far must be greater than near");
+        for (const char* k : {"left", "right", "bottom", "top"})
+            r.unused(k, "it belongs to an orthographic camera");
+        cam.projection = p;
+    } else {
+        Orthographic o;
+        const double big = 1e9;
+        r.number("left", o.left, -big, big, "it must be finite");
+        r.number("right", o.right, -big, big, "it must be finite");
+        r.number("bottom", o.bottom, -big, big, "it must be finite");
+        r.number("top", o.top, -big, big, "it must be finite");
+        r.number("near", o.near, -big, big, "it must be finite");
+        r.number("far", o.far, -big, big, "it must be finite");
+        if (o.left == o.right) r.error("right", "left and right must differ");
+        if (o.bottom == o.top) r.error("top", "bottom and top must differ");
+        if (o.near == o.far) r.error("far", "near and far must differ");
+        r.unused("fovy", "it belongs to a perspective camera");
+        cam.projection = o;
+    }
+    r.vec3("eye", cam.eye);
+    r.vec3("center", cam.center);
+    r.vec3("up", cam.up);
+    if (length(cam.center - cam.eye) == 0.0)
+        r.error("center", "the camera's eye and center coincide");
+    else if (length(cross(cam.center - cam.eye, cam.up)) == 0.0)
+        r.error("up", "the camera's up vector is parallel to its view direction");
+    r.finish();
+}
+
+Case readCase(const toml::table& root, const std::string& path, const std::string& id,
+              std::vector<std::string>& errors) {
+    Case c;
+    c.id = id;
+    c.path = path;
+    TableReader r(root, "", errors, path);
+    r.string("summary", c.summary);
+    r.choice<Expectation>("expect", c.expect,
+                          {{"pass", Expectation::pass}, {"fail", Expectation::fail}});
+
+    if (const toml::table* t = r.table("image")) {
+        TableReader ir(*t, "image", errors, path);
+        ir.integer("width", c.width, 1, 4096);
+        ir.integer("height", c.height, 1, 4096);
+        ir.color("background", c.background);
+        ir.finish();
+    }
+    if (const toml::table* t = r.table("render")) {
+        TableReader rr(*t, "render", errors, path);
+        rr.boolean("lighting", c.render.lighting);
+        rr.boolean("depth_test", c.render.depthTest);
+        rr.choice<ShadeModel>("shade_model", c.render.shadeModel,
+                              {{"flat", ShadeModel::flat}, {"smooth", ShadeModel::smooth}});
+        rr.finish();
+    }
+    if (const toml::table* t = r.table("camera")) {
+        TableReader cr(*t, "camera", errors, path);
+        readCamera(cr, c.camera);
+    }
+    if (c.render.lighting) {
+        if (const toml::table* t = r.table("light_model")) {
+            TableReader lr(*t, "light_model", errors, path);
+            lr.color("ambient", c.lightModel.ambient);
+            lr.boolean("local_viewer", c.lightModel.localViewer);
+            lr.boolean("two_side", c.lightModel.twoSide);
+            lr.choice<ColorControl>("color_control", c.lightModel.colorControl,
+                                    {{"single", ColorControl::singleColor},
+                                     {"separate_specular", ColorControl::separateSpecular}});
+            lr.finish();
+        }
+        if (const toml::array* lights = r.arrayOfTables("lights")) {
+            if (lights->size() > static_cast<std::size_t>(kMaxLights))
+                r.error("lights",
+                        "at most " + std::to_string(kMaxLights) + " lights (GL_LIGHT0..7)");
+            int i = 0;
+            for (const toml::node& n : *lights) {
+                if (i >= kMaxLights) break;
+                Light l = Light::defaults(i);
+                TableReader lr(*n.as_table(), "lights[" + std::to_string(i) + "]", errors, path);
+                readLight(lr, l);
+                c.lights.push_back(l);
+                ++i;
+            }
+        }
+    } else {
+        r.unused("lights", "lighting is off (set render.lighting = true)");
+        r.unused("light_model", "lighting is off (set render.lighting = true)");
+    }
+    if (const toml::array* objects = r.arrayOfTables("objects")) {
+        int i = 0;
+        for (const toml::node& n : *objects) {
+            Object o;
+            TableReader orr(*n.as_table(), "objects[" + std::to_string(i++) + "]", errors, path);
+            readObject(orr, o, c);
+            c.objects.push_back(o);
+        }
+    }
+    if (c.objects.empty() && errors.empty())
+        r.error(root.source(), "a case needs at least one [[objects]] entry");
+    r.finish();
+    return c;
+}
+
+std::string joinLines(const std::vector<std::string>& lines) {
+    std::string s;
+    for (const std::string& l : lines) s += (s.empty() ? "" : "\n") + l;
+    return s;
+}
+
+}  // namespace
+
+Result<Case> parseCaseText(const std::string& text, const std::string& path,
+                           const std::string& id) {
+    // Debian's toml++ is built with exceptions: the parse error is caught here and returned.
+    toml::table root;
+    try {
+        root = toml::parse(text, path);
+    } catch (const toml::parse_error& e) {
+        std::ostringstream s;
+        s << path << ":" << e.source().begin.line << ":" << e.source().begin.column
+          << ": TOML syntax error: " << e.description();
+        return Error{s.str()};
+    }
+    std::vector<std::string> errors;
+    Case c = readCase(root, path, id, errors);
+    if (!errors.empty()) return Error{joinLines(errors)};
+    return c;
+}
+
+Result<Case> parseCaseFile(const std::string& path, const std::string& id) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return Error{path + ":1:1: cannot open the file"};
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseCaseText(text.str(), path, id);
+}
+
+Result<std::vector<CaseFile>> findCaseFiles(const std::string& dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return Error{dir + ": not a folder of cases"};
+    std::vector<CaseFile> files;
+    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        if (!it->is_regular_file() || it->path().extension() != ".toml") continue;
+        fs::path rel = fs::relative(it->path(), dir).replace_extension();
+        std::string id;
+        for (const fs::path& part : rel) id += (id.empty() ? "" : ".") + part.string();
+        files.push_back({id, it->path().string()});
+    }
+    if (ec) return Error{dir + ": " + ec.message()};
+    std::sort(files.begin(), files.end(),
+              [](const CaseFile& a, const CaseFile& b) { return a.id < b.id; });
+    return files;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,145 @@
+#include "geometry.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace shadecheck {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+struct SurfacePoint {
+    Vec3d position;
+    Vec3d normal;
+    Vec2d texcoord;
+};
+
+// Appends triangles in object space, transforming them into world space.
+class MeshWriter {
+  public:
+    MeshWriter(const Object& object, std::vector<Vertex>& out)
+        : worldFromObject_(object.transform.worldFromObject()),
+          normalFromObject_(normalMatrix(worldFromObject_)),
+          color_(object.color),
+          out_(out) {}
+
+    // One triangle a, b, c in this order (GL's provoking vertex is c). Degenerate
+    // triangles, as at a sphere's poles, are dropped.
+    void triangle(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c) {
+        if (length(cross(b.position - a.position, c.position - a.position)) == 0.0) return;
+        for (const SurfacePoint* p : {&a, &b, &c}) out_.push_back(vertex(*p));
+    }
+
+  private:
+    Vertex vertex(const SurfacePoint& p) const {
+        Vec4d pw = worldFromObject_ * Vec4d{p.position.x, p.position.y, p.position.z, 1.0};
+        Vec3d nw = normalize(normalFromObject_.transformDirection(p.normal));
+        auto f = [](double v) { return static_cast<float>(v); };
+        return Vertex{{f(pw.x), f(pw.y), f(pw.z)},
+                      {f(nw.x), f(nw.y), f(nw.z)},
+                      {f(p.texcoord.x), f(p.texcoord.y)},
+                      {f(color_.x), f(color_.y), f(color_.z), f(color_.w)}};
+    }
+
+    Mat4 worldFromObject_;
+    Mat4 normalFromObject_;
+    Vec4d color_;
+    std::vector<Vertex>& out_;
+};
+
+// A parametric surface sampled on a (nu + 1) x (nv + 1) grid, two triangles per cell split
+// along the (i, j)-(i+1, j+1) diagonal, each wound counter-clockwise seen from the side the
+// normals point to (GL's front face).
+template <class Surface>
+void grid(MeshWriter& mesh, int nu, int nv, Surface surface) {
+    auto at = [&](int i, int j) { return surface(i, j); };
+    for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nv; ++j) {
+            SurfacePoint p00 = at(i, j), p10 = at(i + 1, j), p11 = at(i + 1, j + 1),
+                         p01 = at(i, j + 1);
+            // The cell's orientation from its diagonals: robust where an edge collapses, as
+            // at a sphere's pole.
+            Vec3d geometric = cross(p11.position - p00.position, p01.position - p10.position);
+            Vec3d shading = p00.normal + p10.normal + p11.normal + p01.normal;
+            if (dot(geometric, shading) >= 0.0) {
+                mesh.triangle(p00, p10, p11);
+                mesh.triangle(p00, p11, p01);
+            } else {
+                mesh.triangle(p00, p01, p11);
+                mesh.triangle(p00, p11, p10);
+            }
+        }
+}
+
+void emit(const Torus& t, MeshWriter& mesh) {
+    // Lecture section 4: Q_ij = Q(2 pi i / N1, 2 pi j / N2), i = 0..N1, j = 0..N2.
+    grid(mesh, t.N1, t.N2, [&](int i, int j) {
+        double phi = kTwoPi * i / t.N1, psi = kTwoPi * j / t.N2;
+        return SurfacePoint{torusPoint(t, phi, psi),
+                            torusNormal(phi, psi),
+                            {static_cast<double>(i) / t.N1, static_cast<double>(j) / t.N2}};
+    });
+}
+
+void emit(const Sphere& s, MeshWriter& mesh) {
+    // theta from the +y pole to the -y pole, phi around +y.
+    grid(mesh, s.slices, s.stacks, [&](int i, int j) {
+        double phi = kTwoPi * i / s.slices, theta = std::numbers::pi * j / s.stacks;
+        // The poles exactly, so that their collapsed triangles are recognised as such.
+        double sinTheta = j == 0 || j == s.stacks ? 0.0 : std::sin(theta);
+        double cosTheta = j == 0 ? 1.0 : j == s.stacks ? -1.0 : std::cos(theta);
+        Vec3d n{sinTheta * std::cos(phi), cosTheta, -sinTheta * std::sin(phi)};
+        return SurfacePoint{
+            n * s.radius,
+            n,
+            {static_cast<double>(i) / s.slices, 1.0 - static_cast<double>(j) / s.stacks}};
+    });
+}
+
+void emit(const PlaneGrid& p, MeshWriter& mesh) {
+    grid(mesh, p.cellsX, p.cellsY, [&](int i, int j) {
+        double u = static_cast<double>(i) / p.cellsX, v = static_cast<double>(j) / p.cellsY;
+        return SurfacePoint{
+            {(u - 0.5) * p.size.x, (v - 0.5) * p.size.y, 0.0}, {0.0, 0.0, 1.0}, {u, v}};
+    });
+}
+
+void emit(const Quad& q, MeshWriter& mesh) {
+    double hx = 0.5 * q.size.x, hy = 0.5 * q.size.y;
+    Vec3d n{0.0, 0.0, 1.0};
+    SurfacePoint bl{{-hx, -hy, 0.0}, n, {0.0, 0.0}}, br{{hx, -hy, 0.0}, n, {1.0, 0.0}},
+        tr{{hx, hy, 0.0}, n, {1.0, 1.0}}, tl{{-hx, hy, 0.0}, n, {0.0, 1.0}};
+    if (q.diagonal == Diagonal::bottomLeftToTopRight) {
+        mesh.triangle(bl, br, tr);
+        mesh.triangle(bl, tr, tl);
+    } else {
+        mesh.triangle(bl, br, tl);
+        mesh.triangle(br, tr, tl);
+    }
+}
+
+}  // namespace
+
+Vec3d torusPoint(const Torus& t, double phi, double psi) {
+    Vec3d p{t.R1 * std::cos(phi), 0.0, t.R1 * std::sin(phi)};  // P(phi)
+    return p + torusNormal(phi, psi) * t.R2;                   // Q = P + R2 n
+}
+
+Vec3d torusNormal(double phi, double psi) {
+    return {std::cos(phi) * std::cos(psi), std::sin(psi), std::sin(phi) * std::cos(psi)};
+}
+
+SceneGeometry buildGeometry(const Case& c) {
+    SceneGeometry g;
+    for (std::size_t k = 0; k < c.objects.size(); ++k) {
+        const Object& object = c.objects[k];
+        std::size_t first = g.vertices.size();
+        MeshWriter mesh(object, g.vertices);
+        std::visit([&](const auto& shape) { emit(shape, mesh); }, object.shape);
+        g.draws.push_back({first, g.vertices.size() - first, k});
+    }
+    return g;
+}
+
+}  // namespace shadecheck

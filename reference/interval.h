@@ -1,0 +1,137 @@
+// An interval of reals with a per-operation rounding allowance: the scalar type that turns
+// the reference's formulas into the band of values a conformant implementation may compute.
+//
+// Each operation's result is the exact image of its operands' intervals, widened outward by
+// `eps` times its magnitude: the "1 part in 10^5" that GL 2.1 section 2.1.1 allows every
+// floating-point operation. eps travels with the values (the widest operand's wins), so no
+// global state is needed; constants lifted with eps 0 take it from their partners.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace shadecheck {
+
+struct Interval {
+    double lo = 0.0;
+    double hi = 0.0;
+    double eps = 0.0;
+
+    Interval() = default;
+    Interval(double v) : lo(v), hi(v) {}  // NOLINT: constants convert implicitly
+    Interval(double l, double h, double e) : lo(l), hi(h), eps(e) {}
+
+    // An input that was rounded to the implementation's precision.
+    static Interval rounded(double v, double e) {
+        double d = std::abs(v) * e;
+        return {v - d, v + d, e};
+    }
+    static Interval hull(const Interval& a, const Interval& b) {
+        return {std::min(a.lo, b.lo), std::max(a.hi, b.hi), std::max(a.eps, b.eps)};
+    }
+    double mid() const { return 0.5 * (lo + hi); }
+    double width() const { return hi - lo; }
+};
+
+namespace interval_detail {
+inline Interval widen(double lo, double hi, double eps) {
+    return {lo - std::abs(lo) * eps, hi + std::abs(hi) * eps, eps};
+}
+}  // namespace interval_detail
+
+inline Interval operator+(const Interval& a, const Interval& b) {
+    return interval_detail::widen(a.lo + b.lo, a.hi + b.hi, std::max(a.eps, b.eps));
+}
+inline Interval operator-(const Interval& a) {
+    return {-a.hi, -a.lo, a.eps};
+}
+inline Interval operator-(const Interval& a, const Interval& b) {
+    return a + (-b);
+}
+inline Interval operator*(const Interval& a, const Interval& b) {
+    double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+    return interval_detail::widen(*std::min_element(p, p + 4), *std::max_element(p, p + 4),
+                                  std::max(a.eps, b.eps));
+}
+// Division by an interval that holds 0 has no bound: the result is everything (GL leaves
+// it unspecified); the callers keep divisors away from 0.
+inline Interval operator/(const Interval& a, const Interval& b) {
+    if (b.lo <= 0.0 && b.hi >= 0.0) {
+        double inf = std::numeric_limits<double>::max();
+        return {-inf, inf, std::max(a.eps, b.eps)};
+    }
+    return a * Interval(1.0 / b.hi, 1.0 / b.lo, 0.0);
+}
+inline Interval& operator+=(Interval& a, const Interval& b) {
+    return a = a + b;
+}
+
+inline Interval sqrt(const Interval& a) {
+    return interval_detail::widen(std::sqrt(std::max(a.lo, 0.0)), std::sqrt(std::max(a.hi, 0.0)),
+                                  a.eps);
+}
+inline Interval max(const Interval& a, double b) {
+    return {std::max(a.lo, b), std::max(a.hi, b), a.eps};
+}
+inline Interval clamp(const Interval& a, double lo, double hi) {
+    return {std::clamp(a.lo, lo, hi), std::clamp(a.hi, lo, hi), a.eps};
+}
+// x^s for x >= 0, s >= 0, with 0^0 = 1 (GL 2.1 section 2.1.1). Implementations evaluate it
+// as exp2(s log2 x), whose error grows with s |log2 x|.
+inline Interval pow(const Interval& x, double s) {
+    auto p = [&](double v) { return v <= 0.0 ? (s == 0.0 ? 1.0 : 0.0) : std::pow(v, s); };
+    double lo = std::max(x.lo, 0.0), hi = std::max(x.hi, 0.0);
+    double growth = lo > 0.0 ? s * std::abs(std::log2(lo)) : s * 24.0;
+    return interval_detail::widen(p(lo), p(hi), x.eps * (2.0 + growth));
+}
+
+// Branches on a comparison: a definite answer takes one side; an interval that straddles
+// the threshold may go either way, so it takes the hull of both.
+inline Interval selectIfGreaterEqual(const Interval& x, double threshold, const Interval& then,
+                                     const Interval& otherwise) {
+    if (x.lo >= threshold) return then;
+    if (x.hi < threshold) return otherwise;
+    return Interval::hull(then, otherwise);
+}
+inline Interval selectIfGreater(const Interval& x, double threshold, const Interval& then,
+                                const Interval& otherwise) {
+    if (x.lo > threshold) return then;
+    if (x.hi <= threshold) return otherwise;
+    return Interval::hull(then, otherwise);
+}
+
+// The same operations on double, so that templated formulas read alike for both.
+inline double sqrt(double a) {
+    return std::sqrt(a);
+}
+inline double max(double a, double b) {
+    return std::max(a, b);
+}
+inline double clamp(double a, double lo, double hi) {
+    return std::clamp(a, lo, hi);
+}
+inline double pow(double x, double s) {
+    return x <= 0.0 ? (s == 0.0 ? 1.0 : 0.0) : std::pow(x, s);
+}
+inline double selectIfGreaterEqual(double x, double t, double then, double otherwise) {
+    return x >= t ? then : otherwise;
+}
+inline double selectIfGreater(double x, double t, double then, double otherwise) {
+    return x > t ? then : otherwise;
+}
+
+// How a value of the case becomes a value of the scalar type: exact for double, rounded to
+// the implementation's precision for Interval.
+template <class T>
+T lift(double v, double eps);
+template <>
+inline double lift<double>(double v, double) {
+    return v;
+}
+template <>
+inline Interval lift<Interval>(double v, double eps) {
+    return Interval::rounded(v, eps);
+}
+
+}  // namespace shadecheck

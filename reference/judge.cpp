@@ -1,0 +1,76 @@
+#include "judge.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadecheck {
+
+Result<Judgement> judge(const BandImage& band, const Image& driver, JudgeMode mode) {
+    if (band.width != driver.width || band.height != driver.height)
+        return Error{"the driver's image is " + std::to_string(driver.width) + "x" +
+                     std::to_string(driver.height) + ", the reference's " +
+                     std::to_string(band.width) + "x" + std::to_string(band.height)};
+    Judgement j;
+    j.width = band.width;
+    j.height = band.height;
+    j.pixels = band.size();
+    j.errorLsb.assign(j.pixels, 0.f);
+    j.excessLsb.assign(j.pixels, 0.f);
+    j.cause.assign(j.pixels, Cause::none);
+
+    double errorSum = 0.0;
+    float worstExcess = -1.f;
+    for (std::size_t p = 0; p < j.pixels; ++p) {
+        float error = 0.f, excess = 0.f;
+        bool rounded = true, inBand = true;
+        for (int ch = 0; ch < 4; ++ch) {
+            std::size_t i = p * 4 + ch;
+            float d = driver.rgba[i];
+            float nominal = 255.f * band.nominal[i];
+            bool isRounded = d == toUnorm8(band.nominal[i]);
+            error = std::max(error, std::abs(d - nominal));
+            rounded = rounded && isRounded;
+            if (mode == JudgeMode::band) {
+                // Either integer next to a value in the band is conformant (the UNORM
+                // conversion may round either way): one 1 LSB or more beyond it is not.
+                float beyond = std::max({0.f, 255.f * band.lo[i] - d, d - 255.f * band.hi[i]});
+                excess = std::max(excess, beyond);
+                inBand = inBand && beyond < 1.f;
+            } else {
+                // --strict: only the correctly rounded nominal value.
+                excess = std::max(excess, isRounded ? 0.f : std::abs(d - nominal));
+                inBand = inBand && isRounded;
+            }
+        }
+        j.errorLsb[p] = error;
+        j.excessLsb[p] = excess;
+        errorSum += error;
+        j.maxErrorLsb = std::max(j.maxErrorLsb, static_cast<double>(error));
+        if (!band.coverageAmbiguous[p] && !rounded) j.exact = false;
+        bool outside = !inBand;
+        if (outside) {
+            ++j.pixelsOutsideBand;
+            j.cause[p] = band.widest[p] == Cause::none ? Cause::color : band.widest[p];
+        }
+        // The worst pixel: furthest outside the band, else the largest error.
+        float rank = outside ? 1000.f + excess : error;
+        if (rank > worstExcess) {
+            worstExcess = rank;
+            WorstPixel& w = j.worst;
+            w.x = static_cast<int>(p % band.width);
+            w.y = static_cast<int>(p / band.width);
+            for (int ch = 0; ch < 4; ++ch) {
+                w.nominal[ch] = band.nominal[p * 4 + ch];
+                w.lo[ch] = band.lo[p * 4 + ch];
+                w.hi[ch] = band.hi[p * 4 + ch];
+                w.driver[ch] = driver.rgba[p * 4 + ch];
+            }
+            w.errorLsb = error;
+            w.cause = j.cause[p];
+        }
+    }
+    j.meanErrorLsb = j.pixels ? errorSum / static_cast<double>(j.pixels) : 0.0;
+    return j;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,48 @@
+// Judging a driver's image against the reference's band, pixel by pixel.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "band.h"
+#include "image.h"
+#include "result.h"
+
+namespace shadecheck {
+
+enum class JudgeMode {
+    band,    // accept what a conformant implementation may produce
+    strict,  // accept only the correctly rounded nominal value (--strict)
+};
+
+struct WorstPixel {
+    int x = -1, y = -1;
+    std::array<float, 4> nominal{};  // in [0, 1]
+    std::array<float, 4> lo{}, hi{};
+    std::array<int, 4> driver{};  // 0..255
+    float errorLsb = 0.f;
+    Cause cause = Cause::none;
+};
+
+struct Judgement {
+    int width = 0, height = 0;
+    std::vector<float> errorLsb;   // per pixel: max over RGBA of |driver - 255 * nominal|
+    std::vector<float> excessLsb;  // per pixel: how far (LSB) the value lies beyond the band
+    std::vector<Cause> cause;      // per pixel: none inside the band, else the bound broken
+
+    std::size_t pixels = 0;
+    std::size_t pixelsOutsideBand = 0;
+    double maxErrorLsb = 0.0;  // against the nominal value, all pixels
+    double meanErrorLsb = 0.0;
+    // Every pixel that is not coverage-ambiguous is the correctly rounded nominal value.
+    bool exact = true;
+    WorstPixel worst;  // the pixel furthest outside its band, or the largest error if none is
+
+    bool pass() const { return pixelsOutsideBand == 0; }
+};
+
+// An error when the sizes differ.
+Result<Judgement> judge(const BandImage& band, const Image& driver, JudgeMode mode);
+
+}  // namespace shadecheck

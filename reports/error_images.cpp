@@ -1,0 +1,169 @@
+#include "error_images.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "number_format.h"
+
+namespace shadecheck {
+namespace {
+
+// Magma at t = 0, 1/8, ..., 1 (sRGB, 8 bits), from matplotlib's published table.
+constexpr std::array<Rgb8, 9> kMagmaStops = {{
+    {0x00, 0x00, 0x04},
+    {0x1c, 0x10, 0x44},
+    {0x4f, 0x12, 0x7b},
+    {0x81, 0x25, 0x81},
+    {0xb5, 0x36, 0x7a},
+    {0xe5, 0x50, 0x64},
+    {0xfb, 0x87, 0x61},
+    {0xfe, 0xc2, 0x87},
+    {0xfc, 0xfd, 0xbf},
+}};
+
+void setPixel(Image& image, int x, int y, const Rgb8& rgb) {
+    std::uint8_t* p = image.pixel(x, y);
+    p[0] = rgb[0];
+    p[1] = rgb[1];
+    p[2] = rgb[2];
+    p[3] = 255;
+}
+
+std::string hexColor(const Rgb8& rgb) {
+    constexpr char kHex[] = "0123456789abcdef";
+    std::string text = "#";
+    for (std::uint8_t c : rgb) {
+        text += kHex[c >> 4];
+        text += kHex[c & 0x0F];
+    }
+    return text;
+}
+
+// An XML name that url(#...) can refer to: letters, digits, '-' and '_'.
+std::string svgId(std::string_view id) {
+    std::string out = "g-";
+    for (char c : id) {
+        bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                     c == '-' || c == '_';
+        out += plain ? c : '_';
+    }
+    return out;
+}
+
+}  // namespace
+
+Rgb8 magmaColor(double t) {
+    if (std::isnan(t)) t = 1.0;
+    t = std::clamp(t, 0.0, 1.0);
+    // Linear interpolation between the two stops around t.
+    constexpr int kSegments = static_cast<int>(kMagmaStops.size()) - 1;
+    double s = t * kSegments;
+    int k = std::min(static_cast<int>(s), kSegments - 1);
+    double f = s - k;
+    const Rgb8& a = kMagmaStops[static_cast<std::size_t>(k)];
+    const Rgb8& b = kMagmaStops[static_cast<std::size_t>(k) + 1];
+    Rgb8 rgb{};
+    for (std::size_t c = 0; c < 3; ++c) {
+        rgb[c] = static_cast<std::uint8_t>(std::lround(a[c] + (b[c] - a[c]) * f));
+    }
+    return rgb;
+}
+
+Image errorHeatmap(const Judgement& judgement, double scaleLsb) {
+    Image image(judgement.width, judgement.height);
+    for (int y = 0; y < judgement.height; ++y) {
+        for (int x = 0; x < judgement.width; ++x) {
+            std::size_t i = static_cast<std::size_t>(y) * judgement.width + x;
+            double error = i < judgement.errorLsb.size() ? judgement.errorLsb[i] : 0.0;
+            // On the fixed scale; NaN (no comparison possible) saturates.
+            double t =
+                scaleLsb > 0.0 ? error / scaleLsb : (error > 0.0 || std::isnan(error) ? 1.0 : 0.0);
+            setPixel(image, x, y, magmaColor(t));
+        }
+    }
+    return image;
+}
+
+Rgb8 causeColor(Cause cause) {
+    switch (cause) {
+        case Cause::none:
+            return {0, 0, 0};
+        case Cause::coverage:
+            return {240, 228, 66};
+        case Cause::color:
+            return {213, 94, 0};
+        case Cause::depth:
+            return {86, 180, 233};
+        case Cause::texture:
+            return {0, 158, 115};
+    }
+    return {255, 255, 255};
+}
+
+Image causeMask(const Judgement& judgement, const Image& driver) {
+    Image image(judgement.width, judgement.height);
+    for (int y = 0; y < judgement.height; ++y) {
+        for (int x = 0; x < judgement.width; ++x) {
+            std::size_t i = static_cast<std::size_t>(y) * judgement.width + x;
+            Cause cause = i < judgement.cause.size() ? judgement.cause[i] : Cause::none;
+            if (cause != Cause::none) {
+                setPixel(image, x, y, causeColor(cause));
+                continue;
+            }
+            // Inside the band: Rec. 709 luma of the driver's pixel, dimmed to [24, 100] so
+            // that every cause color stands out against it.
+            double luma = 0.0;
+            if (x < driver.width && y < driver.height &&
+                driver.rgba.size() >= static_cast<std::size_t>(driver.width) * driver.height * 4) {
+                const std::uint8_t* p = driver.pixel(x, y);
+                luma = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+            }
+            auto grey = static_cast<std::uint8_t>(std::lround(24.0 + luma * (76.0 / 255.0)));
+            setPixel(image, x, y, {grey, grey, grey});
+        }
+    }
+    return image;
+}
+
+std::string magmaLegendSvg(double scaleLsb, std::string_view gradientId) {
+    // Layout, in SVG user units (pixels), 256 wide like the enlarged images: the bar, ticks
+    // under it, labels under those, the unit after the last.
+    constexpr int kLeft = 10, kBarWidth = 208, kWidth = 256, kHeight = 34, kTicks = 4;
+    std::string id = svgId(gradientId);
+    bool positive = scaleLsb > 0.0 && std::isfinite(scaleLsb);
+    std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+                      std::to_string(kWidth) + "\" height=\"" + std::to_string(kHeight) +
+                      "\" viewBox=\"0 0 " + std::to_string(kWidth) + " " + std::to_string(kHeight) +
+                      "\" role=\"img\" aria-label=\"error scale, 0 to " +
+                      (positive ? formatShort(scaleLsb, 3) : "0") + " LSB\" class=\"legend\">";
+    svg += "<defs><linearGradient id=\"" + id + "\">";
+    for (std::size_t k = 0; k < kMagmaStops.size(); ++k) {
+        double offset = static_cast<double>(k) / static_cast<double>(kMagmaStops.size() - 1);
+        svg += "<stop offset=\"" + formatShort(offset, 4) + "\" stop-color=\"" +
+               hexColor(kMagmaStops[k]) + "\"/>";
+    }
+    svg += "</linearGradient></defs><rect x=\"" + std::to_string(kLeft) + "\" y=\"2\" width=\"" +
+           std::to_string(kBarWidth) + "\" height=\"14\" fill=\"url(#" + id +
+           ")\" stroke=\"#888\" stroke-width=\"0.5\"/>";
+
+    // Five ticks at 0, 1/4, ..., 1 of the scale (only the ends when there is no scale);
+    // the last saturates, so it reads "≥".
+    std::string ticks, labels;
+    for (int k = 0; k <= kTicks; ++k) {
+        if (!positive && k > 0 && k < kTicks) continue;
+        std::string x = std::to_string(kLeft + kBarWidth * k / kTicks);
+        std::string label = positive ? formatShort(scaleLsb * k / kTicks, 2) : "0";
+        if (k == kTicks) label = positive ? "\xE2\x89\xA5" + label : "&gt;0";
+        ticks += "M" + x + " 16v4";
+        labels += "<text x=\"" + x + "\" y=\"30\">" + label + "</text>";
+    }
+    svg += "<path d=\"" + ticks + "\" stroke=\"currentColor\"/>";
+    svg +=
+        "<g font-family=\"sans-serif\" font-size=\"10\" fill=\"currentColor\" "
+        "text-anchor=\"middle\">" +
+        labels + "<text x=\"" + std::to_string(kLeft + kBarWidth + 14) +
+        "\" y=\"30\" text-anchor=\"start\">LSB</text></g></svg>";
+    return svg;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,49 @@
+// The report's images of a judgement: the error heatmap on a fixed LSB scale, the cause mask
+// (dEQP's ErrorMask, with the broken bound in color), and the heatmap's legend.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "band.h"
+#include "image.h"
+#include "judge.h"
+
+namespace shadecheck {
+
+using Rgb8 = std::array<std::uint8_t, 3>;
+
+// Magma (matplotlib's perceptually uniform colormap by van der Walt and Smith) at t in
+// [0, 1], in sRGB: nine stops at t = k / 8, interpolated linearly. Black-purple (0, 0, 4)
+// at 0, pale yellow (252, 253, 191) at 1; t outside [0, 1] is clamped and NaN is 1.
+Rgb8 magmaColor(double t);
+
+// Per pixel, errorLsb (|driver - 255 * nominal|, the largest channel) through magma on the
+// fixed scale [0, scaleLsb]: the same error is the same color in every case and run. Errors
+// at or above the scale saturate to the last color; with a scale that is not positive,
+// every nonzero error does. Opaque, judgement.width x judgement.height.
+Image errorHeatmap(const Judgement& judgement, double scaleLsb);
+
+// The color that marks a pixel outside its band, by the bound it broke (Okabe and Ito's
+// palette, told apart with every common color vision deficiency):
+//   coverage  yellow       (240, 228,  66)
+//   color     vermillion   (213,  94,   0)
+//   depth     sky blue     ( 86, 180, 233)
+//   texture   bluish green (  0, 158, 115)
+// none (inside the band) has no color of its own and gives black; an unknown value white.
+Rgb8 causeColor(Cause cause);
+
+// Pixels inside the band: the driver's pixel as a dimmed grey (luma mapped to [24, 100]),
+// so that the scene stays recognizable; pixels outside it: causeColor. Opaque,
+// judgement.width x judgement.height; where the driver image is smaller, its missing
+// pixels read as black.
+Image causeMask(const Judgement& judgement, const Image& driver);
+
+// An inline SVG (no external references): a horizontal bar of magma's gradient over
+// [0, scaleLsb] with five tick labels in LSB, the last one "≥". `gradientId` names the
+// gradient inside the SVG; give each legend on one page its own.
+std::string magmaLegendSvg(double scaleLsb, std::string_view gradientId = "magma-legend");
+
+}  // namespace shadecheck

@@ -1,0 +1,340 @@
+#include "html_report.h"
+
+#include <cmath>
+
+#include "error_images.h"
+#include "markup_escape.h"
+#include "number_format.h"
+#include "report_layout.h"
+
+namespace shadecheck {
+namespace {
+
+constexpr Status kStatuses[] = {Status::pass,           Status::fail,    Status::skip,
+                                Status::crash,          Status::timeout, Status::expectedFail,
+                                Status::unexpectedPass, Status::flake};
+constexpr Cause kCauses[] = {Cause::coverage, Cause::color, Cause::depth, Cause::texture};
+
+constexpr const char* kStyle = R"css(
+:root { --fg: #1d1f24; --muted: #5d616b; --line: #d8dae0; --panel: #f6f7f9; }
+body { font: 14px/1.45 system-ui, sans-serif; color: var(--fg); margin: 0 auto;
+       max-width: 1500px; padding: 0 24px 64px; }
+h1 { margin: 20px 0 4px; } h2 { margin: 32px 0 8px; } h3 { margin: 0 0 4px; }
+a { color: #1f5fbf; }
+code, .mono { font-family: ui-monospace, monospace; font-size: 13px; }
+table { border-collapse: collapse; margin: 8px 0; }
+th, td { border: 1px solid var(--line); padding: 3px 8px; text-align: left; vertical-align: top; }
+thead th { background: var(--panel); }
+td.n { text-align: right; font-variant-numeric: tabular-nums; }
+td.zero { color: #b8bbc2; }
+.muted { color: var(--muted); }
+.pre { white-space: pre-wrap; }
+.verdict { font-size: 16px; font-weight: 600; }
+.verdict.bad { color: #b3261e; } .verdict.good { color: #1e7b34; }
+.alert { border: 2px solid #b3261e; background: #fdecea; border-radius: 6px;
+         padding: 4px 16px 8px; margin: 16px 0; }
+.alert h2 { color: #b3261e; margin-top: 8px; }
+.alert li { font-family: ui-monospace, monospace; white-space: pre-wrap; }
+.st { display: inline-block; padding: 0 6px; border-radius: 3px; font-weight: 600;
+      font-size: 12px; white-space: nowrap; }
+.st-pass { background: #d4f3d9; color: #125a20; }
+.st-fail { background: #fbd2ce; color: #8c1209; }
+.st-crash { background: #8c1209; color: #fff; }
+.st-timeout { background: #ffd7a6; color: #7a3a00; }
+.st-skip { background: #e4e6ea; color: #4b4f58; }
+.st-expected-fail { background: #e4dbf6; color: #4a2a8a; }
+.st-unexpected-pass { background: #ffe2ae; color: #7a4900; }
+.st-flake { background: #fff1a8; color: #665400; }
+table.matrix td { text-align: center; }
+table.matrix td a { text-decoration: none; display: block; }
+table.matrix small { display: block; color: var(--muted); font-variant-numeric: tabular-nums; }
+section.case { border-top: 2px solid var(--line); padding-top: 12px; margin-top: 24px; }
+.result { background: var(--panel); border-left: 4px solid var(--line); border-radius: 4px;
+          padding: 8px 12px; margin: 12px 0; }
+.result.unexpected { border-left-color: #b3261e; }
+.result .head { display: flex; gap: 10px; align-items: baseline; flex-wrap: wrap; }
+.images { display: flex; gap: 12px; flex-wrap: wrap; margin-top: 8px; }
+figure { margin: 0; }
+figcaption { font-size: 12px; color: var(--muted); }
+img.px { width: 256px; height: auto; image-rendering: crisp-edges; image-rendering: pixelated;
+         border: 1px solid var(--line);
+         background: repeating-conic-gradient(#ccc 0 25%, #fff 0 50%) 0 0 / 16px 16px; }
+.swatch { display: inline-block; width: 12px; height: 12px; vertical-align: -1px;
+          border: 1px solid #888; margin: 0 4px 0 10px; }
+table.worst td.out { background: #fbd2ce; font-weight: 600; }
+)css";
+
+std::string esc(std::string_view text) {
+    return escapeHtml(text);
+}
+
+std::string badge(Status s) {
+    return std::string("<span class=\"st st-") + statusName(s) + "\">" + statusName(s) + "</span>";
+}
+
+// Anchors: a case id made of [A-Za-z0-9._-] names its own anchor, so that links such as
+// index.html#case-lighting.spot.cutoff stay stable; any other id gets its index ('~' never
+// occurs in a plain name, so the two cannot collide). A row is its case's anchor, '/' and
+// its backend named the same way: "case-lighting.spot.cutoff/gl-llvmpipe".
+bool plainName(std::string_view name) {
+    if (name.empty()) return false;
+    for (char c : name) {
+        bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                     c == '.' || c == '_' || c == '-';
+        if (!plain) return false;
+    }
+    return true;
+}
+std::string anchor(std::string_view prefix, std::string_view name, std::size_t index) {
+    return std::string(prefix) +
+           (plainName(name) ? std::string(name) : "~" + std::to_string(index));
+}
+
+std::string lsb(double value) {
+    return formatFixed(value, 2);
+}
+
+std::string colorSwatch(const Rgb8& rgb) {
+    return "<span class=\"swatch\" style=\"background: rgb(" + std::to_string(rgb[0]) + "," +
+           std::to_string(rgb[1]) + "," + std::to_string(rgb[2]) + ")\"></span>";
+}
+
+std::string causeLegend() {
+    std::string html =
+        "<span class=\"swatch\" style=\"background: #3c3c3c\"></span>inside "
+        "the band (the driver image, dimmed)";
+    for (Cause c : kCauses) html += colorSwatch(causeColor(c)) + esc(causeName(c));
+    return html;
+}
+
+std::string header(const RunReport& report, std::size_t caseCount) {
+    std::size_t unexpected = 0;
+    for (const CaseResult& r : report.results) unexpected += isUnexpected(r.status) ? 1 : 0;
+    unexpected += report.caseErrors.size();
+    std::string html = "<header><h1>shadecheck run</h1><p class=\"muted\">shadecheck " +
+                       esc(report.toolVersion) + " &middot; " + std::to_string(caseCount) +
+                       " cases &middot; " + std::to_string(report.backends.size()) +
+                       " backends started, " + std::to_string(report.skippedBackends.size()) +
+                       " skipped &middot; " + std::to_string(report.results.size()) +
+                       " results</p>";
+    if (unexpected == 0) {
+        html += "<p class=\"verdict good\">Nothing unexpected.</p>";
+    } else {
+        html += "<p class=\"verdict bad\">" + std::to_string(unexpected) +
+                " unexpected: failures, crashes, timeouts, unexpected passes and unreadable "
+                "case files.</p>";
+    }
+    return html +
+           "<nav><a href=\"#summary\">summary</a> &middot; <a href=\"#matrix\">matrix</a> "
+           "&middot; <a href=\"#backends\">backends</a> &middot; <a "
+           "href=\"#reading\">how to read</a> &middot; <a href=\"#cases\">cases</a></nav>"
+           "</header>\n";
+}
+
+std::string caseErrors(const RunReport& report) {
+    if (report.caseErrors.empty()) return "";
+    std::string html = "<section id=\"case-errors\" class=\"alert\"><h2>" +
+                       std::to_string(report.caseErrors.size()) +
+                       " case file(s) could not be read</h2><ul>";
+    for (const CaseError& e : report.caseErrors) {
+        // The message is "file:line:col: message"; name the file where it does not.
+        bool named = e.message.compare(0, e.path.size(), e.path) == 0 && !e.path.empty();
+        html += "<li>" + esc(named ? e.message : e.path + ": " + e.message) + "</li>";
+    }
+    return html + "</ul></section>\n";
+}
+
+std::string summary(const RunReport& report, const std::vector<std::string>& backends) {
+    std::string html = "<section id=\"summary\"><h2>Summary</h2><table><thead><tr><th>backend</th>";
+    for (Status s : kStatuses) html += "<th>" + badge(s) + "</th>";
+    html += "<th>total</th><th>unexpected</th></tr></thead><tbody>";
+    for (const std::string& name : backends) {
+        html += "<tr><th>" + esc(name) + "</th>";
+        std::size_t total = 0, unexpected = 0;
+        for (Status s : kStatuses) {
+            std::size_t n = 0;
+            for (const CaseResult& r : report.results) n += r.backend == name && r.status == s;
+            total += n;
+            unexpected += isUnexpected(s) ? n : 0;
+            html += std::string("<td class=\"n") + (n == 0 ? " zero" : "") + "\">" +
+                    std::to_string(n) + "</td>";
+        }
+        html += "<td class=\"n\">" + std::to_string(total) + "</td><td class=\"n" +
+                (unexpected == 0 ? " zero" : "") + "\">" + std::to_string(unexpected) +
+                "</td></tr>";
+    }
+    return html + "</tbody></table></section>\n";
+}
+
+std::string matrix(const std::vector<CaseRow>& rows, const std::vector<std::string>& backends) {
+    std::string html =
+        "<section id=\"matrix\"><h2>Cases &times; backends</h2><p class=\"muted\">"
+        "Status and the largest error against the nominal value, in LSB.</p>"
+        "<table class=\"matrix\"><thead><tr><th>case</th>";
+    for (const std::string& name : backends) html += "<th>" + esc(name) + "</th>";
+    html += "</tr></thead><tbody>";
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        std::string caseAnchor = anchor("case-", rows[i].caseId, i);
+        html += "<tr><th><a href=\"#" + esc(caseAnchor) + "\">" + esc(rows[i].caseId) + "</a></th>";
+        for (std::size_t b = 0; b < backends.size(); ++b) {
+            const CaseResult* r = rows[i].resultFor(backends[b]);
+            if (!r) {
+                html += "<td class=\"muted\">&ndash;</td>";
+                continue;
+            }
+            html += (r->reason.empty() ? "<td>" : "<td title=\"" + esc(r->reason) + "\">") +
+                    "<a href=\"#" + esc(anchor(caseAnchor + "/", backends[b], b)) + "\">" +
+                    badge(r->status);
+            if (r->pixels > 0) html += "<small>" + lsb(r->maxErrorLsb) + "</small>";
+            html += "</a></td>";
+        }
+        html += "</tr>";
+    }
+    return html + "</tbody></table></section>\n";
+}
+
+std::string backendsSection(const RunReport& report) {
+    std::string html =
+        "<section id=\"backends\"><h2>Backends</h2><table><thead><tr><th>name</th><th>api</th>"
+        "<th>driver</th><th>renderer</th><th>version</th><th>subpixel bits</th><th>subtexel "
+        "bits</th><th>color bits</th><th>relative error</th><th>precision profile from</th>"
+        "</tr></thead><tbody>";
+    for (const BackendInfo& b : report.backends) {
+        const PrecisionProfile& p = b.precision;
+        html += "<tr><th>" + esc(b.name) + "</th><td>" + esc(b.api) + "</td><td>" + esc(b.driver) +
+                "</td><td>" + esc(b.renderer) + "</td><td>" + esc(b.version) +
+                "</td><td class=\"n\">" + std::to_string(p.subpixelBits) + "</td><td class=\"n\">" +
+                std::to_string(p.subtexelBits) + "</td><td class=\"n\">" +
+                std::to_string(p.colorBits) + "</td><td class=\"n\">" +
+                esc(formatShort(p.relativeError, 12)) + "</td><td class=\"pre\">" + esc(p.reason) +
+                "</td></tr>";
+    }
+    html += "</tbody></table>";
+    if (!report.skippedBackends.empty()) {
+        html +=
+            "<h3>Skipped on this machine</h3><table><thead><tr><th>name</th><th>reason</th>"
+            "</tr></thead><tbody>";
+        for (const SkippedBackend& s : report.skippedBackends) {
+            html +=
+                "<tr><th>" + esc(s.name) + "</th><td class=\"pre\">" + esc(s.reason) + "</td></tr>";
+        }
+        html += "</tbody></table>";
+    }
+    return html + "</section>\n";
+}
+
+std::string reading(const RunReport& report) {
+    return "<section id=\"reading\"><h2>How to read the images</h2><p><b>Heatmap</b>: per "
+           "pixel, the largest channel's |driver &minus; 255 &times; nominal| in LSB (8-bit "
+           "units), on the same fixed scale in every case, saturating at " +
+           formatShort(report.heatmapScaleLsb, 3) + " LSB:</p>" +
+           magmaLegendSvg(report.heatmapScaleLsb, "magma-reading") +
+           "<p><b>Cause mask</b>: pixels outside the band of conformant values, colored by the "
+           "bound they broke:</p><p>" +
+           causeLegend() + "</p></section>\n";
+}
+
+std::string figure(const std::string& path, const char* caption, const std::string& extra = "") {
+    if (path.empty()) return "";
+    std::string url = esc(urlPath(path));
+    return "<figure><a href=\"" + url + "\"><img class=\"px\" src=\"" + url + "\" alt=\"" +
+           caption + "\"></a><figcaption>" + caption + "</figcaption>" + extra + "</figure>";
+}
+
+std::string worstPixel(const WorstPixel& w) {
+    if (w.x < 0 || w.y < 0) return "";
+    std::string html = "<table class=\"worst\"><caption class=\"muted\">worst pixel (" +
+                       std::to_string(w.x) + ", " + std::to_string(w.y) +
+                       "): " + esc(causeName(w.cause)) + ", error " + lsb(w.errorLsb) +
+                       " LSB; values in 8-bit units</caption><thead><tr><th></th><th>R</th>"
+                       "<th>G</th><th>B</th><th>A</th></tr></thead><tbody><tr><th>nominal</th>";
+    for (float v : w.nominal) html += "<td class=\"n\">" + formatFixed(255.0 * v, 2) + "</td>";
+    html += "</tr><tr><th>band</th>";
+    for (std::size_t c = 0; c < 4; ++c) {
+        html += "<td class=\"n\">" + formatFixed(255.0 * w.lo[c], 2) + " &ndash; " +
+                formatFixed(255.0 * w.hi[c], 2) + "</td>";
+    }
+    html += "</tr><tr><th>driver</th>";
+    for (std::size_t c = 0; c < 4; ++c) {
+        constexpr double kSlack = 1e-3;  // the band's bounds are floats
+        bool outside =
+            w.driver[c] < 255.0 * w.lo[c] - kSlack || w.driver[c] > 255.0 * w.hi[c] + kSlack;
+        html += std::string("<td class=\"n") + (outside ? " out" : "") + "\">" +
+                std::to_string(w.driver[c]) + "</td>";
+    }
+    return html + "</tr></tbody></table>";
+}
+
+std::string resultRow(const CaseResult& r, const std::string& id, std::size_t legendIndex,
+                      double scaleLsb) {
+    std::string html = "<div class=\"result" +
+                       std::string(isUnexpected(r.status) ? " unexpected" : "") + "\" id=\"" +
+                       esc(id) + "\"><div class=\"head\">" + badge(r.status) + "<b>" +
+                       esc(r.backend) + "</b>";
+    if (!r.reason.empty()) html += "<span class=\"pre\">" + esc(r.reason) + "</span>";
+    html += "</div>";
+    if (r.pixels > 0) {
+        double outsidePercent =
+            100.0 * static_cast<double>(r.pixelsOutsideBand) / static_cast<double>(r.pixels);
+        html +=
+            "<table><thead><tr><th>pixels</th><th>outside band</th><th>max error</th>"
+            "<th>mean error</th><th>exact</th><th>time</th></tr></thead><tbody><tr>"
+            "<td class=\"n\">" +
+            std::to_string(r.pixels) + "</td><td class=\"n\">" +
+            std::to_string(r.pixelsOutsideBand) + " (" + formatShort(outsidePercent, 2) +
+            "%)</td><td class=\"n\">" + lsb(r.maxErrorLsb) + " LSB</td><td class=\"n\">" +
+            lsb(r.meanErrorLsb) + " LSB</td><td>" + (r.exact ? "yes" : "no") +
+            "</td><td class=\"n\">" + formatFixed(r.timeMs, 1) + " ms</td></tr></tbody></table>";
+    } else if (r.timeMs > 0.0) {
+        html += "<p class=\"muted\">" + formatFixed(r.timeMs, 1) + " ms</p>";
+    }
+    std::string images =
+        figure(r.referenceImage, "reference") + figure(r.driverImage, "driver") +
+        figure(r.heatmapImage, "error heatmap",
+               magmaLegendSvg(scaleLsb, "magma-" + std::to_string(legendIndex))) +
+        figure(r.maskImage, "cause mask", "<p class=\"muted\">" + causeLegend() + "</p>");
+    if (!images.empty()) html += "<div class=\"images\">" + images + "</div>";
+    return html + worstPixel(r.worst) + "</div>";
+}
+
+std::string cases(const std::vector<CaseRow>& rows, const std::vector<std::string>& backends,
+                  double scaleLsb) {
+    std::string html = "<section id=\"cases\"><h2>Cases</h2>";
+    std::size_t legendIndex = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const CaseRow& row = rows[i];
+        std::string caseAnchor = anchor("case-", row.caseId, i);
+        html += "<section class=\"case\" id=\"" + esc(caseAnchor) + "\"><h3>" + esc(row.caseId) +
+                "</h3>";
+        if (!row.summary.empty()) html += "<p class=\"pre\">" + esc(row.summary) + "</p>";
+        if (!row.casePath.empty())
+            html += "<p class=\"muted\"><code>" + esc(row.casePath) + "</code></p>";
+        for (std::size_t b = 0; b < backends.size(); ++b) {
+            const CaseResult* r = row.resultFor(backends[b]);
+            if (!r) continue;
+            html +=
+                resultRow(*r, anchor(caseAnchor + "/", backends[b], b), legendIndex++, scaleLsb);
+        }
+        html += "</section>\n";
+    }
+    return html + "</section>\n";
+}
+
+}  // namespace
+
+std::string htmlReport(const RunReport& report) {
+    std::vector<std::string> backends = backendOrder(report);
+    std::vector<CaseRow> rows = caseRows(report);
+    // No script may run and nothing may be fetched but the run's own images.
+    return std::string(
+               "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+               "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src "
+               "'none'; style-src 'unsafe-inline'; img-src 'self' file: data:\">"
+               "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
+               "<title>shadecheck run</title><style>") +
+           kStyle + "</style></head><body>\n" + header(report, rows.size()) + caseErrors(report) +
+           summary(report, backends) + matrix(rows, backends) + backendsSection(report) +
+           reading(report) + cases(rows, backends, report.heatmapScaleLsb) + "</body></html>\n";
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,239 @@
+#include "results_json.h"
+
+#include <charconv>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <type_traits>
+
+namespace shadecheck {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kSchema = 1;
+constexpr Status kStatuses[] = {Status::pass,           Status::fail,    Status::skip,
+                                Status::crash,          Status::timeout, Status::expectedFail,
+                                Status::unexpectedPass, Status::flake};
+constexpr Cause kCauses[] = {Cause::none, Cause::color, Cause::coverage, Cause::depth,
+                             Cause::texture};
+
+// A float as the double its shortest decimal form names: 0.49f is written 0.49, not
+// 0.4900000095367432. Not finite: null.
+Json shortest(float value) {
+    if (!std::isfinite(value)) return nullptr;
+    char buffer[32];
+    auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
+    double result = value;
+    if (error == std::errc()) std::from_chars(buffer, end, result);
+    return result;
+}
+
+Json number(double value) {
+    return std::isfinite(value) ? Json(value) : Json(nullptr);
+}
+
+template <class T, std::size_t N>
+Json floats(const std::array<T, N>& values) {
+    Json array = Json::array();
+    for (T v : values) {
+        if constexpr (std::is_floating_point_v<T>) {
+            array.push_back(shortest(v));
+        } else {
+            array.push_back(v);
+        }
+    }
+    return array;
+}
+
+Json backendJson(const BackendInfo& b) {
+    Json j;
+    j["name"] = b.name;
+    j["api"] = b.api;
+    j["driver"] = b.driver;
+    j["renderer"] = b.renderer;
+    j["version"] = b.version;
+    j["precision"] = {{"subpixel_bits", b.precision.subpixelBits},
+                      {"subtexel_bits", b.precision.subtexelBits},
+                      {"color_bits", b.precision.colorBits},
+                      {"relative_error", number(b.precision.relativeError)}};
+    j["precision_reason"] = b.precision.reason;
+    return j;
+}
+
+Json resultJson(const CaseResult& r) {
+    Json j;
+    j["case"] = r.caseId;
+    j["backend"] = r.backend;
+    j["status"] = statusName(r.status);
+    j["reason"] = r.reason;
+    j["pixels"] = r.pixels;
+    j["pixels_outside_band"] = r.pixelsOutsideBand;
+    j["max_error_lsb"] = number(r.maxErrorLsb);
+    j["mean_error_lsb"] = number(r.meanErrorLsb);
+    j["exact"] = r.exact;
+    j["time_ms"] = number(r.timeMs);
+    j["case_path"] = r.casePath;
+    j["summary"] = r.summary;
+
+    Json images = Json::object();
+    if (!r.referenceImage.empty()) images["reference"] = r.referenceImage;
+    if (!r.driverImage.empty()) images["driver"] = r.driverImage;
+    if (!r.heatmapImage.empty()) images["heatmap"] = r.heatmapImage;
+    if (!r.maskImage.empty()) images["mask"] = r.maskImage;
+    if (!images.empty()) j["images"] = std::move(images);
+
+    const WorstPixel& w = r.worst;
+    if (w.x >= 0 && w.y >= 0) {
+        j["worst_pixel"] = {{"x", w.x},
+                            {"y", w.y},
+                            {"nominal", floats(w.nominal)},
+                            {"lo", floats(w.lo)},
+                            {"hi", floats(w.hi)},
+                            {"driver", floats(w.driver)},
+                            {"error_lsb", shortest(w.errorLsb)},
+                            {"cause", causeName(w.cause)}};
+    }
+    return j;
+}
+
+// Reading back. nlohmann reports a missing key or a wrong type by throwing; that stays in
+// here and becomes an Error.
+double readNumber(const Json& j, const char* key) {
+    auto it = j.find(key);
+    if (it == j.end()) return 0.0;
+    if (it->is_null()) return std::nan("");  // written for a number that was not finite
+    return it->get<double>();
+}
+
+template <class T, std::size_t N>
+void readArray(const Json& j, std::array<T, N>& out) {
+    if (j.size() != N) throw std::runtime_error("expected " + std::to_string(N) + " values");
+    for (std::size_t i = 0; i < N; ++i) {
+        if constexpr (std::is_floating_point_v<T>) {
+            out[i] = j[i].is_null() ? std::nanf("") : j[i].get<T>();
+        } else {
+            out[i] = j[i].get<T>();
+        }
+    }
+}
+
+CaseResult readResult(const Json& j) {
+    CaseResult r;
+    r.caseId = j.at("case").get<std::string>();
+    r.backend = j.at("backend").get<std::string>();
+    std::string status = j.at("status").get<std::string>();
+    bool known = false;
+    for (Status s : kStatuses) {
+        if (status == statusName(s)) r.status = s, known = true;
+    }
+    if (!known) throw std::runtime_error("unknown status \"" + status + "\"");
+    r.reason = j.value("reason", "");
+    r.pixels = j.value("pixels", std::size_t{0});
+    r.pixelsOutsideBand = j.value("pixels_outside_band", std::size_t{0});
+    r.maxErrorLsb = readNumber(j, "max_error_lsb");
+    r.meanErrorLsb = readNumber(j, "mean_error_lsb");
+    r.exact = j.value("exact", false);
+    r.timeMs = readNumber(j, "time_ms");
+    r.casePath = j.value("case_path", "");
+    r.summary = j.value("summary", "");
+    if (auto images = j.find("images"); images != j.end()) {
+        r.referenceImage = images->value("reference", "");
+        r.driverImage = images->value("driver", "");
+        r.heatmapImage = images->value("heatmap", "");
+        r.maskImage = images->value("mask", "");
+    }
+    if (auto w = j.find("worst_pixel"); w != j.end()) {
+        r.worst.x = w->at("x").get<int>();
+        r.worst.y = w->at("y").get<int>();
+        readArray(w->at("nominal"), r.worst.nominal);
+        readArray(w->at("lo"), r.worst.lo);
+        readArray(w->at("hi"), r.worst.hi);
+        readArray(w->at("driver"), r.worst.driver);
+        r.worst.errorLsb = static_cast<float>(readNumber(*w, "error_lsb"));
+        std::string cause = w->value("cause", causeName(Cause::none));
+        known = false;
+        for (Cause c : kCauses) {
+            if (cause == causeName(c)) r.worst.cause = c, known = true;
+        }
+        if (!known) throw std::runtime_error("unknown cause \"" + cause + "\"");
+    }
+    return r;
+}
+
+BackendInfo readBackend(const Json& j) {
+    BackendInfo b;
+    b.name = j.at("name").get<std::string>();
+    b.api = j.value("api", "");
+    b.driver = j.value("driver", "");
+    b.renderer = j.value("renderer", "");
+    b.version = j.value("version", "");
+    if (auto p = j.find("precision"); p != j.end()) {
+        b.precision.subpixelBits = p->value("subpixel_bits", b.precision.subpixelBits);
+        b.precision.subtexelBits = p->value("subtexel_bits", b.precision.subtexelBits);
+        b.precision.colorBits = p->value("color_bits", b.precision.colorBits);
+        if (p->contains("relative_error")) {
+            b.precision.relativeError = readNumber(*p, "relative_error");
+        }
+    }
+    b.precision.reason = j.value("precision_reason", "");
+    return b;
+}
+
+}  // namespace
+
+std::string resultsJson(const RunReport& report) {
+    Json doc;
+    doc["schema"] = kSchema;
+    doc["tool_version"] = report.toolVersion;
+    doc["heatmap_scale_lsb"] = number(report.heatmapScaleLsb);
+    doc["backends"] = Json::array();
+    for (const BackendInfo& b : report.backends) doc["backends"].push_back(backendJson(b));
+    doc["skipped_backends"] = Json::array();
+    for (const SkippedBackend& s : report.skippedBackends) {
+        doc["skipped_backends"].push_back({{"name", s.name}, {"reason", s.reason}});
+    }
+    doc["case_errors"] = Json::array();
+    for (const CaseError& e : report.caseErrors) {
+        doc["case_errors"].push_back({{"path", e.path}, {"message", e.message}});
+    }
+    doc["results"] = Json::array();
+    for (const CaseResult& r : report.results) doc["results"].push_back(resultJson(r));
+    // replace: a driver string that is not UTF-8 must not make dump() throw.
+    return doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+Result<RunReport> parseResultsJson(std::string_view text) {
+    Json doc = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+    if (doc.is_discarded()) return Error{"results.json: not valid JSON"};
+    try {
+        if (!doc.is_object() || doc.value("schema", 0) != kSchema) {
+            return Error{"results.json: not schema " + std::to_string(kSchema)};
+        }
+        RunReport report;
+        report.toolVersion = doc.value("tool_version", "");
+        report.heatmapScaleLsb = readNumber(doc, "heatmap_scale_lsb");
+        for (const Json& b : doc.at("backends")) report.backends.push_back(readBackend(b));
+        for (const Json& s : doc.value("skipped_backends", Json::array())) {
+            report.skippedBackends.push_back(
+                {s.at("name").get<std::string>(), s.value("reason", "")});
+        }
+        for (const Json& e : doc.value("case_errors", Json::array())) {
+            report.caseErrors.push_back({e.at("path").get<std::string>(), e.value("message", "")});
+        }
+        std::size_t index = 0;
+        for (const Json& r : doc.at("results")) {
+            try {
+                report.results.push_back(readResult(r));
+            } catch (const std::exception& e) {
+                return Error{"results.json: results[" + std::to_string(index) + "]: " + e.what()};
+            }
+            ++index;
+        }
+        return report;
+    } catch (const std::exception& e) {
+        return Error{std::string("results.json: ") + e.what()};
+    }
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,36 @@
+// results.json, schema 1 (DESIGN.md): the machine-readable record of a run, which CI,
+// `shadecheck compare` and `shadecheck merge` read.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "result.h"
+#include "run_report.h"
+
+namespace shadecheck {
+
+// The schema-1 document, pretty-printed (two-space indent), in this key order:
+//   schema, tool_version, heatmap_scale_lsb,
+//   backends[]          name, api, driver, renderer, version,
+//                       precision {subpixel_bits, subtexel_bits, color_bits, relative_error},
+//                       precision_reason
+//   skipped_backends[]  name, reason
+//   case_errors[]       path, message
+//   results[]           case, backend, status (statusName), reason, pixels,
+//                       pixels_outside_band, max_error_lsb, mean_error_lsb, exact, time_ms,
+//                       case_path, summary,
+//                       images {reference, driver, heatmap, mask}: only the images that
+//                         exist, and only when one does,
+//                       worst_pixel {x, y, nominal[4], lo[4], hi[4], driver[4], error_lsb,
+//                         cause (causeName)}: only when the case was compared (worst.x >= 0).
+// nominal, lo and hi are in [0, 1]; driver is 0..255. A number that is not finite is null;
+// text that is not valid UTF-8 has its bad bytes replaced by U+FFFD.
+std::string resultsJson(const RunReport& report);
+
+// Reads a document that resultsJson wrote (or any schema-1 document: keys beyond "schema",
+// "backends" and "results" and a result's "case", "backend" and "status" may be missing),
+// so that compare and merge work on runs, not on their HTML. An error names what is wrong.
+Result<RunReport> parseResultsJson(std::string_view text);
+
+}  // namespace shadecheck

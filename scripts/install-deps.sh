@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs every Debian package shadecheck needs to build, test and run. Safe to run twice:
+# apt-get skips what is already installed. Run as root (or through sudo).
+set -euo pipefail
+
+packages=(
+    # toolchain
+    build-essential cmake pkg-config git
+    # libraries the code links
+    libosmesa6-dev libegl-dev libgl1-mesa-dri libglm-dev
+    libvulkan-dev mesa-vulkan-drivers glslc glslang-tools spirv-tools vulkan-tools
+    libopenimageio-dev openimageio-tools
+    libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
+    # tests and benchmarks
+    libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+    echo "install-deps: all ${#packages[@]} packages present"
+    exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

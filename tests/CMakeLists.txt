@@ -1,0 +1,7 @@
+include(GoogleTest)
+
+add_subdirectory(reference)
+add_subdirectory(backends/gl)
+add_subdirectory(reports)
+add_subdirectory(apps/shadecheck)
+add_subdirectory(conformance)

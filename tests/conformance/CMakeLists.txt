@@ -1,0 +1,22 @@
+# One ctest test per case and backend: `shadecheck run` on that case alone, so that a
+# failure names its case, and the test's folder keeps its report.
+set(SHADECHECK_CONFORMANCE_BACKENDS "gl-llvmpipe;gl-softpipe" CACHE STRING
+    "Backends that get a ctest test per case")
+
+file(GLOB_RECURSE case_files CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/cases"
+     "${PROJECT_SOURCE_DIR}/cases/*.toml")
+foreach(case_file IN LISTS case_files)
+    string(REGEX REPLACE "\\.toml$" "" case_id "${case_file}")
+    string(REPLACE "/" "." case_id "${case_id}")
+    string(REPLACE "." "\\." case_regex "${case_id}")
+    foreach(backend IN LISTS SHADECHECK_CONFORMANCE_BACKENDS)
+        set(test_name "conformance.${backend}.${case_id}")
+        add_test(NAME "${test_name}"
+                 COMMAND shadecheck run
+                         --cases "${PROJECT_SOURCE_DIR}/cases"
+                         --filter "^${case_regex}$"
+                         --backends "${backend}"
+                         --out "${CMAKE_BINARY_DIR}/conformance/${backend}/${case_id}")
+        set_tests_properties("${test_name}" PROPERTIES LABELS "conformance;${backend}" TIMEOUT 300)
+    endforeach()
+endforeach()

@@ -1,0 +1,205 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "case_parser.h"
+
+namespace shadecheck {
+namespace {
+
+Result<Case> parse(const std::string& text) {
+    return parseCaseText(text, "cases/t.toml", "t");
+}
+
+std::string errorOf(const std::string& text) {
+    Result<Case> r = parse(text);
+    EXPECT_FALSE(r.ok()) << "expected an error for:\n" << text;
+    return r.ok() ? "" : r.error().message;
+}
+
+const char* kMinimal = R"([[objects]]
+shape = "quad"
+)";
+
+TEST(CaseParser, DefaultsAreOpenGLs) {
+    Result<Case> r = parse(R"(
+[render]
+lighting = true
+[[lights]]
+[[lights]]
+[[objects]]
+shape = "torus"
+)");
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const Case& c = *r;
+    EXPECT_FALSE(c.render.depthTest);
+    EXPECT_EQ(c.render.shadeModel, ShadeModel::smooth);
+    EXPECT_DOUBLE_EQ(c.lightModel.ambient.x, 0.2);
+    ASSERT_EQ(c.lights.size(), 2u);
+    EXPECT_DOUBLE_EQ(c.lights[0].diffuse.x, 1.0);  // light 0 is white
+    EXPECT_DOUBLE_EQ(c.lights[1].diffuse.x, 0.0);  // the others black
+    EXPECT_DOUBLE_EQ(c.lights[0].position.z, 1.0);
+    EXPECT_DOUBLE_EQ(c.lights[0].position.w, 0.0);
+    EXPECT_DOUBLE_EQ(c.lights[0].spotCutoff, 180.0);
+    EXPECT_DOUBLE_EQ(c.objects[0].material.diffuse.y, 0.8);
+    EXPECT_DOUBLE_EQ(c.objects[0].material.ambient.y, 0.2);
+    EXPECT_DOUBLE_EQ(c.objects[0].material.shininess, 0.0);
+    EXPECT_EQ(c.id, "t");
+}
+
+TEST(CaseParser, ReadsEveryKindOfValue) {
+    Result<Case> r = parse(R"(summary = "a torus"
+expect = "fail"
+[image]
+width = 32
+height = 16
+background = [0.1, 0.2, 0.3]
+[camera]
+projection = "perspective"
+fovy = 30
+near = 1
+far = 20
+eye = [0, 1, 5]
+[render]
+lighting = true
+shade_model = "flat"
+depth_test = true
+[light_model]
+two_side = true
+color_control = "separate_specular"
+[[lights]]
+space = "world"
+position = [1, 2, 3, 1]
+spot_cutoff = 45.5
+quadratic_attenuation = 0.5
+[[objects]]
+shape = "torus"
+R1 = 2
+R2 = 0.5
+N1 = 48
+N2 = 3
+rotate = [30, 1, 0, 0]
+[objects.material]
+shininess = 128
+specular = [1, 1, 1, 0.5]
+[objects.back_material]
+diffuse = [1, 0, 0]
+)");
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const Case& c = *r;
+    EXPECT_EQ(c.summary, "a torus");
+    EXPECT_EQ(c.expect, Expectation::fail);
+    EXPECT_EQ(c.width, 32);
+    EXPECT_DOUBLE_EQ(c.background.w, 1.0);  // RGB: alpha 1
+    ASSERT_TRUE(std::holds_alternative<Perspective>(c.camera.projection));
+    EXPECT_DOUBLE_EQ(std::get<Perspective>(c.camera.projection).fovyDegrees, 30.0);
+    EXPECT_EQ(c.lights[0].space, LightSpace::world);
+    EXPECT_DOUBLE_EQ(c.lights[0].spotCutoff, 45.5);
+    EXPECT_TRUE(c.lightModel.twoSide);
+    const Torus& t = std::get<Torus>(c.objects[0].shape);
+    EXPECT_EQ(t.N1, 48);
+    EXPECT_DOUBLE_EQ(t.R2, 0.5);
+    EXPECT_DOUBLE_EQ(c.objects[0].material.specular.w, 0.5);
+    ASSERT_TRUE(c.objects[0].backMaterial.has_value());
+    EXPECT_DOUBLE_EQ(c.objects[0].backMaterial->diffuse.x, 1.0);
+}
+
+TEST(CaseParser, SyntaxErrorGivesFileLineColumn) {
+    std::string e = errorOf("[image]\nwidth = = 3\n");
+    EXPECT_EQ(e.rfind("cases/t.toml:2:", 0), 0u) << e;
+    EXPECT_NE(e.find("syntax"), std::string::npos) << e;
+}
+
+TEST(CaseParser, UnknownKeyIsReportedWhereItStands) {
+    std::string e = errorOf("[image]\nwidth = 8\n  colour = 3\n[[objects]]\nshape = \"quad\"\n");
+    EXPECT_EQ(e, "cases/t.toml:3:3: unknown key 'image.colour'") << e;
+}
+
+TEST(CaseParser, NegativeShininessIsOutOfRange) {
+    std::string e = errorOf(R"([render]
+lighting = true
+[[objects]]
+shape = "sphere"
+[objects.material]
+shininess = -1
+)");
+    EXPECT_EQ(e.rfind("cases/t.toml:6:13: 'objects[0].material.shininess' = -1 is out of range", 0),
+              0u)
+        << e;
+}
+
+TEST(CaseParser, OutOfRangeValues) {
+    EXPECT_NE(errorOf("[[objects]]\nshape = \"torus\"\nN1 = 2\n")
+                  .find("cases/t.toml:3:6: 'objects[0].N1' = 2 is out of range"),
+              std::string::npos);
+    EXPECT_NE(errorOf(std::string("[image]\nwidth = 0\n") + kMinimal)
+                  .find("cases/t.toml:2:9: 'image.width' = 0"),
+              std::string::npos);
+    std::string spot = errorOf(
+        std::string("[render]\nlighting = true\n[[lights]]\nspot_cutoff = 95\n") + kMinimal);
+    EXPECT_NE(spot.find("4:15:"), std::string::npos) << spot;
+    EXPECT_NE(spot.find("[0, 90], or 180"), std::string::npos) << spot;
+    EXPECT_TRUE(
+        parse(std::string("[render]\nlighting = true\n[[lights]]\nspot_cutoff = 180\n") + kMinimal)
+            .ok());
+    EXPECT_NE(errorOf(std::string("[render]\nlighting = true\n[[lights]]\nspot_exponent = 200\n") +
+                      kMinimal)
+                  .find("out of range"),
+              std::string::npos);
+}
+
+TEST(CaseParser, WrongTypes) {
+    EXPECT_NE(
+        errorOf(std::string("[image]\nwidth = \"wide\"\n") + kMinimal).find("must be an integer"),
+        std::string::npos);
+    EXPECT_NE(
+        errorOf(std::string("[render]\nlighting = 1\n") + kMinimal).find("must be true or false"),
+        std::string::npos);
+    EXPECT_NE(errorOf(std::string("[image]\nbackground = [1, 2]\n") + kMinimal)
+                  .find("array of 4 or 3 numbers"),
+              std::string::npos);
+    EXPECT_NE(errorOf("[[objects]]\nshape = \"cube\"\n").find("must be one of"), std::string::npos);
+}
+
+TEST(CaseParser, UnusedParametersAreErrors) {
+    std::string e = errorOf("[[lights]]\n[[objects]]\nshape = \"quad\"\n");
+    EXPECT_NE(e.find("cases/t.toml:1:1: 'lights' is unused: lighting is off"), std::string::npos)
+        << e;
+    std::string color =
+        errorOf("[render]\nlighting = true\n[[objects]]\nshape = \"quad\"\ncolor = [1, 0, 0]\n");
+    EXPECT_NE(color.find("'objects[0].color' is unused"), std::string::npos) << color;
+    std::string fovy = errorOf(std::string("[camera]\nfovy = 40\n") + kMinimal);
+    EXPECT_NE(fovy.find("'camera.fovy' is unused: it belongs to a perspective camera"),
+              std::string::npos)
+        << fovy;
+}
+
+TEST(CaseParser, EveryProblemOfAFileIsReported) {
+    std::string e =
+        errorOf("[image]\nwidth = -1\nheight = 0\nbogus = 1\n[[objects]]\nshape = \"quad\"\n");
+    EXPECT_NE(e.find(":2:"), std::string::npos) << e;
+    EXPECT_NE(e.find(":3:"), std::string::npos) << e;
+    EXPECT_NE(e.find(":4:"), std::string::npos) << e;
+}
+
+TEST(CaseParser, CaseIdsAreDottedPaths) {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / "shadecheck-test-ids";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "lighting" / "spot");
+    std::ofstream(dir / "lighting" / "spot" / "cutoff.toml") << kMinimal;
+    std::ofstream(dir / "quad.toml") << kMinimal;
+    std::ofstream(dir / "notes.txt") << "not a case";
+    Result<std::vector<CaseFile>> files = findCaseFiles(dir.string());
+    ASSERT_TRUE(files.ok());
+    ASSERT_EQ(files->size(), 2u);
+    EXPECT_EQ((*files)[0].id, "lighting.spot.cutoff");
+    EXPECT_EQ((*files)[1].id, "quad");
+    EXPECT_TRUE(parseCaseFile((*files)[0].path, (*files)[0].id).ok());
+    fs::remove_all(dir);
+    EXPECT_FALSE(findCaseFiles(dir.string()).ok());
+}
+
+}  // namespace
+}  // namespace shadecheck

@@ -1,0 +1,15 @@
+include(GoogleTest)
+
+add_executable(test_reports
+    sample_report.cpp
+    test_atomic_file.cpp
+    test_error_images.cpp
+    test_html_report.cpp
+    test_junit.cpp
+    test_markup_escape.cpp
+    test_results_json.cpp
+    test_run_report.cpp
+)
+target_link_libraries(test_reports PRIVATE
+    shadecheck_reports nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(test_reports PROPERTIES LABELS unit)

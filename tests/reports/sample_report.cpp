@@ -1,0 +1,100 @@
+#include "sample_report.h"
+
+namespace shadecheck::testing {
+namespace {
+
+CaseResult result(const std::string& caseId, const std::string& backend, Status status,
+                  const std::string& reason) {
+    CaseResult r;
+    r.caseId = caseId;
+    r.casePath = "cases/" + caseId + ".toml";
+    r.summary = "summary of " + caseId;
+    r.backend = backend;
+    r.status = status;
+    r.reason = reason;
+    return r;
+}
+
+// A compared result: numbers, images and a worst pixel.
+CaseResult compared(const std::string& caseId, const std::string& backend, Status status,
+                    const std::string& reason, std::size_t outside, double maxError) {
+    CaseResult r = result(caseId, backend, status, reason);
+    r.pixels = 4096;
+    r.pixelsOutsideBand = outside;
+    r.maxErrorLsb = maxError;
+    r.meanErrorLsb = 0.25;
+    r.exact = outside == 0 && maxError <= 0.5;
+    r.timeMs = 12.5;
+    std::string stem = caseId + "/" + backend;
+    r.referenceImage = caseId + "/reference.png";
+    r.driverImage = stem + ".png";
+    r.heatmapImage = stem + ".heatmap.png";
+    r.maskImage = stem + ".mask.png";
+    r.worst.x = 10;
+    r.worst.y = 20;
+    r.worst.nominal = {0.5f, 0.25f, 0.125f, 1.0f};
+    r.worst.lo = {0.49f, 0.24f, 0.12f, 1.0f};
+    r.worst.hi = {0.51f, 0.26f, 0.13f, 1.0f};
+    r.worst.driver = {128, 64, outside > 0 ? 40 : 32, 255};
+    r.worst.errorLsb = static_cast<float>(maxError);
+    r.worst.cause = outside > 0 ? Cause::color : Cause::none;
+    return r;
+}
+
+}  // namespace
+
+RunReport sampleReport() {
+    RunReport report;
+    report.toolVersion = "0.1.0-test";
+    report.heatmapScaleLsb = 4.0;
+
+    BackendInfo gl;
+    gl.name = "gl-llvmpipe";
+    gl.api = "opengl";
+    gl.driver = "llvmpipe";
+    gl.renderer = "llvmpipe (LLVM 15.0.6, 256 bits)";
+    gl.version = "4.5 (Compatibility Profile) Mesa 22.3.6";
+    gl.precision.reason = "Mesa llvmpipe: 8 subpixel bits, 8 subtexel bits (documented)";
+    BackendInfo vk;
+    vk.name = "vk-lavapipe";
+    vk.api = "vulkan";
+    vk.driver = "lavapipe";
+    vk.renderer = "llvmpipe <LLVM> & co";
+    vk.version = "1.3.230";
+    vk.precision.subpixelBits = 4;
+    vk.precision.subtexelBits = 6;
+    vk.precision.colorBits = 8;
+    vk.precision.relativeError = 2e-5;
+    vk.precision.reason = "VkPhysicalDeviceLimits";
+    report.backends = {gl, vk};
+    report.skippedBackends = {{"gl-zink", "EGL: no device with \"zink\" <here>"}};
+    report.caseErrors = {{"cases/bad/oops.toml", "cases/bad/oops.toml:3:7: unknown key 'colour'"},
+                         {"cases/bad/<b>.toml", "expected a table & got a string"}};
+
+    report.results = {
+        compared("lighting.spot.cutoff", "gl-llvmpipe", Status::pass, "", 0, 0.49),
+        compared("lighting.spot.cutoff", "vk-lavapipe", Status::fail, "3 pixels outside the band",
+                 3, 7.25),
+        result("lighting.spot.cutoff", "gl-zink", Status::skip, "EGL: no device"),
+        compared(kHostileId, "gl-llvmpipe", Status::fail, kHostileReason, 1, 2.0),
+        result("texture.bilinear", "gl-llvmpipe", Status::skip, "needs GL_ARB_texture_float"),
+        result("texture.bilinear", "vk-lavapipe", Status::crash, "signal 11 (SIGSEGV)"),
+        compared("negative.wrong-color", "gl-llvmpipe", Status::expectedFail,
+                 "known: wrong on purpose", 100, 60.0),
+        result("negative.wrong-color", "vk-lavapipe", Status::unexpectedPass, ""),
+        result("lighting.torus", "gl-llvmpipe", Status::timeout, "no image after 10 s"),
+        compared("lighting.torus", "vk-lavapipe", Status::flake, "failed, then passed", 0, 0.3),
+    };
+    return report;
+}
+
+std::size_t occurrences(const std::string& haystack, const std::string& needle) {
+    std::size_t count = 0;
+    for (std::size_t at = haystack.find(needle); at != std::string::npos;
+         at = haystack.find(needle, at + needle.size())) {
+        ++count;
+    }
+    return count;
+}
+
+}  // namespace shadecheck::testing

@@ -1,0 +1,145 @@
+#include "error_images.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "sample_report.h"
+
+namespace shadecheck {
+namespace {
+
+using shadecheck::testing::occurrences;
+
+// Magma's ends, as matplotlib publishes them: (0.001462, 0.000466, 0.013866) and
+// (0.987053, 0.991438, 0.749504) in sRGB.
+constexpr Rgb8 kMagmaFirst = {0, 0, 4};
+constexpr Rgb8 kMagmaLast = {252, 253, 191};
+
+Judgement judgementWithErrors(const std::vector<float>& errors) {
+    Judgement j;
+    j.width = static_cast<int>(errors.size());
+    j.height = 1;
+    j.errorLsb = errors;
+    j.excessLsb.assign(errors.size(), 0.f);
+    j.cause.assign(errors.size(), Cause::none);
+    return j;
+}
+
+Rgb8 rgbAt(const Image& image, int x, int y) {
+    const std::uint8_t* p = image.pixel(x, y);
+    return {p[0], p[1], p[2]};
+}
+
+TEST(Magma, EndsAndMiddleAreMatplotlibs) {
+    EXPECT_EQ(magmaColor(0.0), kMagmaFirst);
+    EXPECT_EQ(magmaColor(1.0), kMagmaLast);
+    EXPECT_EQ(magmaColor(0.5), (Rgb8{0xb5, 0x36, 0x7a}));
+    EXPECT_EQ(magmaColor(-3.0), kMagmaFirst);
+    EXPECT_EQ(magmaColor(7.0), kMagmaLast);
+    EXPECT_EQ(magmaColor(std::nan("")), kMagmaLast);
+}
+
+TEST(Magma, GetsLighterAlongTheScale) {
+    auto luma = [](const Rgb8& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; };
+    for (int k = 1; k <= 64; ++k) {
+        EXPECT_GT(luma(magmaColor(k / 64.0)), luma(magmaColor((k - 1) / 64.0))) << k;
+    }
+}
+
+TEST(ErrorHeatmap, ZeroIsMagmasFirstColorAndTheScaleOrMoreItsLast) {
+    const double scale = 4.0;
+    Image heatmap = errorHeatmap(judgementWithErrors({0.f, 4.f, 100.f, 2.f, NAN}), scale);
+    ASSERT_EQ(heatmap.width, 5);
+    ASSERT_EQ(heatmap.height, 1);
+    EXPECT_EQ(rgbAt(heatmap, 0, 0), kMagmaFirst);
+    EXPECT_EQ(rgbAt(heatmap, 1, 0), kMagmaLast);
+    EXPECT_EQ(rgbAt(heatmap, 2, 0), kMagmaLast);  // saturates
+    EXPECT_EQ(rgbAt(heatmap, 3, 0), magmaColor(0.5));
+    EXPECT_EQ(rgbAt(heatmap, 4, 0), kMagmaLast);
+    for (int x = 0; x < 5; ++x) EXPECT_EQ(heatmap.pixel(x, 0)[3], 255);
+}
+
+TEST(ErrorHeatmap, TheScaleIsFixedNotTheImagesOwnMaximum) {
+    // The same error is the same color whatever else the image holds.
+    Image small = errorHeatmap(judgementWithErrors({1.f, 1.f}), 4.0);
+    Image large = errorHeatmap(judgementWithErrors({1.f, 50.f}), 4.0);
+    EXPECT_EQ(rgbAt(small, 0, 0), rgbAt(large, 0, 0));
+    EXPECT_EQ(rgbAt(small, 0, 0), magmaColor(0.25));
+}
+
+TEST(ErrorHeatmap, ANonPositiveScaleShowsAnyErrorAsTheLastColor) {
+    Image heatmap = errorHeatmap(judgementWithErrors({0.f, 0.01f}), 0.0);
+    EXPECT_EQ(rgbAt(heatmap, 0, 0), kMagmaFirst);
+    EXPECT_EQ(rgbAt(heatmap, 1, 0), kMagmaLast);
+}
+
+TEST(CauseMask, InsideIsADimmedGreyDriverOutsideTheCausesColor) {
+    Judgement j = judgementWithErrors({0.f, 9.f, 9.f, 9.f, 9.f, 0.f});
+    j.cause = {Cause::none,  Cause::coverage, Cause::color,
+               Cause::depth, Cause::texture,  Cause::none};
+    Image driver(6, 1);
+    for (int x = 0; x < 6; ++x) {
+        std::uint8_t* p = driver.pixel(x, 0);
+        p[0] = p[1] = p[2] = p[3] = 255;
+    }
+    driver.pixel(5, 0)[0] = driver.pixel(5, 0)[1] = driver.pixel(5, 0)[2] = 0;
+
+    Image mask = causeMask(j, driver);
+    ASSERT_EQ(mask.width, 6);
+    Rgb8 white = rgbAt(mask, 0, 0), black = rgbAt(mask, 5, 0);
+    EXPECT_EQ(white[0], white[1]);
+    EXPECT_EQ(white[1], white[2]);
+    EXPECT_LT(white[0], 128);       // dimmed
+    EXPECT_LT(black[0], white[0]);  // still the driver's picture
+    EXPECT_EQ(rgbAt(mask, 1, 0), causeColor(Cause::coverage));
+    EXPECT_EQ(rgbAt(mask, 2, 0), causeColor(Cause::color));
+    EXPECT_EQ(rgbAt(mask, 3, 0), causeColor(Cause::depth));
+    EXPECT_EQ(rgbAt(mask, 4, 0), causeColor(Cause::texture));
+    for (int x = 0; x < 6; ++x) EXPECT_EQ(mask.pixel(x, 0)[3], 255);
+}
+
+TEST(CauseMask, EveryCauseHasItsOwnColorAndNoneIsGrey) {
+    std::set<Rgb8> colors;
+    for (Cause c : {Cause::coverage, Cause::color, Cause::depth, Cause::texture}) {
+        Rgb8 rgb = causeColor(c);
+        EXPECT_FALSE(rgb[0] == rgb[1] && rgb[1] == rgb[2]) << causeName(c) << " is grey";
+        colors.insert(rgb);
+    }
+    EXPECT_EQ(colors.size(), 4u);
+}
+
+TEST(CauseMask, ASmallerDriverImageReadsAsBlack) {
+    Judgement j = judgementWithErrors({0.f, 0.f});
+    Image mask = causeMask(j, Image(1, 1));
+    EXPECT_EQ(rgbAt(mask, 1, 0), rgbAt(mask, 0, 0));
+}
+
+TEST(MagmaLegend, IsAnSvgGradientWithTickLabelsInLsb) {
+    std::string svg = magmaLegendSvg(4.0, "legend-1");
+    EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+    EXPECT_EQ(svg.substr(svg.size() - 6), "</svg>");
+    EXPECT_EQ(occurrences(svg, "<stop "), 9u);
+    EXPECT_NE(svg.find("stop-color=\"#000004\""), std::string::npos);
+    EXPECT_NE(svg.find("stop-color=\"#fcfdbf\""), std::string::npos);
+    for (const char* tick : {">0<", ">1<", ">2<", ">3<",
+                             ">\xE2\x89\xA5"
+                             "4<",
+                             ">LSB<"}) {
+        EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+    }
+    EXPECT_NE(svg.find("id=\"g-legend-1\""), std::string::npos);
+    EXPECT_NE(svg.find("url(#g-legend-1)"), std::string::npos);
+}
+
+TEST(MagmaLegend, FractionalScalesAndHostileIdsStayWellFormed) {
+    std::string svg = magmaLegendSvg(1.5, "\"><script>");
+    EXPECT_NE(svg.find(">0.38<"), std::string::npos);  // 1.5 / 4, two decimals
+    EXPECT_EQ(svg.find("<script"), std::string::npos);
+    EXPECT_EQ(occurrences(svg, "<svg"), 1u);
+}
+
+}  // namespace
+}  // namespace shadecheck

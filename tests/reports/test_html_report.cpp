@@ -1,0 +1,129 @@
+#include "html_report.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <regex>
+#include <set>
+#include <string>
+
+#include "sample_report.h"
+
+namespace shadecheck {
+namespace {
+
+using namespace shadecheck::testing;
+
+std::string lower(std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return text;
+}
+
+std::set<std::string> captures(const std::string& html, const std::string& pattern) {
+    std::set<std::string> found;
+    std::regex re(pattern);
+    for (std::sregex_iterator it(html.begin(), html.end(), re), end; it != end; ++it) {
+        found.insert((*it)[1]);
+    }
+    return found;
+}
+
+TEST(HtmlReport, EscapesEveryStringFromACaseOrADriver) {
+    std::string html = htmlReport(sampleReport());
+    EXPECT_EQ(html.find(kHostileId), std::string::npos);
+    EXPECT_EQ(lower(html).find("<script"), std::string::npos);
+    EXPECT_EQ(html.find(kHostileReason), std::string::npos);
+    EXPECT_GE(occurrences(html, "&lt;script&gt;alert(1)&lt;/script&gt;"), 2u);  // matrix, section
+    EXPECT_GE(occurrences(html, "&amp;&quot;&#39;"), 2u);  // matrix tooltip, row
+    EXPECT_NE(html.find("llvmpipe &lt;LLVM&gt; &amp; co"), std::string::npos);
+    EXPECT_NE(html.find("EGL: no device with &quot;zink&quot; &lt;here&gt;"), std::string::npos);
+    EXPECT_EQ(html.find("<b>.toml"), std::string::npos);
+    EXPECT_NE(html.find("cases/bad/&lt;b&gt;.toml: expected a table &amp; got a string"),
+              std::string::npos);
+}
+
+TEST(HtmlReport, IsSelfContained) {
+    std::string html = lower(htmlReport(sampleReport()));
+    EXPECT_EQ(html.rfind("<!doctype html>", 0), 0u);
+    EXPECT_EQ(html.find("<script"), std::string::npos);
+    EXPECT_EQ(html.find("<link"), std::string::npos);
+    EXPECT_EQ(html.find("@import"), std::string::npos);
+    EXPECT_EQ(html.find("@font-face"), std::string::npos);
+    // The only URL with a scheme is the SVG namespace, which is a name, not a fetch.
+    std::string withoutNamespace =
+        std::regex_replace(html, std::regex("xmlns=\"http://www.w3.org/2000/svg\""), "");
+    EXPECT_EQ(withoutNamespace.find("http:"), std::string::npos);
+    EXPECT_EQ(withoutNamespace.find("https:"), std::string::npos);
+    EXPECT_NE(html.find("content-security-policy"), std::string::npos);
+}
+
+TEST(HtmlReport, EveryLinkInThePageHasItsTarget) {
+    std::string html = htmlReport(sampleReport());
+    std::set<std::string> ids = captures(html, R"re( id="([^"]*)")re");
+    std::set<std::string> links = captures(html, R"re(href="#([^"]*)")re");
+    EXPECT_GE(links.size(), 10u + 5u + 5u);  // results, cases, navigation
+    for (const std::string& link : links) EXPECT_TRUE(ids.count(link)) << link;
+    // Plain ids give stable anchors.
+    EXPECT_TRUE(ids.count("case-lighting.spot.cutoff"));
+    EXPECT_TRUE(ids.count("case-lighting.spot.cutoff/vk-lavapipe"));
+}
+
+TEST(HtmlReport, ShowsTheImagesEnlargedAndPixelated) {
+    RunReport report = sampleReport();
+    report.results[1].driverImage = "lighting.spot.cutoff/vk lavapipe#1.png";
+    std::string html = htmlReport(report);
+    EXPECT_NE(html.find("image-rendering: pixelated"), std::string::npos);
+    EXPECT_NE(html.find("src=\"lighting.spot.cutoff/reference.png\""), std::string::npos);
+    EXPECT_NE(html.find("src=\"lighting.spot.cutoff/vk%20lavapipe%231.png\""), std::string::npos);
+    EXPECT_NE(html.find("src=\"lighting.spot.cutoff/vk-lavapipe.heatmap.png\""), std::string::npos);
+    EXPECT_NE(html.find("src=\"lighting.spot.cutoff/vk-lavapipe.mask.png\""), std::string::npos);
+    // Five compared results, four images each, each a link to the full image.
+    EXPECT_EQ(occurrences(html, "<img class=\"px\""), 5u * 4u);
+    // A legend per heatmap and one in "how to read", each with its own gradient id.
+    EXPECT_EQ(occurrences(html, "<svg "), 5u + 1u);
+    std::set<std::string> gradients = captures(html, R"re(<linearGradient id="([^"]*)")re");
+    EXPECT_EQ(gradients.size(), 6u);
+}
+
+TEST(HtmlReport, ShowsSummaryMatrixBackendsAndCaseErrors) {
+    std::string html = htmlReport(sampleReport());
+    EXPECT_NE(html.find("id=\"summary\""), std::string::npos);
+    EXPECT_NE(html.find("id=\"matrix\""), std::string::npos);
+    EXPECT_NE(html.find("id=\"case-errors\""), std::string::npos);
+    EXPECT_LT(html.find("id=\"case-errors\""), html.find("id=\"summary\""));  // prominent
+    EXPECT_NE(html.find("cases/bad/oops.toml:3:7: unknown key &#39;colour&#39;"),
+              std::string::npos);
+    EXPECT_NE(html.find("4.5 (Compatibility Profile) Mesa 22.3.6"), std::string::npos);
+    EXPECT_NE(html.find("Mesa llvmpipe: 8 subpixel bits, 8 subtexel bits (documented)"),
+              std::string::npos);
+    EXPECT_NE(html.find("VkPhysicalDeviceLimits"), std::string::npos);
+    EXPECT_NE(html.find("7 unexpected"), std::string::npos);  // 5 results + 2 case files
+    EXPECT_NE(html.find("summary of lighting.torus"), std::string::npos);
+    for (const char* status : {"pass", "fail", "skip", "crash", "timeout", "expected-fail",
+                               "unexpected-pass", "flake"}) {
+        EXPECT_NE(html.find(std::string("class=\"st st-") + status + "\""), std::string::npos)
+            << status;
+    }
+}
+
+TEST(HtmlReport, ShowsTheNumbersAndTheWorstPixel) {
+    std::string html = htmlReport(sampleReport());
+    EXPECT_NE(html.find("<td class=\"n\">4096</td>"), std::string::npos);
+    EXPECT_NE(html.find("7.25 LSB"), std::string::npos);
+    EXPECT_NE(html.find("12.5 ms"), std::string::npos);
+    EXPECT_NE(html.find("worst pixel (10, 20)"), std::string::npos);
+    EXPECT_NE(html.find("127.50"), std::string::npos);  // nominal 0.5, in 8-bit units
+    EXPECT_NE(html.find("124.95 &ndash; 130.05"), std::string::npos);        // its band
+    EXPECT_NE(html.find("<td class=\"n out\">40</td>"), std::string::npos);  // outside the band
+}
+
+TEST(HtmlReport, AnEmptyRunIsAPage) {
+    std::string html = htmlReport(RunReport{});
+    EXPECT_NE(html.find("Nothing unexpected."), std::string::npos);
+    EXPECT_NE(html.find("</html>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shadecheck

@@ -1,0 +1,202 @@
+#include "results_json.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "sample_report.h"
+
+namespace shadecheck {
+namespace {
+
+using Json = nlohmann::json;
+using shadecheck::testing::sampleReport;
+
+std::set<std::string> keys(const Json& object) {
+    std::set<std::string> names;
+    for (const auto& item : object.items()) names.insert(item.key());
+    return names;
+}
+
+Json parsed(const RunReport& report) {
+    Json doc = Json::parse(resultsJson(report), nullptr, /*allow_exceptions=*/false);
+    EXPECT_FALSE(doc.is_discarded());
+    return doc;
+}
+
+TEST(ResultsJson, HasEverySchemaOneTopLevelField) {
+    Json doc = parsed(sampleReport());
+    EXPECT_EQ(keys(doc),
+              (std::set<std::string>{"schema", "tool_version", "heatmap_scale_lsb", "backends",
+                                     "skipped_backends", "case_errors", "results"}));
+    EXPECT_EQ(doc["schema"], 1);
+    EXPECT_EQ(doc["tool_version"], "0.1.0-test");
+    EXPECT_EQ(doc["heatmap_scale_lsb"], 4.0);
+}
+
+TEST(ResultsJson, BackendsCarryTheirPrecisionProfileAndItsReason) {
+    Json doc = parsed(sampleReport());
+    ASSERT_EQ(doc["backends"].size(), 2u);
+    const Json& gl = doc["backends"][0];
+    EXPECT_EQ(keys(gl), (std::set<std::string>{"name", "api", "driver", "renderer", "version",
+                                               "precision", "precision_reason"}));
+    EXPECT_EQ(gl["name"], "gl-llvmpipe");
+    EXPECT_EQ(gl["api"], "opengl");
+    EXPECT_EQ(gl["driver"], "llvmpipe");
+    EXPECT_EQ(gl["renderer"], "llvmpipe (LLVM 15.0.6, 256 bits)");
+    EXPECT_EQ(gl["version"], "4.5 (Compatibility Profile) Mesa 22.3.6");
+    EXPECT_EQ(gl["precision_reason"],
+              "Mesa llvmpipe: 8 subpixel bits, 8 subtexel bits (documented)");
+    EXPECT_EQ(keys(gl["precision"]), (std::set<std::string>{"subpixel_bits", "subtexel_bits",
+                                                            "color_bits", "relative_error"}));
+    const Json& vk = doc["backends"][1];
+    EXPECT_EQ(vk["name"], "vk-lavapipe");
+    EXPECT_EQ(vk["renderer"], "llvmpipe <LLVM> & co");  // JSON needs no markup escaping
+    EXPECT_EQ(vk["precision"]["subpixel_bits"], 4);
+    EXPECT_EQ(vk["precision"]["subtexel_bits"], 6);
+    EXPECT_EQ(vk["precision"]["color_bits"], 8);
+    EXPECT_EQ(vk["precision"]["relative_error"], 2e-5);
+}
+
+TEST(ResultsJson, SkippedBackendsAndCaseErrorsAreListed) {
+    Json doc = parsed(sampleReport());
+    ASSERT_EQ(doc["skipped_backends"].size(), 1u);
+    EXPECT_EQ(doc["skipped_backends"][0],
+              (Json{{"name", "gl-zink"}, {"reason", "EGL: no device with \"zink\" <here>"}}));
+    ASSERT_EQ(doc["case_errors"].size(), 2u);
+    EXPECT_EQ(doc["case_errors"][0]["path"], "cases/bad/oops.toml");
+    EXPECT_EQ(doc["case_errors"][0]["message"], "cases/bad/oops.toml:3:7: unknown key 'colour'");
+    EXPECT_EQ(keys(doc["case_errors"][1]), (std::set<std::string>{"path", "message"}));
+}
+
+TEST(ResultsJson, AComparedResultHasNumbersImagesAndTheWorstPixel) {
+    RunReport report = sampleReport();
+    Json doc = parsed(report);
+    ASSERT_EQ(doc["results"].size(), report.results.size());
+    const Json& r = doc["results"][1];
+    EXPECT_EQ(keys(r), (std::set<std::string>{"case", "backend", "status", "reason", "pixels",
+                                              "pixels_outside_band", "max_error_lsb",
+                                              "mean_error_lsb", "exact", "time_ms", "case_path",
+                                              "summary", "images", "worst_pixel"}));
+    EXPECT_EQ(r["case"], "lighting.spot.cutoff");
+    EXPECT_EQ(r["backend"], "vk-lavapipe");
+    EXPECT_EQ(r["status"], "fail");
+    EXPECT_EQ(r["reason"], "3 pixels outside the band");
+    EXPECT_EQ(r["pixels"], 4096);
+    EXPECT_EQ(r["pixels_outside_band"], 3);
+    EXPECT_EQ(r["max_error_lsb"], 7.25);
+    EXPECT_EQ(r["mean_error_lsb"], 0.25);
+    EXPECT_EQ(r["exact"], false);
+    EXPECT_EQ(r["time_ms"], 12.5);
+    EXPECT_EQ(r["case_path"], "cases/lighting.spot.cutoff.toml");
+    EXPECT_EQ(r["summary"], "summary of lighting.spot.cutoff");
+    EXPECT_EQ(r["images"], (Json{{"reference", "lighting.spot.cutoff/reference.png"},
+                                 {"driver", "lighting.spot.cutoff/vk-lavapipe.png"},
+                                 {"heatmap", "lighting.spot.cutoff/vk-lavapipe.heatmap.png"},
+                                 {"mask", "lighting.spot.cutoff/vk-lavapipe.mask.png"}}));
+    const Json& w = r["worst_pixel"];
+    EXPECT_EQ(keys(w), (std::set<std::string>{"x", "y", "nominal", "lo", "hi", "driver",
+                                              "error_lsb", "cause"}));
+    EXPECT_EQ(w["x"], 10);
+    EXPECT_EQ(w["y"], 20);
+    // Floats are written as their shortest decimal form.
+    EXPECT_EQ(w["nominal"], (Json{0.5, 0.25, 0.125, 1.0}));
+    EXPECT_EQ(w["lo"], (Json{0.49, 0.24, 0.12, 1.0}));
+    EXPECT_EQ(w["hi"], (Json{0.51, 0.26, 0.13, 1.0}));
+    EXPECT_EQ(w["driver"], (Json{128, 64, 40, 255}));
+    EXPECT_EQ(w["error_lsb"], 7.25);
+    EXPECT_EQ(w["cause"], causeName(Cause::color));
+}
+
+TEST(ResultsJson, EveryStatusIsSpelledAsTheSchemaSays) {
+    Json doc = parsed(sampleReport());
+    std::vector<std::string> statuses;
+    for (const Json& r : doc["results"]) statuses.push_back(r["status"]);
+    EXPECT_EQ(statuses,
+              (std::vector<std::string>{"pass", "fail", "skip", "fail", "skip", "crash",
+                                        "expected-fail", "unexpected-pass", "timeout", "flake"}));
+}
+
+TEST(ResultsJson, AResultThatWasNotComparedHasNoImagesAndNoWorstPixel) {
+    Json doc = parsed(sampleReport());
+    const Json& skip = doc["results"][2];
+    EXPECT_EQ(skip["status"], "skip");
+    EXPECT_EQ(skip["reason"], "EGL: no device");
+    EXPECT_EQ(skip["pixels"], 0);
+    EXPECT_EQ(skip["exact"], false);
+    EXPECT_FALSE(skip.contains("images"));
+    EXPECT_FALSE(skip.contains("worst_pixel"));
+}
+
+TEST(ResultsJson, OnlyTheImagesThatExistAreNamed) {
+    RunReport report = sampleReport();
+    report.results[0].heatmapImage.clear();
+    report.results[0].maskImage.clear();
+    Json doc = parsed(report);
+    EXPECT_EQ(keys(doc["results"][0]["images"]), (std::set<std::string>{"reference", "driver"}));
+}
+
+TEST(ResultsJson, NumbersThatAreNotFiniteAreNull) {
+    RunReport report = sampleReport();
+    report.results[0].maxErrorLsb = std::numeric_limits<double>::infinity();
+    report.results[0].worst.errorLsb = std::nanf("");
+    Json doc = parsed(report);
+    EXPECT_TRUE(doc["results"][0]["max_error_lsb"].is_null());
+    EXPECT_TRUE(doc["results"][0]["worst_pixel"]["error_lsb"].is_null());
+}
+
+TEST(ResultsJson, TextThatIsNotUtf8IsReplacedNotThrown) {
+    RunReport report = sampleReport();
+    report.backends[0].renderer = "bad \xC3\x28 byte";
+    Json doc = parsed(report);
+    EXPECT_EQ(doc["backends"][0]["renderer"], "bad \xEF\xBF\xBD( byte");
+}
+
+TEST(ResultsJson, AnEmptyRunIsStillSchemaOne) {
+    Json doc = parsed(RunReport{});
+    EXPECT_EQ(doc["schema"], 1);
+    EXPECT_TRUE(doc["backends"].is_array());
+    EXPECT_TRUE(doc["results"].is_array());
+    EXPECT_TRUE(doc["skipped_backends"].empty());
+    EXPECT_TRUE(doc["case_errors"].empty());
+}
+
+TEST(ResultsJson, ReadsBackWhatItWrote) {
+    RunReport report = sampleReport();
+    Result<RunReport> read = parseResultsJson(resultsJson(report));
+    ASSERT_TRUE(read.ok()) << read.error().message;
+    EXPECT_EQ(resultsJson(*read), resultsJson(report));
+    ASSERT_EQ(read->results.size(), report.results.size());
+    EXPECT_EQ(read->results[1].status, Status::fail);
+    EXPECT_EQ(read->results[1].worst.cause, Cause::color);
+    EXPECT_EQ(read->results[1].worst.lo[0], 0.49f);
+    EXPECT_EQ(read->backends[1].precision.subtexelBits, 6);
+    EXPECT_EQ(read->skippedBackends[0].reason, report.skippedBackends[0].reason);
+}
+
+TEST(ResultsJson, ReadingNamesWhatIsWrong) {
+    EXPECT_FALSE(parseResultsJson("{").ok());
+    EXPECT_FALSE(parseResultsJson("[]").ok());
+    EXPECT_FALSE(parseResultsJson(R"({"schema": 2, "backends": [], "results": []})").ok());
+    Result<RunReport> badStatus = parseResultsJson(
+        R"({"schema": 1, "backends": [], "results": [{"case": "a", "backend": "b",
+            "status": "maybe"}]})");
+    ASSERT_FALSE(badStatus.ok());
+    EXPECT_NE(badStatus.error().message.find("results[0]"), std::string::npos);
+    EXPECT_NE(badStatus.error().message.find("maybe"), std::string::npos);
+    Result<RunReport> wrongType =
+        parseResultsJson(R"({"schema": 1, "backends": [{"name": 3}], "results": []})");
+    EXPECT_FALSE(wrongType.ok());
+    Result<RunReport> minimal =
+        parseResultsJson(R"({"schema": 1, "backends": [], "results": [{"case": "a",
+                             "backend": "b", "status": "pass"}]})");
+    ASSERT_TRUE(minimal.ok()) << minimal.error().message;
+    EXPECT_EQ(minimal->results[0].caseId, "a");
+}
+
+}  // namespace
+}  // namespace shadecheck
