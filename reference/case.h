@@ -3,6 +3,7 @@
 // that leaves a key out means what a GL program that never sets that state means.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -53,7 +54,72 @@ struct LightModel {
     ColorControl colorControl = ColorControl::singleColor;
 };
 
-enum class ShadeModel { flat, smooth };
+// flat: the provoking vertex's color; smooth: Gouraud (lighting per vertex, colors
+// interpolated); phong: the normal and eye position interpolated, lighting per pixel
+// (lecture section 7), from a normal map where the object has one (section 8).
+enum class ShadeModel { flat, smooth, phong };
+
+// The lecture's own variants of the lighting equation, reference-only until a backend can
+// express them (the GLSL path). Each defaults to what OpenGL computes.
+enum class SpecularModel { blinnPhong, phong };              // (n . h)^s, or the classic (r . e)^s
+enum class DiffuseFalloff { attenuation, inverseDistance };  // GL's att_i, or the lecture's 1/d
+enum class SpotFactor { exponent, lecture };                 // (v . -l)^spot_exponent, or (v . -l)
+
+// How texture coordinates are interpolated across a triangle (lecture section 9).
+enum class TexcoordInterpolation { perspective, affine };
+
+// --- Textures: GL 2.1 sections 3.8.7 (wrap), 3.8.8-3.8.9 (filters), 3.8.13 (environment).
+enum class TextureFilter { nearest, linear };
+enum class TextureWrap { repeat, clampToEdge, mirroredRepeat };
+enum class TextureEnvMode { modulate, replace };
+enum class TexelFormat { rgb, rgba };
+
+// A checkerboard of squaresX x squaresY squares, color0 at texel (0, 0).
+struct CheckerImage {
+    int squaresX = 2;
+    int squaresY = 2;
+    Vec4d color0{0.0, 0.0, 0.0, 1.0};
+    Vec4d color1{1.0, 1.0, 1.0, 1.0};
+};
+// Corners interpolated bilinearly over the texel centers.
+struct GradientImage {
+    Vec4d bottomLeft{0.0, 0.0, 0.0, 1.0};   // texel (0, 0)
+    Vec4d bottomRight{1.0, 0.0, 0.0, 1.0};  // texel (width - 1, 0)
+    Vec4d topLeft{0.0, 1.0, 0.0, 1.0};      // texel (0, height - 1)
+    Vec4d topRight{1.0, 1.0, 0.0, 1.0};
+};
+// A PNG file, its path relative to the case file.
+struct FileImage {
+    std::string path;
+};
+using TextureSource = std::variant<CheckerImage, GradientImage, FileImage>;
+
+// The texel array as glTexImage2D receives it: row 0 is t = 0 (the bottom), each texel
+// channels() bytes, rows packed without padding (backends pad rows to the alignment).
+struct TexelImage {
+    int width = 0;
+    int height = 0;
+    TexelFormat format = TexelFormat::rgba;
+    std::vector<std::uint8_t> texels;
+
+    int channels() const { return format == TexelFormat::rgb ? 3 : 4; }
+};
+
+struct Texture {
+    TextureSource source = CheckerImage{};
+    int width = 8;  // procedural sources only; a file gives its own size
+    int height = 8;
+    TexelFormat format = TexelFormat::rgba;
+    int unpackAlignment = 4;  // glPixelStorei(GL_UNPACK_ALIGNMENT): 1, 2, 4 or 8
+    // GL's initial minification filter, NEAREST_MIPMAP_LINEAR, needs mipmaps, which the
+    // suite does not cover yet: without them the texture would be incomplete. So linear.
+    TextureFilter minFilter = TextureFilter::linear;
+    TextureFilter magFilter = TextureFilter::linear;
+    TextureWrap wrapS = TextureWrap::repeat;
+    TextureWrap wrapT = TextureWrap::repeat;
+    TextureEnvMode envMode = TextureEnvMode::modulate;
+    TexelImage image;  // filled by loadTextures (image_io.h) or generateTexels (texture.h)
+};
 
 struct Perspective {
     double fovyDegrees = 45.0;
@@ -113,12 +179,18 @@ struct Object {
     Material material;                     // front (and back unless two-sided)
     std::optional<Material> backMaterial;  // two-sided lighting only
     Vec4d color{1.0, 1.0, 1.0, 1.0};       // the current color, used when lighting is off
+    std::optional<Texture> texture;        // GL_TEXTURE_2D enabled while drawing it
+    std::optional<Texture> normalMap;      // phong only: tangent-space normals, RGB = (n + 1) / 2
 };
 
 struct RenderState {
     bool lighting = false;
     bool depthTest = false;
     ShadeModel shadeModel = ShadeModel::smooth;
+    TexcoordInterpolation texcoordInterpolation = TexcoordInterpolation::perspective;
+    SpecularModel specularModel = SpecularModel::blinnPhong;
+    DiffuseFalloff diffuseFalloff = DiffuseFalloff::attenuation;
+    SpotFactor spotFactor = SpotFactor::exponent;
 };
 
 enum class Expectation { pass, fail };

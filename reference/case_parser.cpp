@@ -280,6 +280,76 @@ void readShape(TableReader& r, Object& o, const std::string& shapeName) {
     }
 }
 
+void readTexture(TableReader& parent, const std::string& key, const toml::table& table, Texture& t,
+                 bool isNormalMap) {
+    TableReader r(table, parent.where(key), parent.errors(), parent.path());
+    std::string source = "checker";
+    r.choice<std::string>("source", source,
+                          {{"checker", "checker"}, {"gradient", "gradient"}, {"file", "file"}});
+    if (source == "checker") {
+        CheckerImage ch;
+        std::vector<double> v;
+        if (r.numbers("squares", v, 2, 0, 1, 4096)) {
+            ch.squaresX = static_cast<int>(v[0]);
+            ch.squaresY = static_cast<int>(v[1]);
+            if (v[0] != ch.squaresX || v[1] != ch.squaresY)
+                r.error("squares", "'" + r.where("squares") + "' must hold integers");
+        }
+        r.color("color0", ch.color0);
+        r.color("color1", ch.color1);
+        t.source = ch;
+    } else if (source == "gradient") {
+        GradientImage g;
+        r.color("bottom_left", g.bottomLeft);
+        r.color("bottom_right", g.bottomRight);
+        r.color("top_left", g.topLeft);
+        r.color("top_right", g.topRight);
+        t.source = g;
+    } else {
+        FileImage f;
+        if (!r.has("path"))
+            r.error("path", "'" + r.where("path") + "' is missing: a file texture needs a path");
+        r.string("path", f.path);
+        t.source = f;
+        for (const char* k : {"width", "height"})
+            r.unused(k, "a file texture takes the size of its image");
+    }
+    for (const char* k : {"squares", "color0", "color1"})
+        r.unused(k, "it belongs to a checker texture");
+    for (const char* k : {"bottom_left", "bottom_right", "top_left", "top_right"})
+        r.unused(k, "it belongs to a gradient texture");
+    r.unused("path", "it belongs to a file texture");
+    r.integer("width", t.width, 1, 4096);
+    r.integer("height", t.height, 1, 4096);
+    r.choice<TexelFormat>("format", t.format,
+                          {{"rgb", TexelFormat::rgb}, {"rgba", TexelFormat::rgba}});
+    if (const toml::node* n = r.node("unpack_alignment")) {
+        auto v = n->value_exact<std::int64_t>();
+        if (!v || (*v != 1 && *v != 2 && *v != 4 && *v != 8))
+            r.error(n->source(), "'" + r.where("unpack_alignment") +
+                                     "' must be 1, 2, 4 or 8 (GL_UNPACK_ALIGNMENT)");
+        else
+            t.unpackAlignment = static_cast<int>(*v);
+    }
+    const std::vector<std::pair<std::string, TextureFilter>> filters = {
+        {"nearest", TextureFilter::nearest}, {"linear", TextureFilter::linear}};
+    r.choice<TextureFilter>("min_filter", t.minFilter, filters);
+    r.choice<TextureFilter>("mag_filter", t.magFilter, filters);
+    const std::vector<std::pair<std::string, TextureWrap>> wraps = {
+        {"repeat", TextureWrap::repeat},
+        {"clamp_to_edge", TextureWrap::clampToEdge},
+        {"mirrored_repeat", TextureWrap::mirroredRepeat}};
+    r.choice<TextureWrap>("wrap_s", t.wrapS, wraps);
+    r.choice<TextureWrap>("wrap_t", t.wrapT, wraps);
+    if (isNormalMap)
+        r.unused("env_mode", "a normal map gives normals, not colors");
+    else
+        r.choice<TextureEnvMode>(
+            "env_mode", t.envMode,
+            {{"modulate", TextureEnvMode::modulate}, {"replace", TextureEnvMode::replace}});
+    r.finish();
+}
+
 void readObject(TableReader& r, Object& o, const Case& c) {
     std::string shapeName;
     if (!r.has("shape"))
@@ -300,6 +370,19 @@ void readObject(TableReader& r, Object& o, const Case& c) {
                     "'" + r.where("rotate") + "' = [angle, x, y, z] needs a non-zero axis");
     }
     r.vec3("scale", o.transform.scale);
+    if (const toml::table* t = r.table("texture")) {
+        Texture tex;
+        readTexture(r, "texture", *t, tex, false);
+        o.texture = tex;
+    }
+    if (c.render.lighting && c.render.shadeModel == ShadeModel::phong) {
+        if (const toml::table* t = r.table("normal_map")) {
+            Texture tex;
+            readTexture(r, "normal_map", *t, tex, true);
+            o.normalMap = tex;
+        }
+    }
+    r.unused("normal_map", "a normal map needs lighting with render.shade_model = \"phong\"");
     if (c.render.lighting) {
         if (const toml::table* t = r.table("material")) readMaterial(r, "material", *t, o.material);
         if (c.lightModel.twoSide) {
@@ -381,7 +464,25 @@ Case readCase(const toml::table& root, const std::string& path, const std::strin
         rr.boolean("lighting", c.render.lighting);
         rr.boolean("depth_test", c.render.depthTest);
         rr.choice<ShadeModel>("shade_model", c.render.shadeModel,
-                              {{"flat", ShadeModel::flat}, {"smooth", ShadeModel::smooth}});
+                              {{"flat", ShadeModel::flat},
+                               {"smooth", ShadeModel::smooth},
+                               {"phong", ShadeModel::phong}});
+        rr.choice<TexcoordInterpolation>("texcoord_interpolation", c.render.texcoordInterpolation,
+                                         {{"perspective", TexcoordInterpolation::perspective},
+                                          {"affine", TexcoordInterpolation::affine}});
+        if (c.render.lighting) {
+            rr.choice<SpecularModel>(
+                "specular_model", c.render.specularModel,
+                {{"blinn-phong", SpecularModel::blinnPhong}, {"phong", SpecularModel::phong}});
+            rr.choice<DiffuseFalloff>("diffuse_falloff", c.render.diffuseFalloff,
+                                      {{"attenuation", DiffuseFalloff::attenuation},
+                                       {"inverse-distance", DiffuseFalloff::inverseDistance}});
+            rr.choice<SpotFactor>(
+                "spot_factor", c.render.spotFactor,
+                {{"exponent", SpotFactor::exponent}, {"lecture", SpotFactor::lecture}});
+        }
+        for (const char* k : {"specular_model", "diffuse_falloff", "spot_factor"})
+            rr.unused(k, "lighting is off (render.lighting = false)");
         rr.finish();
     }
     if (const toml::table* t = r.table("camera")) {

@@ -19,6 +19,17 @@ struct EyeSpaceLight {
     Vec3d spotDirection;
 };
 
+// Which form of each term: OpenGL's by default, or the lecture's variants (case.h).
+struct LightingOptions {
+    SpecularModel specular = SpecularModel::blinnPhong;
+    DiffuseFalloff diffuse = DiffuseFalloff::attenuation;
+    SpotFactor spot = SpotFactor::exponent;
+
+    static LightingOptions of(const RenderState& r) {
+        return {r.specularModel, r.diffuseFalloff, r.spotFactor};
+    }
+};
+
 template <class T>
 struct VertexColor {
     Vec3<T> primary;    // c_pri, clamped to [0, 1]
@@ -54,13 +65,15 @@ struct LightTerms {
 
 template <class T>
 LightTerms<T> lightTerms(const EyeSpaceLight& el, const Material& m, const LightModel& model,
-                         const Vec3<T>& v, const Vec3<T>& n, double eps) {
+                         const Vec3<T>& v, const Vec3<T>& n, double eps,
+                         const LightingOptions& options) {
     const Light& l = el.light;
     auto L = [&](double x) { return lift<T>(x, eps); };
 
     // VP_pli: the unit vector from the vertex to the light, and the attenuation (2.4).
     Vec3<T> toLight;
     T att = L(1.0);
+    T inverseDistance = L(1.0);  // the lecture's 1/d (section 1); 1 for a directional light
     if (el.position.w != 0.0) {
         Vec3<T> p{L(el.position.x / el.position.w), L(el.position.y / el.position.w),
                   L(el.position.z / el.position.w)};
@@ -69,6 +82,7 @@ LightTerms<T> lightTerms(const EyeSpaceLight& el, const Material& m, const Light
         toLight = unit(d);
         att = T(1.0) / (L(l.constantAttenuation) + L(l.linearAttenuation) * dist +
                         L(l.quadraticAttenuation) * dist * dist);
+        if (options.diffuse == DiffuseFalloff::inverseDistance) inverseDistance = T(1.0) / dist;
     } else {
         toLight = unit(Vec3<T>{L(el.position.x), L(el.position.y), L(el.position.z)});
     }
@@ -80,17 +94,22 @@ LightTerms<T> lightTerms(const EyeSpaceLight& el, const Material& m, const Light
             unit(Vec3<T>{L(el.spotDirection.x), L(el.spotDirection.y), L(el.spotDirection.z)});
         T cosine = max(dot(-toLight, sd), 0.0);
         double cosCutoff = std::cos(l.spotCutoff * std::numbers::pi / 180.0);
-        spot = selectIfGreaterEqual(cosine, cosCutoff, pow(cosine, l.spotExponent), T(0.0));
+        // The lecture writes the factor without the exponent (section 5).
+        T inside = options.spot == SpotFactor::lecture ? cosine : pow(cosine, l.spotExponent);
+        spot = selectIfGreaterEqual(cosine, cosCutoff, inside, T(0.0));
     }
 
-    // Diffuse: n . VP, clamped at 0.
+    // Diffuse: n . VP, clamped at 0 (with the lecture's variant, over d).
     T nDotL = dot(n, toLight);
-    T diffuse = max(nDotL, 0.0);
+    T diffuse = max(nDotL, 0.0) * inverseDistance;
 
-    // Specular: the half vector (2.3) with the local or the infinite viewer, and f_i (2.2).
+    // Specular: the half vector (2.3) with the local or the infinite viewer, and f_i (2.2);
+    // or the classic Phong term (r . e)^s with r = 2 (n . l) n - l, the reflected light.
     Vec3<T> toEye = model.localViewer ? unit(-v) : Vec3<T>{L(0.0), L(0.0), L(1.0)};
-    T nDotH = max(dot(n, unit(toLight + toEye)), 0.0);
-    T specular = selectIfGreater(nDotL, 0.0, pow(nDotH, m.shininess), T(0.0));
+    T specularCosine = options.specular == SpecularModel::phong
+                           ? max(dot(n * (T(2.0) * nDotL) - toLight, toEye), 0.0)
+                           : max(dot(n, unit(toLight + toEye)), 0.0);
+    T specular = selectIfGreater(nDotL, 0.0, pow(specularCosine, m.shininess), T(0.0));
 
     Vec3<T> ambientDiffuse = liftRgb<T>(m.ambient, eps) * liftRgb<T>(l.ambient, eps) +
                              liftRgb<T>(m.diffuse, eps) * liftRgb<T>(l.diffuse, eps) * diffuse;
@@ -102,14 +121,14 @@ LightTerms<T> lightTerms(const EyeSpaceLight& el, const Material& m, const Light
 template <class T>
 VertexColor<T> lightVertex(const Material& m, const LightModel& model,
                            const std::vector<EyeSpaceLight>& lights, const Vec3<T>& v,
-                           const Vec3<T>& n, double eps) {
+                           const Vec3<T>& n, double eps, const LightingOptions& options = {}) {
     // e_cm + a_cm * a_cs
     Vec3<T> primary =
         liftRgb<T>(m.emission, eps) + liftRgb<T>(m.ambient, eps) * liftRgb<T>(model.ambient, eps);
     Vec3<T> secondary{T(0.0), T(0.0), T(0.0)};
     bool separate = model.colorControl == ColorControl::separateSpecular;
     for (const EyeSpaceLight& el : lights) {
-        LightTerms<T> t = lightTerms(el, m, model, v, n, eps);
+        LightTerms<T> t = lightTerms(el, m, model, v, n, eps, options);
         primary += t.ambientDiffuse * t.scale;
         (separate ? secondary : primary) += t.specular * t.scale;
     }

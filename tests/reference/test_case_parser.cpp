@@ -183,6 +183,75 @@ TEST(CaseParser, EveryProblemOfAFileIsReported) {
     EXPECT_NE(e.find(":4:"), std::string::npos) << e;
 }
 
+TEST(CaseParser, TexturesAndShadingVariants) {
+    Result<Case> r = parse(R"([render]
+lighting = true
+shade_model = "phong"
+texcoord_interpolation = "affine"
+specular_model = "phong"
+diffuse_falloff = "inverse-distance"
+spot_factor = "lecture"
+[[objects]]
+shape = "plane"
+[objects.texture]
+source = "checker"
+squares = [4, 2]
+width = 2
+height = 3
+format = "rgb"
+unpack_alignment = 1
+min_filter = "nearest"
+wrap_s = "clamp_to_edge"
+wrap_t = "mirrored_repeat"
+env_mode = "replace"
+[objects.normal_map]
+source = "file"
+path = "bumps.png"
+)");
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const Case& c = *r;
+    EXPECT_EQ(c.render.shadeModel, ShadeModel::phong);
+    EXPECT_EQ(c.render.texcoordInterpolation, TexcoordInterpolation::affine);
+    EXPECT_EQ(c.render.specularModel, SpecularModel::phong);
+    EXPECT_EQ(c.render.diffuseFalloff, DiffuseFalloff::inverseDistance);
+    EXPECT_EQ(c.render.spotFactor, SpotFactor::lecture);
+    ASSERT_TRUE(c.objects[0].texture.has_value());
+    const Texture& t = *c.objects[0].texture;
+    EXPECT_EQ(std::get<CheckerImage>(t.source).squaresX, 4);
+    EXPECT_EQ(t.width, 2);
+    EXPECT_EQ(t.format, TexelFormat::rgb);
+    EXPECT_EQ(t.unpackAlignment, 1);
+    EXPECT_EQ(t.minFilter, TextureFilter::nearest);
+    EXPECT_EQ(t.magFilter, TextureFilter::linear);  // documented default
+    EXPECT_EQ(t.wrapS, TextureWrap::clampToEdge);
+    EXPECT_EQ(t.wrapT, TextureWrap::mirroredRepeat);
+    EXPECT_EQ(t.envMode, TextureEnvMode::replace);
+    ASSERT_TRUE(c.objects[0].normalMap.has_value());
+    EXPECT_EQ(std::get<FileImage>(c.objects[0].normalMap->source).path, "bumps.png");
+}
+
+TEST(CaseParser, TextureMistakes) {
+    std::string align =
+        errorOf(std::string(kMinimal) + "[objects.texture]\nunpack_alignment = 3\n");
+    EXPECT_NE(align.find("must be 1, 2, 4 or 8"), std::string::npos) << align;
+    std::string size =
+        errorOf(std::string(kMinimal) +
+                "[objects.texture]\nsource = \"file\"\npath = \"a.png\"\nwidth = 4\n");
+    EXPECT_NE(
+        size.find(
+            "'objects[0].texture.width' is unused: a file texture takes the size of its image"),
+        std::string::npos)
+        << size;
+    std::string zero = errorOf(std::string(kMinimal) + "[objects.texture]\nwidth = 0\n");
+    EXPECT_NE(zero.find("'objects[0].texture.width' = 0 is out of range"), std::string::npos)
+        << zero;
+    std::string nm = errorOf(std::string(kMinimal) + "[objects.normal_map]\n");
+    EXPECT_NE(nm.find("'objects[0].normal_map' is unused"), std::string::npos) << nm;
+    std::string variant = errorOf(std::string("[render]\nspecular_model = \"phong\"\n") + kMinimal);
+    EXPECT_NE(variant.find("'render.specular_model' is unused: lighting is off"), std::string::npos)
+        << variant;
+}
+
 TEST(CaseParser, CaseIdsAreDottedPaths) {
     namespace fs = std::filesystem;
     fs::path dir = fs::temp_directory_path() / "shadecheck-test-ids";
