@@ -2,6 +2,7 @@ add_subdirectory(gl)
 
 add_library(shadecheck_backends STATIC
     backend_registry.cpp
+    analytic_backend.cpp
     reference_backend.cpp
 )
 target_include_directories(shadecheck_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

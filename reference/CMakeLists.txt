@@ -3,11 +3,15 @@ add_library(shadecheck_reference STATIC
     band.cpp
     camera.cpp
     case.cpp
+    analytic.cpp
     case_parser.cpp
     geometry.cpp
     image.cpp
     judge.cpp
     raster.cpp
+    fragment.cpp
+    vertex_stage.cpp
+    texture.cpp
     vec.cpp
 )
 target_include_directories(shadecheck_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

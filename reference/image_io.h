@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "case.h"
 #include "image.h"
 #include "result.h"
 
@@ -12,5 +13,14 @@ namespace shadecheck {
 Result<Image> readPng(const std::string& path);
 // Writes the file whole or not at all (a temporary file renamed into place).
 Result<bool> writePng(const std::string& path, const Image& image);
+
+// Fills Texture::image of every object's texture and normal map: a FileImage is read from its
+// PNG (the path relative to the directory of c.path) and converted to the texture's format
+// (grey is replicated, a missing alpha is opaque, RGB drops alpha); a procedural source is
+// generateTexels (texture.h). Row 0 of a TexelImage is t = 0, the first row glTexImage2D
+// receives, which GL draws at the bottom; a PNG stores its top row first, so the file's rows
+// are reversed: the picture appears upright on a quad whose t grows upward. An Error names
+// the object and the file.
+Result<bool> loadTextures(Case& c);
 
 }  // namespace shadecheck

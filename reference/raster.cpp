@@ -7,89 +7,17 @@
 #include <tuple>
 #include <unordered_map>
 
-#include "camera.h"
-#include "lighting.h"
+#include "fragment.h"
+#include "vertex_stage.h"
 
 namespace shadecheck {
 
 namespace {
 
-constexpr int kChannels = 7;  // primary RGBA, secondary RGB
-using Channels = std::array<double, kChannels>;
-
-// A vertex's color: nominal value and band, for one face.
-struct Shade {
-    Channels nominal{}, lo{}, hi{};
-};
-
-// A vertex after the vertex stage: clip coordinates and both faces' colors.
-struct ClipVertex {
-    Vec4d clip;
-    Shade front, back;
-};
-
-Shade lerp(const Shade& a, const Shade& b, double t) {
-    Shade r;
-    for (int k = 0; k < kChannels; ++k) {
-        r.nominal[k] = a.nominal[k] + t * (b.nominal[k] - a.nominal[k]);
-        r.lo[k] = a.lo[k] + t * (b.lo[k] - a.lo[k]);
-        r.hi[k] = a.hi[k] + t * (b.hi[k] - a.hi[k]);
-    }
-    return r;
-}
-
-ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t) {
-    auto l = [t](double x, double y) { return x + t * (y - x); };
-    return {{l(a.clip.x, b.clip.x), l(a.clip.y, b.clip.y), l(a.clip.z, b.clip.z),
-             l(a.clip.w, b.clip.w)},
-            lerp(a.front, b.front, t),
-            lerp(a.back, b.back, t)};
-}
-
-Shade shadeFrom(const VertexColor<double>& nominal, const VertexColor<Interval>& band) {
-    Shade s;
-    s.nominal = {nominal.primary.x,   nominal.primary.y,   nominal.primary.z,  nominal.alpha,
-                 nominal.secondary.x, nominal.secondary.y, nominal.secondary.z};
-    const Interval b[kChannels] = {band.primary.x,   band.primary.y,   band.primary.z,  band.alpha,
-                                   band.secondary.x, band.secondary.y, band.secondary.z};
-    for (int k = 0; k < kChannels; ++k) {
-        s.lo[k] = std::min(b[k].lo, s.nominal[k]);
-        s.hi[k] = std::max(b[k].hi, s.nominal[k]);
-    }
-    return s;
-}
-
-Shade unlitShade(const Vertex& v) {
-    Shade s;
-    for (int k = 0; k < 4; ++k)
-        s.nominal[k] = std::clamp(static_cast<double>(v.color[k]), 0.0, 1.0);
-    s.lo = s.hi = s.nominal;
-    return s;
-}
-
-// Clips a polygon against the near (z >= -w) and far (z <= w) planes (GL 2.1 section 2.12):
-// attributes are linear in clip space, which keeps their interpolation perspective-correct.
-std::vector<ClipVertex> clipNearFar(std::vector<ClipVertex> poly) {
-    for (double side : {1.0, -1.0}) {
-        auto dist = [side](const ClipVertex& v) { return v.clip.w + side * v.clip.z; };
-        std::vector<ClipVertex> out;
-        for (std::size_t i = 0; i < poly.size(); ++i) {
-            const ClipVertex& a = poly[i];
-            const ClipVertex& b = poly[(i + 1) % poly.size()];
-            double da = dist(a), db = dist(b);
-            if (da >= 0.0) out.push_back(a);
-            if ((da >= 0.0) != (db >= 0.0)) out.push_back(lerp(a, b, da / (da - db)));
-        }
-        poly = std::move(out);
-        if (poly.size() < 3) return {};
-    }
-    return poly;
-}
-
 // A window-space vertex of a triangle being rasterized.
 struct WindowVertex {
     double x, y, z, invW;
-    const Shade* shade;
+    const ClipVertex* attributes;
 };
 
 // An edge by its window-space ends, in a canonical order: two triangles of a mesh that
@@ -109,13 +37,26 @@ EdgeKey edgeKey(const WindowVertex& a, const WindowVertex& b) {
     if (std::tie(a.x, a.y) < std::tie(b.x, b.y)) return {a.x, a.y, b.x, b.y};
     return {b.x, b.y, a.x, a.y};
 }
+// Whether a -> b runs in the key's order.
+bool forward(const WindowVertex& a, const WindowVertex& b) {
+    return std::tie(a.x, a.y) < std::tie(b.x, b.y);
+}
+// How often triangles, wound counter-clockwise on screen, run along an edge each way. Only
+// an edge run both ways has its two triangles on opposite sides of it; at a silhouette a
+// front and a back triangle fold onto the same side and run it the same way.
+struct EdgeUse {
+    int forward = 0;
+    int backward = 0;
+    bool sealed() const { return forward > 0 && backward > 0; }
+};
 
 enum class Pass { findSharedEdges, nominal, band };
 
 class Rasterizer {
   public:
-    Rasterizer(const Case& c, const PrecisionProfile& precision)
+    Rasterizer(const Case& c, const VertexStage& stage, const PrecisionProfile& precision)
         : c_(c),
+          fragments_(c, stage.lights, precision),
           band_(c.width, c.height),
           nearestKey_(band_.size(), kFar),
           definiteKey_(band_.size(), kFar),
@@ -141,7 +82,7 @@ class Rasterizer {
     // finds the edges that triangles share; the second decides the nominal image and the
     // nearest fragment that surely covers each pixel; the third widens each pixel's band by
     // every fragment that may be the visible one.
-    void triangle(const ClipVertex (&tri)[3]) {
+    void triangle(const ClipVertex (&tri)[3], const Object& object) {
         std::vector<ClipVertex> poly = clipNearFar({tri[0], tri[1], tri[2]});
         if (poly.empty()) return;
         std::vector<Vec4d> win;
@@ -156,10 +97,9 @@ class Rasterizer {
         bool front = area > 0.0 || !c_.lightModel.twoSide;
         for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
             auto wv = [&](std::size_t k) {
-                return WindowVertex{win[k].x, win[k].y, win[k].z, win[k].w,
-                                    front ? &poly[k].front : &poly[k].back};
+                return WindowVertex{win[k].x, win[k].y, win[k].z, win[k].w, &poly[k]};
             };
-            rasterize({wv(0), wv(i), wv(i + 1)});
+            rasterize({wv(0), wv(i), wv(i + 1)}, object, front);
         }
         ++sequence_;
     }
@@ -201,21 +141,59 @@ class Rasterizer {
         return b.y > a.y || (b.y == a.y && b.x < a.x);
     }
 
-    // The perspective-correct interpolation of the shade (lecture section 9), the window
-    // barycentrics b weighted by 1/w.
-    static void interpolate(const std::array<WindowVertex, 3>& v, const double (&b)[3],
-                            Channels& nominal, Channels& lo, Channels& hi) {
+    // The fragment's inputs at window barycentrics b: perspective-correct, weighted by
+    // 1/w (lecture section 9); texture coordinates screen-linear where the case asks for
+    // the affine artefact.
+    FragmentInputs interpolate(const std::array<WindowVertex, 3>& v, const double (&b)[3],
+                               bool front) const {
         double w[3] = {b[0] * v[0].invW, b[1] * v[1].invW, b[2] * v[2].invW};
         double sum = w[0] + w[1] + w[2];
         for (double& x : w) x /= sum;
-        for (int k = 0; k < kChannels; ++k) {
-            nominal[k] = lo[k] = hi[k] = 0.0;
-            for (int i = 0; i < 3; ++i) {
-                nominal[k] += w[i] * v[i].shade->nominal[k];
-                lo[k] += w[i] * v[i].shade->lo[k];
-                hi[k] += w[i] * v[i].shade->hi[k];
+        const double(&tw)[3] =
+            c_.render.texcoordInterpolation == TexcoordInterpolation::affine ? b : w;
+        FragmentInputs f;
+        for (int i = 0; i < 3; ++i) {
+            const ClipVertex& a = *v[i].attributes;
+            const Shade& s = front ? a.front : a.back;
+            for (int k = 0; k < kShadeChannels; ++k) {
+                f.shade.nominal[k] += w[i] * s.nominal[k];
+                f.shade.lo[k] += w[i] * s.lo[k];
+                f.shade.hi[k] += w[i] * s.hi[k];
             }
+            f.pEye += a.pEye * w[i];
+            f.nEye += a.nEye * w[i];
+            f.texcoord.x += tw[i] * a.texcoord.x;
+            f.texcoord.y += tw[i] * a.texcoord.y;
         }
+        tangentFrame(v, f);
+        return f;
+    }
+
+    // The triangle's dp/du and dp/dv in eye space: p = p0 + T (u - u0) + B (v - v0) on
+    // its plane. Zero where its texture coordinates are degenerate.
+    static void tangentFrame(const std::array<WindowVertex, 3>& v, FragmentInputs& f) {
+        const ClipVertex &a = *v[0].attributes, &b = *v[1].attributes, &c = *v[2].attributes;
+        Vec3d e1 = b.pEye - a.pEye, e2 = c.pEye - a.pEye;
+        double du1 = b.texcoord.x - a.texcoord.x, dv1 = b.texcoord.y - a.texcoord.y;
+        double du2 = c.texcoord.x - a.texcoord.x, dv2 = c.texcoord.y - a.texcoord.y;
+        double det = du1 * dv2 - du2 * dv1;
+        if (det == 0.0 || !std::isfinite(det)) return;
+        f.tangent = (e1 * dv2 - e2 * dv1) * (1.0 / det);
+        f.bitangent = (e2 * du1 - e1 * du2) * (1.0 / det);
+    }
+
+    // The inputs at the pixel center and one pixel right and up, for the derivatives.
+    struct Neighbourhood {
+        FragmentInputs f, fx, fy;
+    };
+    Neighbourhood neighbourhood(const std::array<WindowVertex, 3>& v, const double (&b)[3],
+                                double area, int x, int y, bool front) const {
+        auto at = [&](double px, double py) {
+            double bb[3] = {edge(v[1], v[2], px, py) / area, edge(v[2], v[0], px, py) / area,
+                            edge(v[0], v[1], px, py) / area};
+            return interpolate(v, bb, front);
+        };
+        return {interpolate(v, b, front), at(x + 1.5, y + 0.5), at(x + 0.5, y + 1.5)};
     }
 
     // How a pixel center relates to one triangle.
@@ -226,7 +204,7 @@ class Rasterizer {
         bool byRule = true;      // the reference's own decision, with the tie rule
     };
 
-    void rasterize(std::array<WindowVertex, 3> v) {
+    void rasterize(std::array<WindowVertex, 3> v, const Object& object, bool front) {
         double area = edge(v[0], v[1], v[2].x, v[2].y);
         if (area == 0.0 || !std::isfinite(area)) return;
         if (area < 0.0) {
@@ -235,7 +213,10 @@ class Rasterizer {
         }
         const std::array<std::pair<int, int>, 3> edges = {{{1, 2}, {2, 0}, {0, 1}}};
         if (pass_ == Pass::findSharedEdges) {
-            for (const auto& [a, b] : edges) ++edgeUses_[edgeKey(v[a], v[b])];
+            for (const auto& [a, b] : edges) {
+                EdgeUse& use = edgeUses_[edgeKey(v[a], v[b])];
+                ++(forward(v[a], v[b]) ? use.forward : use.backward);
+            }
             return;
         }
         double edgeLength[3];
@@ -245,7 +226,7 @@ class Rasterizer {
             const WindowVertex& b = v[edges[e].second];
             edgeLength[e] = std::hypot(b.x - a.x, b.y - a.y);
             auto it = edgeUses_.find(edgeKey(a, b));
-            shared[e] = it != edgeUses_.end() && it->second >= 2;
+            shared[e] = it != edgeUses_.end() && it->second.sealed();
         }
         double margin = edgeTolerance_ + 1.0;
         auto lowest = [&](double a, double b, double c) {
@@ -282,74 +263,65 @@ class Rasterizer {
                 // The depth test against the cleared 1.0 (GL_LESS), and the depth range.
                 if (c_.render.depthTest && !(depth >= 0.0 && depth < 1.0)) continue;
                 std::size_t p = band_.index(x, c_.height - 1 - y);
+                auto inputs = [&] { return neighbourhood(v, b, area, x, y, front); };
                 if (pass_ == Pass::nominal)
-                    nominalFragment(p, v, b, depth, cov);
+                    nominalFragment(p, depth, cov, inputs, object, front);
                 else
-                    bandFragment(p, v, b, depth, cov, x, y, area);
+                    bandFragment(p, depth, cov, inputs(), object, front);
             }
     }
 
-    void nominalFragment(std::size_t p, const std::array<WindowVertex, 3>& v, const double (&b)[3],
-                         double depth, const Coverage& cov) {
+    template <class Inputs>
+    void nominalFragment(std::size_t p, double depth, const Coverage& cov, Inputs inputs,
+                         const Object& object, bool front) {
         double k = key(depth);
         if (cov.surely) definiteKey_[p] = std::min(definiteKey_[p], k);
         if (!cov.byRule || !(k < nearestKey_[p])) return;
         nearestKey_[p] = k;
-        Channels nominal, lo, hi;
-        interpolate(v, b, nominal, lo, hi);
-        for (int ch = 0; ch < 4; ++ch)
-            band_.nominal[p * 4 + ch] = static_cast<float>(colorSum(nominal, ch));
+        Neighbourhood n = inputs();
+        Rgba color = fragments_.nominal(object, front, n.f, n.fx, n.fy);
+        for (int ch = 0; ch < 4; ++ch) band_.nominal[p * 4 + ch] = static_cast<float>(color[ch]);
     }
 
-    void bandFragment(std::size_t p, const std::array<WindowVertex, 3>& v, const double (&b)[3],
-                      double depth, const Coverage& cov, int x, int y, double area) {
+    void bandFragment(std::size_t p, double depth, const Coverage& cov, const Neighbourhood& n,
+                      const Object& object, bool front) {
         double k = key(depth);
         // This fragment may be the visible one: it may cover the pixel and nothing that
         // surely covers it is nearer.
         if (!(k <= definiteKey_[p] + depthTolerance_)) return;
-        Channels nominal, lo, hi;
-        interpolate(v, b, nominal, lo, hi);
-        // Snapped vertices move the interpolation: widen by the color's screen gradient.
-        Channels gx, gy, unusedLo, unusedHi;
-        auto at = [&](double px, double py, Channels& out) {
-            double e[3] = {edge(v[1], v[2], px, py), edge(v[2], v[0], px, py),
-                           edge(v[0], v[1], px, py)};
-            double bb[3] = {e[0] / area, e[1] / area, e[2] / area};
-            interpolate(v, bb, out, unusedLo, unusedHi);
-        };
-        at(x + 1.5, y + 0.5, gx);
-        at(x + 0.5, y + 1.5, gy);
+        FragmentBand fb = fragments_.band(object, front, n.f, n.fx, n.fy, positionError_);
         if (cov.ambiguous) band_.coverageAmbiguous[p] = 1;
-        bool depthTie = !cov.ambiguous && k != definiteKey_[p];
         for (int ch = 0; ch < 4; ++ch) {
-            auto sum = [&](const Channels& c) { return colorSum(c, ch); };
-            double slope = (std::abs(sum(gx) - sum(nominal)) + std::abs(sum(gy) - sum(nominal))) *
-                           positionError_;
-            float l = static_cast<float>(std::clamp(sum(lo) - slope, 0.0, 1.0));
-            float h = static_cast<float>(std::clamp(sum(hi) + slope, 0.0, 1.0));
+            float l = static_cast<float>(fb.lo[ch]), h = static_cast<float>(fb.hi[ch]);
             float& bl = band_.lo[p * 4 + ch];
             float& bh = band_.hi[p * 4 + ch];
             bl = anyFragment_[p] ? std::min(bl, l) : l;
             bh = anyFragment_[p] ? std::max(bh, h) : h;
         }
         anyFragment_[p] = 1;
-        Cause cause = cov.ambiguous ? Cause::coverage : depthTie ? Cause::depth : Cause::color;
-        if (band_.widest[p] == Cause::none || cause == Cause::coverage ||
-            (cause == Cause::depth && band_.widest[p] == Cause::color))
-            band_.widest[p] = cause;
-    }
-
-    // The color sum (GL 2.1 section 3.9): primary plus secondary, clamped; alpha is primary.
-    static double colorSum(const Channels& c, int ch) {
-        return ch == 3 ? c[3] : std::clamp(c[ch] + c[4 + ch], 0.0, 1.0);
+        // What widened the band: coverage over depth over texture over color.
+        bool depthTie = !cov.ambiguous && k != definiteKey_[p];
+        Cause cause = cov.ambiguous         ? Cause::coverage
+                      : depthTie            ? Cause::depth
+                      : fb.textureAmbiguous ? Cause::texture
+                                            : Cause::color;
+        auto rank = [](Cause c) {
+            return c == Cause::coverage  ? 4
+                   : c == Cause::depth   ? 3
+                   : c == Cause::texture ? 2
+                   : c == Cause::color   ? 1
+                                         : 0;
+        };
+        if (rank(cause) > rank(band_.widest[p])) band_.widest[p] = cause;
     }
 
     const Case& c_;
+    FragmentStage fragments_;
     BandImage band_;
     std::vector<double> nearestKey_;   // the nominal fragment's key
     std::vector<double> definiteKey_;  // the nearest surely covering fragment's key
     std::vector<std::uint8_t> anyFragment_;
-    std::unordered_map<EdgeKey, int, EdgeKeyHash> edgeUses_;
+    std::unordered_map<EdgeKey, EdgeUse, EdgeKeyHash> edgeUses_;
     double positionError_ = 0.0;
     double edgeTolerance_ = 0.0;
     double depthTolerance_ = 0.0;
@@ -357,76 +329,22 @@ class Rasterizer {
     std::size_t sequence_ = 0;
 };
 
-template <class T>
-Vec3<T> transformPoint(const Mat4& m, const float (&p)[3], double eps) {
-    auto L = [eps](double x) { return lift<T>(x, eps); };
-    auto row = [&](int r) {
-        return L(m.at(r, 0)) * L(p[0]) + L(m.at(r, 1)) * L(p[1]) + L(m.at(r, 2)) * L(p[2]) +
-               L(m.at(r, 3));
-    };
-    return {row(0), row(1), row(2)};
-}
-
-template <class T>
-Vec3<T> transformNormal(const Mat4& m, const float (&n)[3], double eps) {
-    auto L = [eps](double x) { return lift<T>(x, eps); };
-    auto row = [&](int r) {
-        return L(m.at(r, 0)) * L(n[0]) + L(m.at(r, 1)) * L(n[1]) + L(m.at(r, 2)) * L(n[2]);
-    };
-    return unit(Vec3<T>{row(0), row(1), row(2)});  // GL_NORMALIZE
-}
-
 }  // namespace
 
 BandImage renderReference(const Case& c, const SceneGeometry& geometry,
                           const PrecisionProfile& precision) {
-    CameraMatrices cam = cameraMatrices(c.camera, c.width, c.height);
-    Mat4 normalFromWorld = normalMatrix(cam.eyeFromWorld);
-    std::vector<EyeSpaceLight> lights;
-    for (const Light& l : c.lights) {
-        EyeLight e = eyeLight(l, cam.eyeFromWorld);
-        lights.push_back({l, e.position, e.spotDirection});
-    }
-    const double eps = precision.relativeError;
-
-    // The vertex stage, once per vertex: transform, light (both faces if two-sided).
-    std::vector<ClipVertex> clipped(geometry.vertices.size());
-    for (const Draw& d : geometry.draws) {
-        const Object& object = c.objects[d.objectIndex];
-        const Material& back = object.backMaterial ? *object.backMaterial : object.material;
-        for (std::size_t i = d.firstVertex; i < d.firstVertex + d.vertexCount; ++i) {
-            const Vertex& vx = geometry.vertices[i];
-            Vec3d pEye = transformPoint<double>(cam.eyeFromWorld, vx.position, 0.0);
-            ClipVertex& out = clipped[i];
-            out.clip = cam.clipFromEye * Vec4d{pEye.x, pEye.y, pEye.z, 1.0};
-            if (!c.render.lighting) {
-                out.front = out.back = unlitShade(vx);
-                continue;
-            }
-            Vec3d nEye = transformNormal<double>(normalFromWorld, vx.normal, 0.0);
-            Vec3<Interval> pBand = transformPoint<Interval>(cam.eyeFromWorld, vx.position, eps);
-            Vec3<Interval> nBand = transformNormal<Interval>(normalFromWorld, vx.normal, eps);
-            auto light = [&](const Material& m, double sign) {
-                return shadeFrom(
-                    lightVertex<double>(m, c.lightModel, lights, pEye, nEye * sign, 0.0),
-                    lightVertex<Interval>(m, c.lightModel, lights, pBand, nBand * Interval(sign),
-                                          eps));
-            };
-            out.front = light(object.material, 1.0);
-            out.back = c.lightModel.twoSide ? light(back, -1.0) : out.front;
-        }
-    }
-
-    Rasterizer raster(c, precision);
+    VertexStage stage = runVertexStage(c, geometry, precision);
+    Rasterizer raster(c, stage, precision);
     for (Pass pass : {Pass::findSharedEdges, Pass::nominal, Pass::band}) {
         raster.beginPass(pass);
         for (const Draw& d : geometry.draws)
             for (std::size_t i = d.firstVertex; i + 2 < d.firstVertex + d.vertexCount; i += 3) {
-                ClipVertex tri[3] = {clipped[i], clipped[i + 1], clipped[i + 2]};
+                ClipVertex tri[3] = {stage.vertices[i], stage.vertices[i + 1],
+                                     stage.vertices[i + 2]};
                 // Flat shading: the provoking vertex, GL's last (section 2.14.7).
                 if (c.render.shadeModel == ShadeModel::flat)
                     for (ClipVertex& v : tri) v.front = tri[2].front, v.back = tri[2].back;
-                raster.triangle(tri);
+                raster.triangle(tri, c.objects[d.objectIndex]);
             }
     }
     return raster.finish();

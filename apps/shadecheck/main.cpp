@@ -77,8 +77,9 @@ int listCases(const std::string& dir) {
 int renderCase(const std::string& path, const std::string& backendName, const std::string& out) {
     std::string id = std::filesystem::path(path).stem().string();
     Result<Case> c = parseCaseFile(path, id);
-    if (!c) {
-        std::cerr << c.error().message << "\n";
+    Result<bool> textures = c ? loadTextures(*c) : Result<bool>(c.error());
+    if (!textures) {
+        std::cerr << textures.error().message << "\n";
         return 2;
     }
     Result<std::unique_ptr<Backend>> backend = createBackend(backendName);

@@ -96,9 +96,10 @@ class Run {
         for (const CaseFile& f : *files) {
             if (!std::regex_search(f.id, filter)) continue;
             Result<Case> c = parseCaseFile(f.path, f.id);
-            if (!c) {
-                err_ << c.error().message << "\n";
-                report_.caseErrors.push_back({f.path, c.error().message});
+            Result<bool> textures = c ? loadTextures(*c) : Result<bool>(c.error());
+            if (!textures) {
+                err_ << textures.error().message << "\n";
+                report_.caseErrors.push_back({f.path, textures.error().message});
                 continue;
             }
             SceneGeometry g = buildGeometry(*c);

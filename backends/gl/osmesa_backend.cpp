@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "camera.h"
+#include "texture.h"
 
 namespace shadecheck {
 namespace {
@@ -120,10 +121,7 @@ class OsmesaBackend final : public Backend {
     std::optional<Error> start(const std::string& driver);
 
     const BackendInfo& describe() const override { return info_; }
-    // Fixed function expresses everything case.h can state.
-    std::optional<std::string> unsupportedReason(const Case&) const override {
-        return std::nullopt;
-    }
+    std::optional<std::string> unsupportedReason(const Case& c) const override;
     Result<Image> render(const Case& c, const SceneGeometry& geometry) override;
 
   private:
@@ -134,6 +132,7 @@ class OsmesaBackend final : public Backend {
     BackendInfo info_;
     int maxWidth_ = 1;
     int maxHeight_ = 1;
+    int maxTextureSize_ = 64;                // GL 2.1's minimum, until start() queries it
     std::vector<std::uint8_t> framebuffer_;  // OSMesa's color buffer, row 0 at the bottom
 };
 
@@ -180,6 +179,9 @@ std::optional<Error> OsmesaBackend::start(const std::string& driver) {
     OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &osmesaHeight);
     maxWidth_ = std::min(viewportDims[0], osmesaWidth);
     maxHeight_ = std::min(viewportDims[1], osmesaHeight);
+    GLint maxTextureSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize);
+    maxTextureSize_ = std::max<GLint>(maxTextureSize, 64);
 
     if (GLenum error = glGetError(); error != GL_NO_ERROR)
         return fail(glErrorName(error) + " while starting");
@@ -198,6 +200,18 @@ void setFixedState() {
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_FOG);
     glDisable(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE0);
+    glClientActiveTexture(GL_TEXTURE0);
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    glDisable(GL_TEXTURE_GEN_S);
+    glDisable(GL_TEXTURE_GEN_T);
+    // Client memory is read as paddedRows() lays it out: only the alignment varies (3.6.4).
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
     glDisable(GL_COLOR_MATERIAL);  // the material comes from glMaterial, not the color array
     glDisable(GL_CULL_FACE);
     glEnable(GL_NORMALIZE);
@@ -267,9 +281,93 @@ void setEnabled(GLenum capability, bool enabled) {
         glDisable(capability);
 }
 
+GLint toGl(TextureWrap wrap) {
+    switch (wrap) {
+        case TextureWrap::repeat:
+            return GL_REPEAT;
+        case TextureWrap::clampToEdge:
+            return GL_CLAMP_TO_EDGE;
+        case TextureWrap::mirroredRepeat:
+            return GL_MIRRORED_REPEAT;
+    }
+    return GL_REPEAT;
+}
+
+GLint toGl(TextureFilter filter) {
+    return filter == TextureFilter::nearest ? GL_NEAREST : GL_LINEAR;
+}
+
+GLenum toGl(TexelFormat format) {
+    return format == TexelFormat::rgb ? GL_RGB : GL_RGBA;
+}
+
+// Why `tex` cannot be given to glTexImage2D as it is, if it cannot.
+std::optional<std::string> invalidTexture(const Texture& tex, int maxTextureSize) {
+    const TexelImage& image = tex.image;
+    if (image.width < 1 || image.height < 1)
+        return "texture has no texels (loadTextures fills them)";
+    if (image.width > maxTextureSize || image.height > maxTextureSize)
+        return "texture size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+               " exceeds GL_MAX_TEXTURE_SIZE " + std::to_string(maxTextureSize);
+    const std::size_t bytes = static_cast<std::size_t>(image.width) * image.height *
+                              static_cast<std::size_t>(image.channels());
+    if (image.texels.size() != bytes)
+        return "texture holds " + std::to_string(image.texels.size()) + " bytes, not the " +
+               std::to_string(bytes) + " of its size";
+    if (image.format != tex.format) return "texture image format differs from the texture's";
+    const int a = tex.unpackAlignment;
+    if (a != 1 && a != 2 && a != 4 && a != 8)
+        return "unpack alignment " + std::to_string(a) + " is not 1, 2, 4 or 8";
+    return std::nullopt;
+}
+
+// One texture object holding `tex`, bound to GL_TEXTURE_2D, with its wrap modes, filters and
+// environment, and texturing enabled: GL 2.1 sections 3.8.1 (glTexImage2D from client memory
+// laid out by GL_UNPACK_ALIGNMENT, 3.6.4), 3.8.4 (parameters), 3.8.13 (environment), 3.8.15
+// (enable). The caller deletes it after the draw. An Error when the driver keeps fewer than
+// 8 bits a channel: the reference assumes the texels exactly.
+std::optional<std::string> bindTexture(const Texture& tex, GLuint& name) {
+    const TexelImage& image = tex.image;
+    const std::vector<std::uint8_t> rows = paddedRows(image, tex.unpackAlignment);
+    glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_2D, name);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, tex.unpackAlignment);
+    const GLenum format = toGl(tex.format);
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), image.width, image.height, 0, format,
+                 GL_UNSIGNED_BYTE, rows.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, toGl(tex.wrapS));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, toGl(tex.wrapT));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, toGl(tex.minFilter));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, toGl(tex.magFilter));
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
+              tex.envMode == TextureEnvMode::modulate ? GL_MODULATE : GL_REPLACE);
+    glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
+    glEnable(GL_TEXTURE_2D);
+
+    // GL_RGB and GL_RGBA let the driver choose the storage (3.8.1): check it kept 8 bits.
+    GLint bits[4] = {0, 0, 0, 0};
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_RED_SIZE, &bits[0]);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_GREEN_SIZE, &bits[1]);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_BLUE_SIZE, &bits[2]);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_ALPHA_SIZE, &bits[3]);
+    const int channels = image.channels();
+    for (int ch = 0; ch < channels; ++ch)
+        if (bits[ch] < 8)
+            return "the driver stored the texture with " + std::to_string(bits[ch]) +
+                   " bits in channel " + std::to_string(ch) + ", fewer than 8";
+    return std::nullopt;
+}
+
+void unbindTexture(GLuint& name) {
+    glDisable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    if (name != 0) glDeleteTextures(1, &name);
+    name = 0;
+}
+
 // A case the context cannot draw as given: checked before any GL call.
 std::optional<std::string> invalidReason(const Case& c, const SceneGeometry& geometry, int maxWidth,
-                                         int maxHeight) {
+                                         int maxHeight, int maxTextureSize) {
     if (c.width < 1 || c.height < 1 || c.width > maxWidth || c.height > maxHeight)
         return "image size " + std::to_string(c.width) + "x" + std::to_string(c.height) +
                " is outside 1x1 to " + std::to_string(maxWidth) + "x" + std::to_string(maxHeight);
@@ -289,11 +387,32 @@ std::optional<std::string> invalidReason(const Case& c, const SceneGeometry& geo
             draw.vertexCount > geometry.vertices.size() - draw.firstVertex)
             return which + "vertices past the end of the vertex list";
     }
+    for (std::size_t i = 0; i < c.objects.size(); ++i)
+        if (const auto& tex = c.objects[i].texture)
+            if (auto reason = invalidTexture(*tex, maxTextureSize))
+                return "object " + std::to_string(i) + ": " + *reason;
+    return std::nullopt;
+}
+
+// Fixed function draws GL's own lighting with at most one texture: the lecture's variants,
+// per-pixel lighting, normal maps and affine texture coordinates need the GLSL path.
+std::optional<std::string> OsmesaBackend::unsupportedReason(const Case& c) const {
+    const std::string glsl = " needs the GLSL path, which this backend does not have yet";
+    if (c.render.shadeModel == ShadeModel::phong) return "phong shading" + glsl;
+    if (c.render.texcoordInterpolation == TexcoordInterpolation::affine)
+        return "affine texture coordinate interpolation" + glsl;
+    if (c.render.specularModel != SpecularModel::blinnPhong)
+        return "the classic Phong specular term (r . e)^s" + glsl;
+    if (c.render.diffuseFalloff != DiffuseFalloff::attenuation)
+        return "the lecture's 1/d diffuse falloff" + glsl;
+    if (c.render.spotFactor != SpotFactor::exponent) return "the lecture's spot factor" + glsl;
+    for (const Object& object : c.objects)
+        if (object.normalMap) return "a normal map" + glsl;
     return std::nullopt;
 }
 
 Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry) {
-    if (auto reason = invalidReason(c, geometry, maxWidth_, maxHeight_))
+    if (auto reason = invalidReason(c, geometry, maxWidth_, maxHeight_, maxTextureSize_))
         return fail("case " + c.id + ": " + *reason);
     if (auto error = bind(c.width, c.height)) return *error;
     clearErrors();
@@ -351,14 +470,21 @@ Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry
         glTexCoordPointer(2, GL_FLOAT, stride, v->texcoord);
     }
 
-    // Each draw with its object's material, back faces from backMaterial when given.
+    // Each draw with its object's material, back faces from backMaterial when given, and
+    // its texture in a texture object of its own, deleted after the draw (3.8.12), so that
+    // nothing of one draw's texture state reaches the next draw or case.
+    std::optional<std::string> textureError;
     for (const Draw& draw : geometry.draws) {
         const Object& object = c.objects[draw.objectIndex];
         setMaterial(GL_FRONT, object.material);
         setMaterial(GL_BACK, object.backMaterial ? *object.backMaterial : object.material);
-        if (draw.vertexCount > 0)
+        GLuint texture = 0;
+        if (object.texture) textureError = bindTexture(*object.texture, texture);
+        if (draw.vertexCount > 0 && !textureError)
             glDrawArrays(GL_TRIANGLES, static_cast<GLint>(draw.firstVertex),
                          static_cast<GLsizei>(draw.vertexCount));
+        if (object.texture) unbindTexture(texture);
+        if (textureError) break;
     }
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
@@ -369,6 +495,7 @@ Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry
     glFinish();
     if (GLenum error = glGetError(); error != GL_NO_ERROR)
         return fail("case " + c.id + ": " + glErrorName(error));
+    if (textureError) return fail("case " + c.id + ": " + *textureError);
 
     // OSMesa's row 0 is the bottom row (OSMESA_Y_UP); the Image's row 0 is the top.
     Image image(c.width, c.height);

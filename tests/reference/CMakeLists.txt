@@ -1,11 +1,15 @@
 add_executable(test_reference
     test_camera.cpp
     test_case_parser.cpp
+    test_fragment.cpp
     test_geometry.cpp
     test_interval.cpp
     test_judge.cpp
     test_lighting.cpp
     test_raster.cpp
+    test_robustness.cpp
+    test_texture.cpp
+    test_analytic.cpp
 )
 target_link_libraries(test_reference PRIVATE shadecheck_reference GTest::gtest_main)
 gtest_discover_tests(test_reference PROPERTIES LABELS unit)

@@ -1,0 +1,56 @@
+// The analytic renderer: every pixel's ray cast against the exact surfaces (the lecture's
+// torus of section 4, the sphere, the quad and the plane), lit per pixel with the exact
+// normal. It is the ground truth that tessellation, Gouraud and Phong shading approximate.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <optional>
+
+#include "case.h"
+#include "image.h"
+
+namespace shadecheck {
+
+// Where a ray o + t d meets a shape, in the shape's object space.
+struct ShapeHit {
+    double t = 0.0;  // the ray's parameter (d need not be unit length)
+    Vec3d pObject;
+};
+
+// The nearest hit with tMin <= t <= tMax, if any. The torus is solved as its quartic
+// (|p|^2 + R1^2 - R2^2)^2 = 4 R1^2 (x^2 + z^2) with every real root isolated between the
+// critical points of the polynomial, so a ray that only touches the surface (a double root)
+// is reported as a hit at the point of contact, and no NaN can come out.
+std::optional<ShapeHit> intersectShape(const Shape& shape, const Vec3d& originObject,
+                                       const Vec3d& directionObject, double tMin = 0.0,
+                                       double tMax = std::numeric_limits<double>::infinity());
+
+// The surface's own frame at a point on it: the exact unit normal and the texture
+// coordinates of its parametrization (the ones geometry.cpp gives the tessellation).
+struct SurfaceFrame {
+    Vec3d nObject;
+    Vec2d texcoord;  // each in [0, 1)  (quads and planes: [0, 1] across the rectangle)
+};
+SurfaceFrame surfaceAt(const Shape& shape, const Vec3d& pObject);
+
+struct AnalyticHit {
+    bool hit = false;
+    std::size_t object = 0;  // into Case::objects
+    Vec3d pObject, nObject;  // nObject: unit length
+    Vec3d pWorld, nWorld;    // nWorld: by the inverse transpose, unit length
+    Vec2d texcoord;
+    double t = 0.0;  // pWorld = originWorld + t directionWorld
+};
+
+// The surface a ray shows among c.objects, with tMin <= t <= tMax: with c.render.depthTest
+// the nearest hit (the first object on a tie, as GL_LESS keeps); without it the last object
+// in drawing order that the ray hits at all, at its nearest hit.
+AnalyticHit castRay(const Case& c, const Vec3d& originWorld, const Vec3d& directionWorld,
+                    double tMin = 0.0, double tMax = std::numeric_limits<double>::infinity());
+
+// The case ray-cast through every pixel center (x + 0.5, y + 0.5) between the near and far
+// planes, lit per pixel with lightVertex<double>; texturing is not applied. Row 0 is the top.
+Image renderAnalytic(const Case& c);
+
+}  // namespace shadecheck

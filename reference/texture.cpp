@@ -1,0 +1,454 @@
+#include "texture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+#include <variant>
+
+#include "image.h"
+
+namespace shadecheck {
+namespace {
+
+// The size the texels of `image` must fill, or 0 when the size itself is not valid.
+std::size_t expectedTexelBytes(const TexelImage& image) {
+    if (image.width < 1 || image.height < 1) return 0;
+    return static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
+           static_cast<std::size_t>(image.channels());
+}
+
+bool isUsable(const TexelImage& image) {
+    const std::size_t bytes = expectedTexelBytes(image);
+    return bytes > 0 && image.texels.size() == bytes;
+}
+
+Rgba toRgba(const Vec4d& c) {
+    return {c.x, c.y, c.z, c.w};
+}
+
+void storeTexel(TexelImage& image, int i, int j, const Rgba& color) {
+    const std::size_t at = (static_cast<std::size_t>(j) * static_cast<std::size_t>(image.width) +
+                            static_cast<std::size_t>(i)) *
+                           static_cast<std::size_t>(image.channels());
+    for (int ch = 0; ch < image.channels(); ++ch)
+        image.texels[at + static_cast<std::size_t>(ch)] = toUnorm8(color[ch]);
+}
+
+// The bilinear blend of GL 2.1 equation 3.26 (also the gradient's corner interpolation).
+Rgba bilinear(const Rgba& t00, const Rgba& t10, const Rgba& t01, const Rgba& t11, double alpha,
+              double beta) {
+    Rgba out{};
+    for (int ch = 0; ch < 4; ++ch)
+        out[ch] = (1.0 - alpha) * (1.0 - beta) * t00[ch] + alpha * (1.0 - beta) * t10[ch] +
+                  (1.0 - alpha) * beta * t01[ch] + alpha * beta * t11[ch];
+    return out;
+}
+
+// How far apart in s (or t) two coordinates sample the same texels: 1 for REPEAT, 2 for
+// MIRRORED_REPEAT (one period forward, one mirrored), none (0) for CLAMP_TO_EDGE.
+double periodInCoordinate(TextureWrap wrap) {
+    switch (wrap) {
+        case TextureWrap::repeat:
+            return 1.0;
+        case TextureWrap::mirroredRepeat:
+            return 2.0;
+        case TextureWrap::clampToEdge:
+            break;
+    }
+    return 0.0;
+}
+
+// The same period in texels (0: none).
+std::int64_t periodInTexels(TextureWrap wrap, int size) {
+    return static_cast<std::int64_t>(periodInCoordinate(wrap)) * size;
+}
+
+// The unnormalized coordinate u = s * size (GL 2.1 section 3.8.8). Whole periods of REPEAT
+// and MIRRORED_REPEAT are removed from s first (std::fmod is exact, and section 3.8.7 says
+// only the fractional part counts), so that u stays within two periods of 0 and keeps its
+// fraction bits even for s = 10^4; CLAMP_TO_EDGE clamps u just outside the texels, where
+// every value samples the edge.
+double unnormalized(TextureWrap wrap, double s, int size) {
+    const double period = periodInCoordinate(wrap);
+    if (period > 0.0) return std::fmod(s, period) * size;
+    return std::clamp(s * size, -2.0, size + 2.0);
+}
+
+std::int64_t floorToInt(double x) {
+    return static_cast<std::int64_t>(std::floor(x));
+}
+
+// The filtered value of one filter at unnormalized (u, v) (GL 2.1 section 3.8.8).
+Rgba filtered(const Texture& tex, TextureFilter filter, double u, double v) {
+    const TexelImage& image = tex.image;
+    const int w = image.width, h = image.height;
+    // Step 1, NEAREST (equations 3.23, 3.24): i = floor(u), j = floor(v), wrapped.
+    if (filter == TextureFilter::nearest)
+        return texelAt(image, wrapTexel(tex.wrapS, floorToInt(u), w),
+                       wrapTexel(tex.wrapT, floorToInt(v), h));
+    // Step 2, LINEAR: i0 = floor(u - 1/2), i1 = i0 + 1, alpha = frac(u - 1/2), the same in v
+    // with beta, and the four texels blended by equation 3.26.
+    const double x = u - 0.5, y = v - 0.5;
+    const double fx = std::floor(x), fy = std::floor(y);
+    const auto i0 = static_cast<std::int64_t>(fx), j0 = static_cast<std::int64_t>(fy);
+    const int ia = wrapTexel(tex.wrapS, i0, w), ib = wrapTexel(tex.wrapS, i0 + 1, w);
+    const int ja = wrapTexel(tex.wrapT, j0, h), jb = wrapTexel(tex.wrapT, j0 + 1, h);
+    return bilinear(texelAt(image, ia, ja), texelAt(image, ib, ja), texelAt(image, ia, jb),
+                    texelAt(image, ib, jb), x - fx, y - fy);
+}
+
+// --- The band.
+
+// The range of u an implementation may use along one axis, in texels; `all` when the
+// coordinate or its error is not finite, or spans so much that every texel is possible.
+struct AxisRange {
+    double lo = 0.0;
+    double hi = 0.0;
+    bool all = false;
+};
+
+AxisRange axisRange(TextureWrap wrap, double s, double error, int size) {
+    if (!std::isfinite(s) || !std::isfinite(error)) return {0.0, 0.0, true};
+    error = std::abs(error);
+    if (periodInCoordinate(wrap) == 0.0) {
+        // CLAMP_TO_EDGE: from s itself (a box far outside [0, 1] may still reach into it).
+        const double lo = std::clamp((s - error) * size, -2.0, size + 2.0);
+        const double hi = std::clamp((s + error) * size, -2.0, size + 2.0);
+        return {lo, hi, false};
+    }
+    const double center = unnormalized(wrap, s, size);
+    const double reach = error * size;
+    if (!std::isfinite(reach)) return {0.0, 0.0, true};
+    return {center - reach, center + reach, false};
+}
+
+// The texel indices an axis may take, as wrapped indices: a contiguous run of unwrapped
+// indices [first, last], or every index.
+struct AxisTexels {
+    std::int64_t first = 0;
+    std::int64_t last = 0;
+    bool all = false;
+};
+
+// Marks the wrapped indices of `run` in `marked` (size entries).
+void markTexels(const AxisTexels& run, TextureWrap wrap, int size, std::vector<char>& marked) {
+    marked.assign(static_cast<std::size_t>(size), 0);
+    const std::int64_t period = periodInTexels(wrap, size);
+    if (run.all || (period > 0 && run.last - run.first + 1 >= period)) {
+        std::fill(marked.begin(), marked.end(), 1);
+        return;
+    }
+    for (std::int64_t i = run.first; i <= run.last; ++i)
+        marked[static_cast<std::size_t>(wrapTexel(wrap, i, size))] = 1;
+}
+
+// One LINEAR cell along an axis: texels i0 = cell and i1 = cell + 1 (unwrapped), with the
+// weight alpha of i1 anywhere in [alphaLo, alphaHi].
+struct Cell {
+    std::int64_t cell = 0;
+    double alphaLo = 0.0;
+    double alphaHi = 0.0;
+};
+
+// Exact corner evaluation for up to this many cells an axis; beyond it, the covered texels.
+constexpr int kMaxCells = 8;
+
+struct LinearAxis {
+    std::array<Cell, kMaxCells> cells{};
+    int count = 0;         // 0: too many cells (or all), use `texels`
+    AxisTexels texels;     // every texel with a weight that may be nonzero
+    bool crosses = false;  // the range holds a texel-center breakpoint
+};
+
+// The cells that x = u - 1/2 may fall in over `range`, each with its range of alpha widened
+// by the weight quantization q (and kept within [0, 1]).
+LinearAxis linearAxis(const AxisRange& range, double q) {
+    LinearAxis axis;
+    if (range.all) {
+        axis.texels.all = true;
+        axis.crosses = true;
+        return axis;
+    }
+    const double xLo = range.lo - 0.5, xHi = range.hi - 0.5;
+    const double kLo = std::floor(xLo), kHi = std::floor(xHi);
+    axis.crosses = kHi > kLo;
+    if (kHi - kLo + 1.0 > kMaxCells) {
+        // The range is bounded by a few periods of u or clamped (axisRange), so this fits.
+        if (kHi - kLo > 1e9) {
+            axis.texels.all = true;
+        } else {
+            axis.texels = {static_cast<std::int64_t>(kLo), static_cast<std::int64_t>(kHi) + 1,
+                           false};
+        }
+        return axis;
+    }
+    const auto first = static_cast<std::int64_t>(kLo), last = static_cast<std::int64_t>(kHi);
+    axis.texels = {first, last + 1, false};
+    for (std::int64_t k = first; k <= last; ++k) {
+        const double kd = static_cast<double>(k);
+        const double aLo = std::max(xLo, kd) - kd, aHi = std::min(xHi, kd + 1.0) - kd;
+        axis.cells[static_cast<std::size_t>(axis.count++)] = {k, std::max(0.0, aLo - q),
+                                                              std::min(1.0, aHi + q)};
+    }
+    return axis;
+}
+
+// The texels NEAREST may pick over `range`, u itself quantized by up to q.
+AxisTexels nearestAxis(const AxisRange& range, double q, bool& crosses) {
+    if (range.all) {
+        crosses = true;
+        return {0, 0, true};
+    }
+    const double iLo = std::floor(range.lo - q), iHi = std::floor(range.hi + q);
+    crosses = iHi > iLo;
+    if (iHi - iLo > 1e9) return {0, 0, true};
+    return {static_cast<std::int64_t>(iLo), static_cast<std::int64_t>(iHi), false};
+}
+
+// A running per-channel hull.
+struct Hull {
+    Rgba lo{};
+    Rgba hi{};
+    bool empty = true;
+
+    void add(const Rgba& v) {
+        for (int ch = 0; ch < 4; ++ch) {
+            lo[ch] = empty ? v[ch] : std::min(lo[ch], v[ch]);
+            hi[ch] = empty ? v[ch] : std::max(hi[ch], v[ch]);
+        }
+        empty = false;
+    }
+    void add(const Hull& other) {
+        if (other.empty) return;
+        add(other.lo);
+        add(other.hi);
+    }
+};
+
+// The hull of the texels in the product of two axes' runs (a convex combination of texels
+// lies in their hull, so this bounds any filter over them).
+void addCoveredTexels(const Texture& tex, const AxisTexels& runS, const AxisTexels& runT,
+                      Hull& hull) {
+    const TexelImage& image = tex.image;
+    std::vector<char> columns, rows;
+    markTexels(runS, tex.wrapS, image.width, columns);
+    markTexels(runT, tex.wrapT, image.height, rows);
+    for (int j = 0; j < image.height; ++j) {
+        if (!rows[static_cast<std::size_t>(j)]) continue;
+        for (int i = 0; i < image.width; ++i)
+            if (columns[static_cast<std::size_t>(i)]) hull.add(texelAt(image, i, j));
+    }
+}
+
+// One filter's band over the error box; sets `ambiguous` when other texels may be taken.
+Hull filterBand(const Texture& tex, TextureFilter filter, const AxisRange& rangeS,
+                const AxisRange& rangeT, double q, bool& ambiguous) {
+    const TexelImage& image = tex.image;
+    Hull hull;
+    if (filter == TextureFilter::nearest) {
+        // NEAREST: any texel whose square the (quantized) box reaches.
+        bool crossesS = false, crossesT = false;
+        const AxisTexels runS = nearestAxis(rangeS, q, crossesS);
+        const AxisTexels runT = nearestAxis(rangeT, q, crossesT);
+        ambiguous = ambiguous || crossesS || crossesT;
+        addCoveredTexels(tex, runS, runT, hull);
+        return hull;
+    }
+    // LINEAR: bilinear in (alpha, beta) within each cell, so its extremes over a cell's
+    // rectangle of weights lie at the rectangle's corners.
+    const LinearAxis axisS = linearAxis(rangeS, q), axisT = linearAxis(rangeT, q);
+    ambiguous = ambiguous || axisS.crosses || axisT.crosses;
+    if (axisS.count == 0 || axisT.count == 0) {
+        addCoveredTexels(tex, axisS.texels, axisT.texels, hull);
+        return hull;
+    }
+    for (int a = 0; a < axisS.count; ++a) {
+        const Cell& cs = axisS.cells[static_cast<std::size_t>(a)];
+        const int ia = wrapTexel(tex.wrapS, cs.cell, image.width);
+        const int ib = wrapTexel(tex.wrapS, cs.cell + 1, image.width);
+        for (int b = 0; b < axisT.count; ++b) {
+            const Cell& ct = axisT.cells[static_cast<std::size_t>(b)];
+            const int ja = wrapTexel(tex.wrapT, ct.cell, image.height);
+            const int jb = wrapTexel(tex.wrapT, ct.cell + 1, image.height);
+            const Rgba t00 = texelAt(image, ia, ja), t10 = texelAt(image, ib, ja);
+            const Rgba t01 = texelAt(image, ia, jb), t11 = texelAt(image, ib, jb);
+            for (double alpha : {cs.alphaLo, cs.alphaHi})
+                for (double beta : {ct.alphaLo, ct.alphaHi})
+                    hull.add(bilinear(t00, t10, t01, t11, alpha, beta));
+        }
+    }
+    return hull;
+}
+
+}  // namespace
+
+// --- Procedural texels.
+
+TexelImage generateTexels(const Texture& tex) {
+    TexelImage image;
+    image.format = tex.format;
+    if (tex.width < 1 || tex.height < 1 || std::holds_alternative<FileImage>(tex.source))
+        return image;
+    image.width = tex.width;
+    image.height = tex.height;
+    image.texels.assign(expectedTexelBytes(image), 0);
+    const auto w = static_cast<std::int64_t>(image.width);
+    const auto h = static_cast<std::int64_t>(image.height);
+
+    if (const auto* checker = std::get_if<CheckerImage>(&tex.source)) {
+        // Checker: square (floor(i sx / w), floor(j sy / h)), color0 where their sum is even.
+        const std::int64_t sx = std::max(1, checker->squaresX);
+        const std::int64_t sy = std::max(1, checker->squaresY);
+        const Rgba c0 = toRgba(checker->color0), c1 = toRgba(checker->color1);
+        for (std::int64_t j = 0; j < h; ++j)
+            for (std::int64_t i = 0; i < w; ++i) {
+                const bool even = ((i * sx) / w + (j * sy) / h) % 2 == 0;
+                storeTexel(image, static_cast<int>(i), static_cast<int>(j), even ? c0 : c1);
+            }
+    } else if (const auto* gradient = std::get_if<GradientImage>(&tex.source)) {
+        // Gradient: the four corners bilinear over texel centers, x = i / (w - 1).
+        const Rgba bl = toRgba(gradient->bottomLeft), br = toRgba(gradient->bottomRight);
+        const Rgba tl = toRgba(gradient->topLeft), tr = toRgba(gradient->topRight);
+        for (std::int64_t j = 0; j < h; ++j)
+            for (std::int64_t i = 0; i < w; ++i) {
+                const double x = w > 1 ? static_cast<double>(i) / static_cast<double>(w - 1) : 0.0;
+                const double y = h > 1 ? static_cast<double>(j) / static_cast<double>(h - 1) : 0.0;
+                storeTexel(image, static_cast<int>(i), static_cast<int>(j),
+                           bilinear(bl, br, tl, tr, x, y));
+            }
+    }
+    return image;
+}
+
+Rgba texelAt(const TexelImage& image, int i, int j) {
+    if (!isUsable(image) || i < 0 || j < 0 || i >= image.width || j >= image.height)
+        return {0.0, 0.0, 0.0, 1.0};
+    const std::size_t at = (static_cast<std::size_t>(j) * static_cast<std::size_t>(image.width) +
+                            static_cast<std::size_t>(i)) *
+                           static_cast<std::size_t>(image.channels());
+    Rgba c{0.0, 0.0, 0.0, 1.0};
+    for (int ch = 0; ch < image.channels(); ++ch)
+        c[ch] = image.texels[at + static_cast<std::size_t>(ch)] / 255.0;
+    return c;
+}
+
+int wrapTexel(TextureWrap wrap, std::int64_t i, int size) {
+    if (size <= 1) return 0;
+    const auto n = static_cast<std::int64_t>(size);
+    switch (wrap) {
+        case TextureWrap::repeat: {
+            const std::int64_t m = i % n;
+            return static_cast<int>(m < 0 ? m + n : m);
+        }
+        case TextureWrap::mirroredRepeat: {
+            // Even periods forward, odd periods mirrored: mirror(f) of section 3.8.7.
+            std::int64_t m = i % (2 * n);
+            if (m < 0) m += 2 * n;
+            return static_cast<int>(m < n ? m : 2 * n - 1 - m);
+        }
+        case TextureWrap::clampToEdge:
+            break;
+    }
+    return static_cast<int>(std::clamp<std::int64_t>(i, 0, n - 1));
+}
+
+TextureFilter filterAt(const Texture& tex, double rho) {
+    // lambda = log2(rho) <= c = 0 (sections 3.8.8, 3.8.9), written as rho <= 1.
+    return rho > 1.0 ? tex.minFilter : tex.magFilter;
+}
+
+Rgba sampleTexture(const Texture& tex, double s, double t, double rho) {
+    if (!isUsable(tex.image)) return {0.0, 0.0, 0.0, 1.0};
+    if (!std::isfinite(s)) s = 0.0;
+    if (!std::isfinite(t)) t = 0.0;
+    const double u = unnormalized(tex.wrapS, s, tex.image.width);
+    const double v = unnormalized(tex.wrapT, t, tex.image.height);
+    return filtered(tex, filterAt(tex, rho), u, v);
+}
+
+TexelBand sampleTextureBand(const Texture& tex, double s, double t, double sError, double tError,
+                            double rho, int subtexelBits) {
+    TexelBand band;
+    if (!isUsable(tex.image)) {
+        band.lo = band.hi = {0.0, 0.0, 0.0, 1.0};
+        return band;
+    }
+    // The weight (and NEAREST coordinate) quantization: 2^-bits either way.
+    const double q = std::ldexp(1.0, -std::clamp(subtexelBits, 0, 60));
+    const AxisRange rangeS = axisRange(tex.wrapS, s, sError, tex.image.width);
+    const AxisRange rangeT = axisRange(tex.wrapT, t, tError, tex.image.height);
+
+    // Which filters may apply: the implementation's rho lies in [rho, 2 rho] (equation 3.21's
+    // allowed approximation), give or take its own rounding.
+    constexpr double kRhoSlack = 1e-6;
+    const bool magPossible = !(rho * (1.0 - kRhoSlack) > 1.0);
+    const bool minPossible = 2.0 * rho * (1.0 + kRhoSlack) > 1.0;
+    Hull hull;
+    bool ambiguous = false;
+    if (magPossible) hull.add(filterBand(tex, tex.magFilter, rangeS, rangeT, q, ambiguous));
+    if (minPossible && (!magPossible || tex.minFilter != tex.magFilter)) {
+        hull.add(filterBand(tex, tex.minFilter, rangeS, rangeT, q, ambiguous));
+        if (magPossible) ambiguous = true;
+    }
+    band.lo = hull.lo;
+    band.hi = hull.hi;
+    band.ambiguous = ambiguous;
+    return band;
+}
+
+// --- Texture environment, GL 2.1 section 3.8.13, table 3.21.
+
+Rgba textureEnvironment(TextureEnvMode mode, TexelFormat format, const Rgba& fragment,
+                        const Rgba& texel) {
+    const bool hasAlpha = format == TexelFormat::rgba;
+    Rgba out{};
+    for (int ch = 0; ch < 3; ++ch)
+        out[ch] = mode == TextureEnvMode::modulate ? fragment[ch] * texel[ch] : texel[ch];
+    if (!hasAlpha)
+        out[3] = fragment[3];  // RGB: Av = Ap for both
+    else
+        out[3] = mode == TextureEnvMode::modulate ? fragment[3] * texel[3] : texel[3];
+    return out;
+}
+
+TexelBand textureEnvironment(TextureEnvMode mode, TexelFormat format, const TexelBand& fragment,
+                             const TexelBand& texel) {
+    // Colors are >= 0, so each product is monotone in both factors.
+    Rgba fLo{}, tLo{};
+    for (int ch = 0; ch < 4; ++ch) {
+        fLo[ch] = std::max(0.0, fragment.lo[ch]);
+        tLo[ch] = std::max(0.0, texel.lo[ch]);
+    }
+    TexelBand out;
+    out.lo = textureEnvironment(mode, format, fLo, tLo);
+    out.hi = textureEnvironment(mode, format, fragment.hi, texel.hi);
+    out.ambiguous = fragment.ambiguous || texel.ambiguous;
+    return out;
+}
+
+// --- Client memory for glTexImage2D.
+
+std::size_t paddedRowBytes(const TexelImage& image, int unpackAlignment) {
+    const std::size_t a = (unpackAlignment == 2 || unpackAlignment == 4 || unpackAlignment == 8)
+                              ? static_cast<std::size_t>(unpackAlignment)
+                              : 1;
+    // Section 3.6.4 for 1-byte components: k = a ceil(n l / a).
+    const std::size_t row = static_cast<std::size_t>(std::max(image.width, 0)) *
+                            static_cast<std::size_t>(image.channels());
+    return (row + a - 1) / a * a;
+}
+
+std::vector<std::uint8_t> paddedRows(const TexelImage& image, int unpackAlignment) {
+    if (!isUsable(image)) return {};
+    const std::size_t stride = paddedRowBytes(image, unpackAlignment);
+    const std::size_t row =
+        static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.channels());
+    std::vector<std::uint8_t> out(stride * static_cast<std::size_t>(image.height), 0xA5);
+    for (std::size_t j = 0; j < static_cast<std::size_t>(image.height); ++j)
+        std::memcpy(out.data() + j * stride, image.texels.data() + j * row, row);
+    return out;
+}
+
+}  // namespace shadecheck

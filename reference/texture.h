@@ -1,0 +1,96 @@
+// Texturing as GL 2.1 defines it for one level (no mipmaps): the texel array of a procedural
+// source, wrap modes (section 3.8.7), NEAREST and LINEAR filtering (3.8.8, 3.8.9), the
+// texture environment (3.8.13), and the band of values a conformant implementation may
+// sample given its coordinate error and its filter weight precision.
+//
+// Coordinates are GL's s and t: s = 0 is the left edge of texel column 0, t = 0 the bottom
+// edge of texel row 0 (row 0 of TexelImage is the first row given to glTexImage2D).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "case.h"
+
+namespace shadecheck {
+
+using Rgba = std::array<double, 4>;
+
+// The texels of a procedural source (CheckerImage, GradientImage), tex.width x tex.height, in
+// tex.format (RGB drops alpha), each channel toUnorm8 of the exact value. A FileImage has no
+// texels to generate (loadTextures in image_io.h reads it): the result is empty, as it is for
+// a size below 1x1.
+//   checker:  texel (i, j) is color0 when floor(i sx / w) + floor(j sy / h) is even;
+//   gradient: bilinear in x = i / (w - 1), y = j / (h - 1) (0 where the size is 1).
+TexelImage generateTexels(const Texture& tex);
+
+// Texel (i, j), 0 <= i < width, 0 <= j < height, as byte / 255 (GL 2.1 table 2.9); an RGB
+// texture's alpha is 1 (table 3.20). Outside the image, or an image whose texels do not
+// match its size: (0, 0, 0, 1).
+Rgba texelAt(const TexelImage& image, int i, int j);
+
+// An integer texel coordinate wrapped into [0, size - 1] (GL 2.1 section 3.8.7, in the
+// integer form of Vulkan's "Wrapping Operation"): REPEAT is i mod size, CLAMP_TO_EDGE clamps,
+// MIRRORED_REPEAT reflects every other period. Equal to GL's rule of wrapping the coordinate
+// first, clamping it to [1/2N, 1 - 1/2N], then filtering.
+int wrapTexel(TextureWrap wrap, std::int64_t i, int size);
+
+// The filter that applies at scale factor rho (texels per pixel, the caller's approximation
+// of GL 2.1 equation 3.21, e.g. max(|du/dx|, |du/dy|, |dv/dx|, |dv/dy|)): magnification when
+// lambda = log2(rho) <= c (section 3.8.9). c is 0.5 only for mag LINEAR with a min filter of
+// NEAREST_MIPMAP_NEAREST or NEAREST_MIPMAP_LINEAR; TextureFilter has no mipmap filters, so
+// here c = 0: magnified when rho <= 1. A rho that is not a number counts as magnified.
+TextureFilter filterAt(const Texture& tex, double rho);
+
+// The filtered texel at (s, t), exactly by GL 2.1 sections 3.8.8 and 3.8.9 (equations 3.23,
+// 3.24 and 3.26), RGBA in [0, 1], alpha 1 for RGB textures. Coordinates that are not finite
+// sample at 0; an empty image samples as (0, 0, 0, 1).
+Rgba sampleTexture(const Texture& tex, double s, double t, double rho);
+
+// The values a conformant implementation may sample, per channel [lo, hi] (lo <= hi).
+struct TexelBand {
+    Rgba lo{};
+    Rgba hi{};
+    // The implementation may take other texels than the nominal sample does: the error box
+    // crosses a texel boundary (NEAREST) or a texel-center breakpoint (LINEAR), or either
+    // filter may apply.
+    bool ambiguous = false;
+};
+
+// The band of sampleTexture when the implementation's s and t may be anywhere within
+// sError and tError of the nominal ones (snapping and interpolation, the caller's bound),
+// its LINEAR weights alpha, beta may be off by up to 2^-subtexelBits either way (within
+// [0, 1]), its NEAREST coordinate u = s W likewise, and its rho anywhere in [rho, 2 rho]
+// (the approximation of equation 3.21 GL 2.1 allows: max(mu, mv) <= f <= mu + mv). So where
+// min and mag filters differ and lambda is near c, both filters are in the band.
+//   The hull is exact for small error boxes: LINEAR is bilinear in (alpha, beta) within a
+// cell of four texels, so its extremes over the box lie at the corners of each cell's
+// (alpha, beta) range. A box that spans many texels takes the hull of the texels it covers.
+// Never NaN: a coordinate or error that is not finite lets its axis take every texel.
+TexelBand sampleTextureBand(const Texture& tex, double s, double t, double sError, double tError,
+                            double rho, int subtexelBits);
+
+// The texture function, GL 2.1 section 3.8.13, table 3.21, for texture unit 0 (Cp = Cf):
+//   MODULATE: C = Cf Ct; A = Af At (RGBA) or Af (RGB);
+//   REPLACE:  C = Ct;    A = At (RGBA) or Af (RGB).
+// Colors in [0, 1].
+Rgba textureEnvironment(TextureEnvMode mode, TexelFormat format, const Rgba& fragment,
+                        const Rgba& texel);
+
+// The same on bands: every value is >= 0, so a product of intervals is [lo lo, hi hi].
+// The result is ambiguous when either input is.
+TexelBand textureEnvironment(TextureEnvMode mode, TexelFormat format, const TexelBand& fragment,
+                             const TexelBand& texel);
+
+// The rows of `image` as a client passes them to glTexImage2D under GL_UNPACK_ALIGNMENT =
+// unpackAlignment (GL 2.1 section 3.6.4): each row starts at a multiple of the alignment, so
+// a row of w * channels bytes is followed by padding up to a * ceil(w * channels / a) bytes.
+// The padding bytes are 0xA5, so that a driver reading them as texels shows. An alignment
+// that is not 1, 2, 4 or 8 is taken as 1 (GL itself rejects it with INVALID_VALUE).
+std::vector<std::uint8_t> paddedRows(const TexelImage& image, int unpackAlignment);
+
+// Bytes from the start of one row to the next in paddedRows (the same rule).
+std::size_t paddedRowBytes(const TexelImage& image, int unpackAlignment);
+
+}  // namespace shadecheck

@@ -1,0 +1,130 @@
+#include "vertex_stage.h"
+
+#include <algorithm>
+
+namespace shadecheck {
+
+namespace {
+
+Shade lerp(const Shade& a, const Shade& b, double t) {
+    Shade r;
+    for (int k = 0; k < kShadeChannels; ++k) {
+        r.nominal[k] = a.nominal[k] + t * (b.nominal[k] - a.nominal[k]);
+        r.lo[k] = a.lo[k] + t * (b.lo[k] - a.lo[k]);
+        r.hi[k] = a.hi[k] + t * (b.hi[k] - a.hi[k]);
+    }
+    return r;
+}
+
+Shade shadeFrom(const VertexColor<double>& nominal, const VertexColor<Interval>& band) {
+    Shade s;
+    s.nominal = {nominal.primary.x,   nominal.primary.y,   nominal.primary.z,  nominal.alpha,
+                 nominal.secondary.x, nominal.secondary.y, nominal.secondary.z};
+    const Interval b[kShadeChannels] = {band.primary.x,  band.primary.y,   band.primary.z,
+                                        band.alpha,      band.secondary.x, band.secondary.y,
+                                        band.secondary.z};
+    for (int k = 0; k < kShadeChannels; ++k) {
+        s.lo[k] = std::min(b[k].lo, s.nominal[k]);
+        s.hi[k] = std::max(b[k].hi, s.nominal[k]);
+    }
+    return s;
+}
+
+Shade unlitShade(const Vertex& v) {
+    Shade s;
+    for (int k = 0; k < 4; ++k)
+        s.nominal[k] = std::clamp(static_cast<double>(v.color[k]), 0.0, 1.0);
+    s.lo = s.hi = s.nominal;
+    return s;
+}
+
+// The modelview applied to a float input, in the scalar T: for Interval each matrix entry
+// and coordinate is rounded and each operation widened.
+template <class T>
+Vec3<T> transform(const Mat4& m, const float (&p)[3], double w, double eps) {
+    auto L = [eps](double x) { return lift<T>(x, eps); };
+    auto row = [&](int r) {
+        return L(m.at(r, 0)) * L(p[0]) + L(m.at(r, 1)) * L(p[1]) + L(m.at(r, 2)) * L(p[2]) +
+               L(m.at(r, 3) * w);
+    };
+    return {row(0), row(1), row(2)};
+}
+
+}  // namespace
+
+ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t) {
+    auto l = [t](double x, double y) { return x + t * (y - x); };
+    auto l3 = [&](const Vec3d& x, const Vec3d& y) {
+        return Vec3d{l(x.x, y.x), l(x.y, y.y), l(x.z, y.z)};
+    };
+    return {{l(a.clip.x, b.clip.x), l(a.clip.y, b.clip.y), l(a.clip.z, b.clip.z),
+             l(a.clip.w, b.clip.w)},
+            lerp(a.front, b.front, t),
+            lerp(a.back, b.back, t),
+            l3(a.pEye, b.pEye),
+            l3(a.nEye, b.nEye),
+            {l(a.texcoord.x, b.texcoord.x), l(a.texcoord.y, b.texcoord.y)}};
+}
+
+std::vector<ClipVertex> clipNearFar(std::vector<ClipVertex> poly) {
+    for (double side : {1.0, -1.0}) {
+        auto dist = [side](const ClipVertex& v) { return v.clip.w + side * v.clip.z; };
+        std::vector<ClipVertex> out;
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const ClipVertex& a = poly[i];
+            const ClipVertex& b = poly[(i + 1) % poly.size()];
+            double da = dist(a), db = dist(b);
+            if (da >= 0.0) out.push_back(a);
+            if ((da >= 0.0) != (db >= 0.0)) out.push_back(lerp(a, b, da / (da - db)));
+        }
+        poly = std::move(out);
+        if (poly.size() < 3) return {};
+    }
+    return poly;
+}
+
+VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
+                           const PrecisionProfile& precision) {
+    VertexStage out;
+    out.camera = cameraMatrices(c.camera, c.width, c.height);
+    for (const Light& l : c.lights) {
+        EyeLight e = eyeLight(l, out.camera.eyeFromWorld);
+        out.lights.push_back({l, e.position, e.spotDirection});
+    }
+    const Mat4& eyeFromWorld = out.camera.eyeFromWorld;
+    const Mat4 normalFromWorld = normalMatrix(eyeFromWorld);
+    const double eps = precision.relativeError;
+    const bool perVertexLighting = c.render.lighting && c.render.shadeModel != ShadeModel::phong;
+    const LightingOptions options = LightingOptions::of(c.render);
+
+    out.vertices.resize(geometry.vertices.size());
+    for (const Draw& d : geometry.draws) {
+        const Object& object = c.objects[d.objectIndex];
+        const Material& back = object.backMaterial ? *object.backMaterial : object.material;
+        for (std::size_t i = d.firstVertex; i < d.firstVertex + d.vertexCount; ++i) {
+            const Vertex& vx = geometry.vertices[i];
+            ClipVertex& v = out.vertices[i];
+            v.pEye = transform<double>(eyeFromWorld, vx.position, 1.0, 0.0);
+            v.nEye = unit(transform<double>(normalFromWorld, vx.normal, 0.0, 0.0));  // GL_NORMALIZE
+            v.clip = out.camera.clipFromEye * Vec4d{v.pEye.x, v.pEye.y, v.pEye.z, 1.0};
+            v.texcoord = {vx.texcoord[0], vx.texcoord[1]};
+            if (!perVertexLighting) {
+                v.front = v.back = unlitShade(vx);
+                continue;
+            }
+            Vec3<Interval> pBand = transform<Interval>(eyeFromWorld, vx.position, 1.0, eps);
+            Vec3<Interval> nBand = unit(transform<Interval>(normalFromWorld, vx.normal, 0.0, eps));
+            auto light = [&](const Material& m, double sign) {
+                return shadeFrom(lightVertex<double>(m, c.lightModel, out.lights, v.pEye,
+                                                     v.nEye * sign, 0.0, options),
+                                 lightVertex<Interval>(m, c.lightModel, out.lights, pBand,
+                                                       nBand * Interval(sign), eps, options));
+            };
+            v.front = light(object.material, 1.0);
+            v.back = c.lightModel.twoSide ? light(back, -1.0) : v.front;
+        }
+    }
+    return out;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,47 @@
+// The vertex stage of the reference: transform, per-vertex lighting (nominal and band),
+// and clipping. Everything a vertex carries is linear in clip space, so clipping and
+// perspective-correct interpolation treat all attributes alike.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "camera.h"
+#include "case.h"
+#include "geometry.h"
+#include "lighting.h"
+#include "precision.h"
+
+namespace shadecheck {
+
+constexpr int kShadeChannels = 7;  // primary RGBA, secondary RGB
+using ShadeChannels = std::array<double, kShadeChannels>;
+
+// A color with its band, for one face.
+struct Shade {
+    ShadeChannels nominal{}, lo{}, hi{};
+};
+
+struct ClipVertex {
+    Vec4d clip;
+    Shade front, back;  // lit per vertex (flat, smooth); unused by phong
+    Vec3d pEye;         // phong: interpolated and lit per fragment
+    Vec3d nEye;
+    Vec2d texcoord;
+};
+
+ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t);
+
+// Clips a polygon against the near (z >= -w) and far (z <= w) planes (GL 2.1 section 2.12).
+std::vector<ClipVertex> clipNearFar(std::vector<ClipVertex> polygon);
+
+struct VertexStage {
+    CameraMatrices camera;
+    std::vector<EyeSpaceLight> lights;  // in eye space
+    std::vector<ClipVertex> vertices;   // one per geometry vertex
+};
+
+VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
+                           const PrecisionProfile& precision);
+
+}  // namespace shadecheck
