@@ -1,3 +1,4 @@
+#include "analytic_backend.h"
 #include "backend.h"
 #include "osmesa_backend.h"
 #include "reference_backend.h"
@@ -5,11 +6,12 @@
 namespace shadecheck {
 
 std::vector<std::string> knownBackendNames() {
-    return {"reference", "gl-llvmpipe", "gl-softpipe"};
+    return {"reference", "analytic", "gl-llvmpipe", "gl-softpipe"};
 }
 
 Result<std::unique_ptr<Backend>> createBackend(const std::string& name) {
     if (name == "reference") return createReferenceBackend();
+    if (name == "analytic") return createAnalyticBackend();
     if (name == "gl-llvmpipe") return createOsmesaBackend("llvmpipe");
     if (name == "gl-softpipe") return createOsmesaBackend("softpipe");
     std::string known;

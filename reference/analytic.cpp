@@ -1,5 +1,7 @@
 #include "analytic.h"
 
+#include "texture.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -404,11 +406,28 @@ Vec4d clamp01(const Vec4d& v) {
 
 // The color of a visible point, lit per pixel (GL 2.1 section 2.14.1 at the exact point and
 // normal), or the object's color with lighting off.
-Vec4d shade(const Case& c, const AnalyticHit& hit, const CameraMatrices& cam,
-            const Mat4& normalEyeFromWorld, const std::vector<EyeSpaceLight>& lights,
-            const Vec3d& directionEye) {
+// Texturing (GL 2.1 section 3.8) at the surface's own texture coordinates; rho, the texels
+// per pixel, from the coordinates the neighbouring pixels' rays find on the same object.
+Vec4d textured(const Object& object, const AnalyticHit& hit, const AnalyticHit& right,
+               const AnalyticHit& up, const Vec4d& color) {
+    if (!object.texture || object.texture->image.texels.empty()) return color;
+    const Texture& t = *object.texture;
+    auto delta = [&](const AnalyticHit& n) {
+        if (!n.hit || n.object != hit.object) return 0.0;
+        return std::max(std::abs(n.texcoord.x - hit.texcoord.x) * t.image.width,
+                        std::abs(n.texcoord.y - hit.texcoord.y) * t.image.height);
+    };
+    Rgba texel =
+        sampleTexture(t, hit.texcoord.x, hit.texcoord.y, std::max(delta(right), delta(up)));
+    Rgba out = textureEnvironment(t.envMode, t.format, {color.x, color.y, color.z, color.w}, texel);
+    return {out[0], out[1], out[2], out[3]};
+}
+
+Vec4d shade(const Case& c, const AnalyticHit& hit, const AnalyticHit& right, const AnalyticHit& up,
+            const CameraMatrices& cam, const Mat4& normalEyeFromWorld,
+            const std::vector<EyeSpaceLight>& lights, const Vec3d& directionEye) {
     const Object& object = c.objects[hit.object];
-    if (!c.render.lighting) return clamp01(object.color);
+    if (!c.render.lighting) return clamp01(textured(object, hit, right, up, clamp01(object.color)));
     Vec3d pEye = transformPoint(cam.eyeFromWorld, hit.pWorld);
     Vec3d nEye = normalize(normalEyeFromWorld.transformDirection(hit.nWorld));
     // Two-sided lighting (2.14.1): a surface facing away from the viewer, n . (-view ray) < 0,
@@ -418,9 +437,12 @@ Vec4d shade(const Case& c, const AnalyticHit& hit, const CameraMatrices& cam,
     const Material& m = back && object.backMaterial ? *object.backMaterial : object.material;
     VertexColor<double> color = lightVertex<double>(
         m, c.lightModel, lights, pEye, back ? -nEye : nEye, 0.0, LightingOptions::of(c.render));
-    // The color sum (3.9): primary plus secondary, clamped; alpha is the primary's.
-    Vec3d sum = color.primary + color.secondary;
-    return clamp01({sum.x, sum.y, sum.z, color.alpha});
+    // The texture applies to the primary color; the color sum (3.9) then adds the
+    // secondary and clamps; alpha is the primary's.
+    Vec4d primary = textured(object, hit, right, up,
+                             {color.primary.x, color.primary.y, color.primary.z, color.alpha});
+    return clamp01({primary.x + color.secondary.x, primary.y + color.secondary.y,
+                    primary.z + color.secondary.z, primary.w});
 }
 
 void store(Image& image, int x, int yFromBottom, const Vec4d& color) {
@@ -476,21 +498,37 @@ Image renderAnalytic(const Case& c) {
         return Vec3d{v.x / v.w, v.y / v.w, v.z / v.w};
     };
 
+    // The ray through a pixel center (x + 0.5, y + 0.5), in normalized device coordinates
+    // from the near (z = -1) to the far (z = 1) plane: that segment, t in [0, 1], is what
+    // clipping keeps.
+    struct Ray {
+        Vec3d originWorld, directionWorld, directionEye;
+        bool valid = false;
+    };
+    auto rayAt = [&](double px, double py) {
+        double xd = 2.0 * px / c.width - 1.0, yd = 2.0 * py / c.height - 1.0;
+        std::optional<Vec3d> nearEye = unproject(xd, yd, -1.0);
+        std::optional<Vec3d> farEye = unproject(xd, yd, 1.0);
+        if (!nearEye || !farEye) return Ray{};
+        Vec3d directionEye = *farEye - *nearEye;
+        return Ray{transformPoint(*worldFromEye, *nearEye),
+                   worldFromEye->transformDirection(directionEye), directionEye, true};
+    };
+    auto cast = [&](const Ray& r) {
+        return r.valid ? castPrepared(c, prepared, r.originWorld, r.directionWorld, 0.0, 1.0)
+                       : AnalyticHit{};
+    };
     for (int y = 0; y < c.height; ++y)
         for (int x = 0; x < c.width; ++x) {
-            // The pixel center in normalized device coordinates, on the near (z = -1) and far
-            // (z = 1) planes: the segment between them is what clipping keeps, t in [0, 1].
-            double xd = 2.0 * (x + 0.5) / c.width - 1.0;
-            double yd = 2.0 * (y + 0.5) / c.height - 1.0;
-            std::optional<Vec3d> nearEye = unproject(xd, yd, -1.0);
-            std::optional<Vec3d> farEye = unproject(xd, yd, 1.0);
-            if (!nearEye || !farEye) continue;
-            Vec3d directionEye = *farEye - *nearEye;
-            Vec3d originWorld = transformPoint(*worldFromEye, *nearEye);
-            Vec3d directionWorld = worldFromEye->transformDirection(directionEye);
-            AnalyticHit hit = castPrepared(c, prepared, originWorld, directionWorld, 0.0, 1.0);
+            Ray ray = rayAt(x + 0.5, y + 0.5);
+            AnalyticHit hit = cast(ray);
             if (!hit.hit) continue;
-            store(image, x, y, shade(c, hit, cam, normalEyeFromWorld, lights, directionEye));
+            // The neighbours' hits give the texture's scale factor; only textures need them.
+            bool needsNeighbours = c.objects[hit.object].texture.has_value();
+            AnalyticHit right = needsNeighbours ? cast(rayAt(x + 1.5, y + 0.5)) : AnalyticHit{};
+            AnalyticHit up = needsNeighbours ? cast(rayAt(x + 0.5, y + 1.5)) : AnalyticHit{};
+            store(image, x, y,
+                  shade(c, hit, right, up, cam, normalEyeFromWorld, lights, ray.directionEye));
         }
     return image;
 }

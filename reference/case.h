@@ -179,8 +179,11 @@ struct Object {
     Material material;                     // front (and back unless two-sided)
     std::optional<Material> backMaterial;  // two-sided lighting only
     Vec4d color{1.0, 1.0, 1.0, 1.0};       // the current color, used when lighting is off
-    std::optional<Texture> texture;        // GL_TEXTURE_2D enabled while drawing it
-    std::optional<Texture> normalMap;      // phong only: tangent-space normals, RGB = (n + 1) / 2
+    // The shape's own texture coordinates (u, v) become offset + scale * (u, v).
+    Vec2d texcoordScale{1.0, 1.0};
+    Vec2d texcoordOffset{0.0, 0.0};
+    std::optional<Texture> texture;    // GL_TEXTURE_2D enabled while drawing it
+    std::optional<Texture> normalMap;  // phong only: tangent-space normals, RGB = (n + 1) / 2
 };
 
 struct RenderState {

@@ -370,6 +370,9 @@ void readObject(TableReader& r, Object& o, const Case& c) {
                     "'" + r.where("rotate") + "' = [angle, x, y, z] needs a non-zero axis");
     }
     r.vec3("scale", o.transform.scale);
+    std::vector<double> v2;
+    if (r.numbers("texcoord_scale", v2, 2)) o.texcoordScale = {v2[0], v2[1]};
+    if (r.numbers("texcoord_offset", v2, 2)) o.texcoordOffset = {v2[0], v2[1]};
     if (const toml::table* t = r.table("texture")) {
         Texture tex;
         readTexture(r, "texture", *t, tex, false);

@@ -22,6 +22,8 @@ class MeshWriter {
         : worldFromObject_(object.transform.worldFromObject()),
           normalFromObject_(normalMatrix(worldFromObject_)),
           color_(object.color),
+          texcoordScale_(object.texcoordScale),
+          texcoordOffset_(object.texcoordOffset),
           out_(out) {}
 
     // One triangle a, b, c in this order (GL's provoking vertex is c). Degenerate
@@ -38,13 +40,16 @@ class MeshWriter {
         auto f = [](double v) { return static_cast<float>(v); };
         return Vertex{{f(pw.x), f(pw.y), f(pw.z)},
                       {f(nw.x), f(nw.y), f(nw.z)},
-                      {f(p.texcoord.x), f(p.texcoord.y)},
+                      {f(texcoordOffset_.x + texcoordScale_.x * p.texcoord.x),
+                       f(texcoordOffset_.y + texcoordScale_.y * p.texcoord.y)},
                       {f(color_.x), f(color_.y), f(color_.z), f(color_.w)}};
     }
 
     Mat4 worldFromObject_;
     Mat4 normalFromObject_;
     Vec4d color_;
+    Vec2d texcoordScale_;
+    Vec2d texcoordOffset_;
     std::vector<Vertex>& out_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <utility>
@@ -10,26 +11,31 @@
 
 namespace shadecheck {
 
+// The file's own values: OpenImageIO premultiplies color by alpha on reading unless asked
+// not to, and GL takes texels as given (glTexImage2D does no premultiplication).
 Result<Image> readPng(const std::string& path) {
-    auto in = OIIO::ImageInput::open(path);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
     if (!in) return Error{path + ": " + OIIO::geterror()};
     const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
+        return Error{path + ": the image is empty"};
     Image image(spec.width, spec.height);
-    // Read RGBA whatever the file holds: missing channels are filled (alpha 1).
-    std::vector<std::uint8_t> raw(static_cast<std::size_t>(spec.width) * spec.height *
-                                  spec.nchannels);
+    const auto n = static_cast<std::size_t>(spec.nchannels);
+    std::vector<std::uint8_t> raw(image.rgba.size() / 4 * n);
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
         return Error{path + ": " + in->geterror()};
-    // Grey, grey + alpha, RGB or RGBA: a missing alpha is opaque.
-    const int n = spec.nchannels;
+    // Grey, grey + alpha, RGB or RGBA: grey is replicated, a missing alpha is opaque.
     for (std::size_t p = 0; p < image.rgba.size() / 4; ++p) {
         const std::uint8_t* src = &raw[p * n];
         std::uint8_t* dst = &image.rgba[p * 4];
-        for (int ch = 0; ch < 3; ++ch) dst[ch] = n >= 3 ? src[ch] : src[0];
+        for (std::size_t ch = 0; ch < 3; ++ch) dst[ch] = n >= 3 ? src[ch] : src[0];
         dst[3] = n == 2 ? src[1] : n >= 4 ? src[3] : 255;
     }
     return image;
 }
+
 Result<bool> writePng(const std::string& path, const Image& image) {
     std::string tmp = path + ".tmp";
     {
@@ -52,38 +58,23 @@ Result<bool> writePng(const std::string& path, const Image& image) {
 
 namespace {
 
-// A PNG as texels in `format`: grey is replicated, a missing alpha is opaque, RGB drops
-// alpha; row 0 of the result is the picture's bottom row (t = 0). The values are the file's
-// own: OpenImageIO premultiplies color by alpha on reading unless asked not to, and GL takes
-// texels as given (glTexImage2D does no premultiplication), so this asks.
+// A PNG as texels in `format` (RGB drops alpha); row 0 of the result is the picture's
+// bottom row (t = 0), since images store the top row first.
 Result<TexelImage> readTexels(const std::string& path, TexelFormat format) {
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path, &config);
-    if (!in) return Error{path + ": " + OIIO::geterror()};
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
-        return Error{path + ": the image is empty"};
-    const auto n = static_cast<std::size_t>(spec.nchannels);
-    std::vector<std::uint8_t> raw(static_cast<std::size_t>(spec.width) * spec.height * n);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
-        return Error{path + ": " + in->geterror()};
-
+    Result<Image> image = readPng(path);
+    if (!image) return image.error();
     TexelImage texels;
-    texels.width = spec.width;
-    texels.height = spec.height;
+    texels.width = image->width;
+    texels.height = image->height;
     texels.format = format;
     const auto channels = static_cast<std::size_t>(texels.channels());
-    texels.texels.resize(static_cast<std::size_t>(spec.width) * spec.height * channels);
-    for (int j = 0; j < spec.height; ++j)
-        for (int i = 0; i < spec.width; ++i) {
-            // Texel row j is the picture's row height - 1 - j (rows stored top first).
-            const std::uint8_t* src =
-                &raw[(static_cast<std::size_t>(spec.height - 1 - j) * spec.width + i) * n];
+    texels.texels.resize(static_cast<std::size_t>(texels.width) * texels.height * channels);
+    for (int j = 0; j < texels.height; ++j)
+        for (int i = 0; i < texels.width; ++i) {
+            const std::uint8_t* src = image->pixel(i, texels.height - 1 - j);
             std::uint8_t* dst =
-                &texels.texels[(static_cast<std::size_t>(j) * spec.width + i) * channels];
-            for (std::size_t ch = 0; ch < 3; ++ch) dst[ch] = n >= 3 ? src[ch] : src[0];
-            if (channels == 4) dst[3] = n == 2 ? src[1] : n >= 4 ? src[3] : 255;
+                &texels.texels[(static_cast<std::size_t>(j) * texels.width + i) * channels];
+            std::copy(src, src + channels, dst);
         }
     return texels;
 }

@@ -27,6 +27,13 @@ struct Interval {
         double d = std::abs(v) * e;
         return {v - d, v + d, e};
     }
+    // An unspecified value (GL 2.1 section 2.1.1: a division by zero): every result that
+    // depends on it is unspecified too, and clamping a color then allows all of [0, 1].
+    static Interval anything() {
+        double inf = std::numeric_limits<double>::infinity();
+        return {-inf, inf, 0.0};
+    }
+    bool bounded() const { return std::isfinite(lo) && std::isfinite(hi); }
     static Interval hull(const Interval& a, const Interval& b) {
         return {std::min(a.lo, b.lo), std::max(a.hi, b.hi), std::max(a.eps, b.eps)};
     }
@@ -36,7 +43,8 @@ struct Interval {
 
 namespace interval_detail {
 inline Interval widen(double lo, double hi, double eps) {
-    return {lo - std::abs(lo) * eps, hi + std::abs(hi) * eps, eps};
+    auto d = [eps](double v) { return std::isfinite(v) ? std::abs(v) * eps : 0.0; };
+    return {lo - d(lo), hi + d(hi), eps};
 }
 }  // namespace interval_detail
 
@@ -50,6 +58,8 @@ inline Interval operator-(const Interval& a, const Interval& b) {
     return a + (-b);
 }
 inline Interval operator*(const Interval& a, const Interval& b) {
+    // Even 0 times an unspecified value is unspecified (it may be NaN).
+    if (!a.bounded() || !b.bounded()) return Interval::anything();
     double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
     return interval_detail::widen(*std::min_element(p, p + 4), *std::max_element(p, p + 4),
                                   std::max(a.eps, b.eps));
@@ -57,10 +67,7 @@ inline Interval operator*(const Interval& a, const Interval& b) {
 // Division by an interval that holds 0 has no bound: the result is everything (GL leaves
 // it unspecified); the callers keep divisors away from 0.
 inline Interval operator/(const Interval& a, const Interval& b) {
-    if (b.lo <= 0.0 && b.hi >= 0.0) {
-        double inf = std::numeric_limits<double>::max();
-        return {-inf, inf, std::max(a.eps, b.eps)};
-    }
+    if (b.lo <= 0.0 && b.hi >= 0.0) return Interval::anything();
     return a * Interval(1.0 / b.hi, 1.0 / b.lo, 0.0);
 }
 inline Interval& operator+=(Interval& a, const Interval& b) {

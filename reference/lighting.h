@@ -37,16 +37,17 @@ struct VertexColor {
     Vec3<T> secondary;  // c_sec (separate specular color), clamped to [0, 1]
 };
 
-// The unit vector in v's direction. A zero vector has no direction: the result is zero, so
-// that every dot product with it is 0 (the reference's defined value where GL's is not).
+// The unit vector in v's direction. A zero vector has no direction: GL leaves the result
+// unspecified (a division by zero, section 2.1.1). The nominal value takes the zero vector,
+// so that every dot product with it is 0; the band takes every value.
 inline Vec3d unit(const Vec3d& v) {
     return normalize(v);
 }
 inline Vec3<Interval> unit(const Vec3<Interval>& v) {
     Interval len = sqrt(dot(v, v));
-    if (len.hi <= 0.0) return {};
-    // A length that may be 0 leaves the direction free: each component lies in [-1, 1].
-    if (len.lo <= 1e-12) return {{-1.0, 1.0, len.eps}, {-1.0, 1.0, len.eps}, {-1.0, 1.0, len.eps}};
+    // A length that may be 0: the division is unspecified, and so is everything computed
+    // from it (an implementation may produce NaN, which contaminates the sum).
+    if (len.lo <= 1e-12) return {Interval::anything(), Interval::anything(), Interval::anything()};
     return {v.x / len, v.y / len, v.z / len};
 }
 

@@ -12,6 +12,10 @@ struct PrecisionProfile {
     // Relative error of each floating-point operation of the vertex pipeline: GL 2.1
     // section 2.1.1 asks "about 1 part in 10^5".
     double relativeError = 1e-5;
+    // Which vertex of a triangle gives a flat-shaded triangle its color: GL's last
+    // (GL 2.1 section 2.14.7), Vulkan's first unless the last is requested.
+    enum class ProvokingVertex { last, first };
+    ProvokingVertex provokingVertex = ProvokingVertex::last;
     std::string reason;  // where these numbers come from
 };
 

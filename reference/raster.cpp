@@ -341,9 +341,15 @@ BandImage renderReference(const Case& c, const SceneGeometry& geometry,
             for (std::size_t i = d.firstVertex; i + 2 < d.firstVertex + d.vertexCount; i += 3) {
                 ClipVertex tri[3] = {stage.vertices[i], stage.vertices[i + 1],
                                      stage.vertices[i + 2]};
-                // Flat shading: the provoking vertex, GL's last (section 2.14.7).
-                if (c.render.shadeModel == ShadeModel::flat)
-                    for (ClipVertex& v : tri) v.front = tri[2].front, v.back = tri[2].back;
+                // Flat shading: the provoking vertex, GL's last (section 2.14.7), or the
+                // first where the API being judged takes that one.
+                if (c.render.shadeModel == ShadeModel::flat) {
+                    const ClipVertex provoking =
+                        tri[precision.provokingVertex == PrecisionProfile::ProvokingVertex::last
+                                ? 2
+                                : 0];
+                    for (ClipVertex& v : tri) v.front = provoking.front, v.back = provoking.back;
+                }
                 raster.triangle(tri, c.objects[d.objectIndex]);
             }
     }

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <limits>
-#include <type_traits>
 #include <variant>
 
 #include "image.h"
@@ -132,16 +130,22 @@ struct AxisTexels {
     bool all = false;
 };
 
-// Marks the wrapped indices of `run` in `marked` (size entries).
-void markTexels(const AxisTexels& run, TextureWrap wrap, int size, std::vector<char>& marked) {
-    marked.assign(static_cast<std::size_t>(size), 0);
+// Calls f(i) for each wrapped index of `run` (some maybe twice), without allocating: the
+// band is computed per pixel.
+template <class F>
+void forEachTexel(const AxisTexels& run, TextureWrap wrap, int size, const F& f) {
     const std::int64_t period = periodInTexels(wrap, size);
     if (run.all || (period > 0 && run.last - run.first + 1 >= period)) {
-        std::fill(marked.begin(), marked.end(), 1);
+        for (int i = 0; i < size; ++i) f(i);
         return;
     }
-    for (std::int64_t i = run.first; i <= run.last; ++i)
-        marked[static_cast<std::size_t>(wrapTexel(wrap, i, size))] = 1;
+    std::int64_t first = run.first, last = run.last;
+    if (period == 0) {
+        // CLAMP_TO_EDGE: indices past an edge are the edge texel.
+        first = std::clamp<std::int64_t>(first, 0, size - 1);
+        last = std::clamp<std::int64_t>(last, 0, size - 1);
+    }
+    for (std::int64_t i = first; i <= last; ++i) f(wrapTexel(wrap, i, size));
 }
 
 // One LINEAR cell along an axis: texels i0 = cell and i1 = cell + 1 (unwrapped), with the
@@ -232,14 +236,9 @@ struct Hull {
 void addCoveredTexels(const Texture& tex, const AxisTexels& runS, const AxisTexels& runT,
                       Hull& hull) {
     const TexelImage& image = tex.image;
-    std::vector<char> columns, rows;
-    markTexels(runS, tex.wrapS, image.width, columns);
-    markTexels(runT, tex.wrapT, image.height, rows);
-    for (int j = 0; j < image.height; ++j) {
-        if (!rows[static_cast<std::size_t>(j)]) continue;
-        for (int i = 0; i < image.width; ++i)
-            if (columns[static_cast<std::size_t>(i)]) hull.add(texelAt(image, i, j));
-    }
+    forEachTexel(runT, tex.wrapT, image.height, [&](int j) {
+        forEachTexel(runS, tex.wrapS, image.width, [&](int i) { hull.add(texelAt(image, i, j)); });
+    });
 }
 
 // One filter's band over the error box; sets `ambiguous` when other texels may be taken.

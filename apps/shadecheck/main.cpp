@@ -34,14 +34,14 @@ std::vector<std::string> splitList(const std::string& s) {
     return out;
 }
 
-// --backends a,b,...: names, or "all" for every backend this build knows except the
-// reference.
+// --backends a,b,...: names, or "all" for every driver this build knows (not the reference
+// nor the analytic truth, which are no drivers to judge).
 Result<std::vector<std::string>> backendList(const std::string& arg) {
     std::vector<std::string> known = knownBackendNames(), names;
     for (const std::string& n : splitList(arg)) {
         if (n == "all") {
             for (const std::string& k : known)
-                if (k != "reference") names.push_back(k);
+                if (k != "reference" && k != "analytic") names.push_back(k);
             continue;
         }
         if (std::find(known.begin(), known.end(), n) == known.end()) {

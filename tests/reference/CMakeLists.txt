@@ -13,3 +13,9 @@ add_executable(test_reference
 )
 target_link_libraries(test_reference PRIVATE shadecheck_reference GTest::gtest_main)
 gtest_discover_tests(test_reference PROPERTIES LABELS unit)
+
+# PNG files through OpenImageIO: a binary of its own, since OpenImageIO slows every process
+# that links it (platform-notes.md).
+add_executable(test_image_io test_image_io.cpp)
+target_link_libraries(test_image_io PRIVATE shadecheck_image_io GTest::gtest_main)
+gtest_discover_tests(test_image_io PROPERTIES LABELS unit)

@@ -489,7 +489,7 @@ TEST(AnalyticImage, AgreesWithTheReferenceOnAPerspectiveQuad) {
     c.render.lighting = true;
     c.render.shadeModel = ShadeModel::flat;
     Light l = Light::defaults(0);
-    l.position = {0.2, 0.5, 1.0, 0.0};
+    l.position = {0.3, -0.2, 1.0, 0.0};  // near the mirror direction: a visible highlight
     c.lights.push_back(l);
     Object o = quad({2.5, 1.5}, {0.1, -0.2, 0}, {1, 1, 1, 1});
     o.transform.rotateDegrees = 30.0;
@@ -498,10 +498,12 @@ TEST(AnalyticImage, AgreesWithTheReferenceOnAPerspectiveQuad) {
     o.material.specular = {0.5, 0.5, 0.5, 1.0};
     o.material.shininess = 20.0;
     c.objects.push_back(o);
-    // OpenGL's specular term, and the lecture's classic Phong variant.
+    // OpenGL's specular term, and the lecture's classic Phong variant (darker here).
+    int centerRed[2] = {0, 0};
     for (SpecularModel model : {SpecularModel::blinnPhong, SpecularModel::phong}) {
         c.render.specularModel = model;
         Image analytic = renderAnalytic(c);
+        centerRed[model == SpecularModel::phong] = analytic.pixel(16, 12)[0];
         BandImage band = renderReference(c, buildGeometry(c), PrecisionProfile{});
         Image reference = band.nominalImage();
         int compared = 0;
@@ -515,6 +517,7 @@ TEST(AnalyticImage, AgreesWithTheReferenceOnAPerspectiveQuad) {
             }
         EXPECT_GT(compared, 300);
     }
+    EXPECT_GT(centerRed[0], centerRed[1] + 5);
 }
 
 }  // namespace

@@ -55,3 +55,18 @@ TEST(Interval, DivisionByAnIntervalHoldingZeroIsUnbounded) {
 
 }  // namespace
 }  // namespace shadecheck
+
+namespace shadecheck {
+namespace {
+
+TEST(Interval, AnUnspecifiedValueContaminatesEvenAProductWithZero) {
+    Interval r = Interval::anything() * Interval(0.0);
+    EXPECT_FALSE(r.bounded());
+    Interval c = clamp(r + Interval(0.5), 0.0, 1.0);
+    EXPECT_DOUBLE_EQ(c.lo, 0.0);
+    EXPECT_DOUBLE_EQ(c.hi, 1.0);
+    EXPECT_FALSE(std::isnan(c.lo) || std::isnan(c.hi));
+}
+
+}  // namespace
+}  // namespace shadecheck

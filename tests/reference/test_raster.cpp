@@ -202,3 +202,31 @@ TEST(Raster, TrianglesBehindTheEyeAreClippedAtTheNearPlane) {
 
 }  // namespace
 }  // namespace shadecheck
+
+namespace shadecheck {
+namespace {
+
+TEST(Raster, FlatShadingTakesTheProvokingVertexOfTheAPI) {
+    // One triangle, unlit, red, green and blue corners: GL colors it with the last vertex,
+    // Vulkan by default with the first.
+    Case c = orthoCase(8, 8);
+    c.render.shadeModel = ShadeModel::flat;
+    c.objects.push_back(quad({2, 2}, {0, 0, 0}, {1, 1, 1, 1}));
+    SceneGeometry g;
+    auto vtx = [](float x, float y, float r, float gr, float b) {
+        return Vertex{{x, y, 0}, {0, 0, 1}, {0, 0}, {r, gr, b, 1}};
+    };
+    g.vertices = {vtx(-1, -1, 1, 0, 0), vtx(1, -1, 0, 1, 0), vtx(-1, 1, 0, 0, 1)};
+    g.draws = {{0, 3, 0}};
+    PrecisionProfile gl, vulkan;
+    vulkan.provokingVertex = PrecisionProfile::ProvokingVertex::first;
+    Image last = renderReference(c, g, gl).nominalImage();
+    Image first = renderReference(c, g, vulkan).nominalImage();
+    EXPECT_EQ(last.pixel(1, 6)[2], 255);
+    EXPECT_EQ(last.pixel(1, 6)[0], 0);
+    EXPECT_EQ(first.pixel(1, 6)[0], 255);
+    EXPECT_EQ(first.pixel(1, 6)[2], 0);
+}
+
+}  // namespace
+}  // namespace shadecheck

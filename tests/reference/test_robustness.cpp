@@ -48,6 +48,20 @@ TEST(Robustness, LightExactlyAtTheVertex) {
     EXPECT_NEAR(c.primary.x, 0.2 * 0.2 + 0.2 * 0.5 / 2.0, 1e-12);
 }
 
+TEST(Robustness, LightAtTheVertexLeavesItsBandUnspecified) {
+    // GL: normalizing VP = 0 divides by zero, an unspecified result; a conformant driver may
+    // give that vertex any color (llvmpipe and softpipe differ there).
+    Material m;
+    Light l = Light::defaults(0);
+    l.position = {1, 2, -3, 1};
+    std::vector<EyeSpaceLight> lights = {{l, l.position, l.spotDirection}};
+    auto L = [](double x) { return Interval::rounded(x, 1e-5); };
+    VertexColor<Interval> band = lightVertex<Interval>(m, LightModel{}, lights, {L(1), L(2), L(-3)},
+                                                       {L(0), L(0), L(1)}, 1e-5);
+    EXPECT_DOUBLE_EQ(band.primary.x.lo, 0.0);
+    EXPECT_DOUBLE_EQ(band.primary.x.hi, 1.0);
+}
+
 TEST(Robustness, AllAttenuationCoefficientsZeroIsRejected) {
     Result<Case> r = parseCaseText(R"([render]
 lighting = true

@@ -5,6 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "backend.h"
+#include "case_parser.h"
+#include "image_io.h"
 #include "results_json.h"
 #include "run.h"
 
@@ -23,10 +26,11 @@ color = [0.25, 0.5, 0.75]
 )";
 
 class RunTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
-               ("shadecheck-run-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+               ("shadecheck-run-" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_ / "cases" / "bad");
     }
@@ -79,13 +83,16 @@ TEST_F(RunTest, BadCaseFilesAreNamedAndTheGoodOnesStillRun) {
     write("bad/syntax.toml", "[image]\nwidth = = 4\n");
     write("bad/unknown.toml", "[[objects]]\nshape = \"quad\"\nshininess = 3\n");
     write("bad/shininess.toml",
-          "[render]\nlighting = true\n[[objects]]\nshape = \"quad\"\n[objects.material]\nshininess = -2\n");
+          "[render]\nlighting = true\n[[objects]]\nshape = \"quad\"\n[objects.material]\nshininess "
+          "= -2\n");
     EXPECT_EQ(run(), 2);  // bad input
     std::string e = err_.str();
     EXPECT_NE(e.find("bad/syntax.toml:2:9: TOML syntax error"), std::string::npos) << e;
-    EXPECT_NE(e.find("bad/unknown.toml:3:1: unknown key 'objects[0].shininess'"), std::string::npos) << e;
-    EXPECT_NE(e.find("bad/shininess.toml:6:13: 'objects[0].material.shininess' = -2 is out of range"),
-              std::string::npos)
+    EXPECT_NE(e.find("bad/unknown.toml:3:1: unknown key 'objects[0].shininess'"), std::string::npos)
+        << e;
+    EXPECT_NE(
+        e.find("bad/shininess.toml:6:13: 'objects[0].material.shininess' = -2 is out of range"),
+        std::string::npos)
         << e;
     RunReport r = results();
     EXPECT_EQ(r.caseErrors.size(), 3u);
@@ -111,6 +118,25 @@ TEST_F(RunTest, ADriverImageOutsideTheBandFails) {
     write("quad.toml", "expect = \"fail\"\n" + std::string(kGoodCase));
     EXPECT_EQ(run(), 1);
     EXPECT_EQ(results().results.at(0).status, Status::unexpectedPass);
+}
+
+TEST(EveryCase, RendersOnTheReferenceAndTheAnalyticBackends) {
+    Result<std::vector<CaseFile>> files = findCaseFiles(SHADECHECK_SOURCE_CASES);
+    ASSERT_TRUE(files.ok()) << files.error().message;
+    ASSERT_GT(files->size(), 30u);
+    for (const char* name : {"reference", "analytic"}) {
+        Result<std::unique_ptr<Backend>> backend = createBackend(name);
+        ASSERT_TRUE(backend.ok()) << backend.error().message;
+        for (const CaseFile& f : *files) {
+            Result<Case> c = parseCaseFile(f.path, f.id);
+            ASSERT_TRUE(c.ok()) << c.error().message;
+            ASSERT_TRUE(loadTextures(*c).ok()) << f.path;
+            Result<Image> img = (*backend)->render(*c, buildGeometry(*c));
+            ASSERT_TRUE(img.ok()) << name << " " << f.id << ": " << img.error().message;
+            EXPECT_EQ(img->width, c->width) << f.id;
+            EXPECT_EQ(img->height, c->height) << f.id;
+        }
+    }
 }
 
 }  // namespace

@@ -1,0 +1,58 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "image_io.h"
+
+namespace shadecheck {
+namespace {
+
+TEST(ImageIo, PngRoundTripKeepsUnassociatedAlpha) {
+    // GL takes texels as given: a translucent texel's color must come back unpremultiplied.
+    Image img(3, 2);
+    for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
+        img.rgba[i] = 20;
+        img.rgba[i + 1] = static_cast<std::uint8_t>(i);
+        img.rgba[i + 2] = 200;
+        img.rgba[i + 3] = 102;
+    }
+    std::string path =
+        (std::filesystem::temp_directory_path() / "shadecheck-roundtrip.png").string();
+    ASSERT_TRUE(writePng(path, img).ok());
+    Result<Image> back = readPng(path);
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_EQ(back->width, 3);
+    EXPECT_EQ(back->rgba, img.rgba);
+    std::filesystem::remove(path);
+}
+
+TEST(ImageIo, MissingFileIsAnErrorNamingIt) {
+    Result<Image> r = readPng("/nonexistent/shadecheck.png");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("/nonexistent/shadecheck.png"), std::string::npos);
+}
+
+TEST(ImageIo, FileTexturesHaveTheirBottomRowFirst) {
+    Image img(1, 2);
+    img.rgba = {255, 0, 0, 255, 0, 0, 255, 255};  // top red, bottom blue
+    std::filesystem::path dir = std::filesystem::temp_directory_path() / "shadecheck-tex";
+    std::filesystem::create_directories(dir);
+    ASSERT_TRUE(writePng((dir / "t.png").string(), img).ok());
+    Case c;
+    c.path = (dir / "case.toml").string();
+    Object o;
+    Texture t;
+    t.source = FileImage{"t.png"};
+    t.format = TexelFormat::rgb;
+    o.texture = t;
+    c.objects.push_back(o);
+    ASSERT_TRUE(loadTextures(c).ok());
+    const TexelImage& texels = c.objects[0].texture->image;
+    ASSERT_EQ(texels.texels.size(), 6u);
+    EXPECT_EQ(texels.texels[2], 255);  // row 0 (t = 0) is the picture's bottom: blue
+    EXPECT_EQ(texels.texels[3], 255);  // row 1 is red
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace shadecheck
