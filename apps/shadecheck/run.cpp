@@ -112,7 +112,7 @@ class Run {
         for (const std::string& name : o_.backends) {
             out_.flush();  // a forked child must not inherit unwritten output
             Result<std::unique_ptr<BackendWorker>> w =
-                BackendWorker::start(name, cases_, kStartTimeoutSeconds);
+                BackendWorker::start(name, o_.makeBackend, cases_, kStartTimeoutSeconds);
             if (!w) {
                 out_ << "skip " << name << ": " << w.error().message << "\n";
                 report_.skippedBackends.push_back({name, w.error().message});

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "worker.h"
+
 namespace shadecheck {
 
 struct RunOptions {
@@ -15,6 +17,7 @@ struct RunOptions {
     std::string filter;  // ECMAScript regex on case ids; empty: all
     bool strict = false;
     double timeoutSeconds = 60.0;  // per case and backend
+    BackendFactory makeBackend = createBackend;
 };
 
 // The process exit code: 0 nothing unexpected, 1 an unexpected result, 2 bad input.

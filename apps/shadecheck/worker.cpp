@@ -99,9 +99,9 @@ BackendInfo infoFromJson(const nlohmann::json& j) {
 }
 
 // The child: start the backend, then answer requests until the parent hangs up.
-[[noreturn]] void childMain(int fd, const std::string& name,
+[[noreturn]] void childMain(int fd, const std::string& name, const BackendFactory& factory,
                             const std::vector<PreparedCase>& cases) {
-    Result<std::unique_ptr<Backend>> backend = createBackend(name);
+    Result<std::unique_ptr<Backend>> backend = factory(name);
     if (!backend) {
         sendMessage(fd, MessageKind::startFailed, backend.error().message);
         _exit(0);
@@ -132,9 +132,10 @@ BackendInfo infoFromJson(const nlohmann::json& j) {
 }  // namespace
 
 Result<std::unique_ptr<BackendWorker>> BackendWorker::start(const std::string& backendName,
+                                                            const BackendFactory& factory,
                                                             const std::vector<PreparedCase>& cases,
                                                             double startTimeoutSeconds) {
-    std::unique_ptr<BackendWorker> w(new BackendWorker(backendName, cases));
+    std::unique_ptr<BackendWorker> w(new BackendWorker(backendName, factory, cases));
     Result<bool> ok = w->spawn(startTimeoutSeconds);
     if (!ok) return ok.error();
     return w;
@@ -163,7 +164,7 @@ Result<bool> BackendWorker::spawn(double startTimeoutSeconds) {
             fd = 3;
         }
         close_range(4, ~0u, 0);
-        childMain(fd, name_, cases_);
+        childMain(fd, name_, factory_, cases_);
     }
     close(fds[1]);
     pid_ = pid;

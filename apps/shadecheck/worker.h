@@ -4,6 +4,7 @@
 
 #include <sys/types.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +19,9 @@ struct PreparedCase {
     SceneGeometry geometry;
 };
 
+// Starts a backend by name: createBackend, or a test's own.
+using BackendFactory = std::function<Result<std::unique_ptr<Backend>>(const std::string& name)>;
+
 struct RenderReply {
     enum class Kind { image, unsupported, error, crash, timeout };
     Kind kind = Kind::error;
@@ -30,6 +34,7 @@ class BackendWorker {
   public:
     // Forks a child that starts the backend; an error says why it could not start.
     static Result<std::unique_ptr<BackendWorker>> start(const std::string& backendName,
+                                                        const BackendFactory& factory,
                                                         const std::vector<PreparedCase>& cases,
                                                         double startTimeoutSeconds);
     ~BackendWorker();
@@ -43,13 +48,14 @@ class BackendWorker {
     RenderReply render(std::size_t index, double timeoutSeconds);
 
   private:
-    BackendWorker(std::string name, const std::vector<PreparedCase>& cases)
-        : name_(std::move(name)), cases_(cases) {}
+    BackendWorker(std::string name, BackendFactory factory, const std::vector<PreparedCase>& cases)
+        : name_(std::move(name)), factory_(std::move(factory)), cases_(cases) {}
     Result<bool> spawn(double startTimeoutSeconds);
     void stop(bool kill);
     std::string reapReason();
 
     std::string name_;
+    BackendFactory factory_;
     const std::vector<PreparedCase>& cases_;
     BackendInfo info_;
     pid_t pid_ = -1;

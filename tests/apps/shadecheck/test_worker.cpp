@@ -1,0 +1,124 @@
+// Isolation: a backend that crashes or hangs costs one case, and the worker comes back.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "raster.h"
+#include "results_json.h"
+#include "run.h"
+#include "worker.h"
+
+namespace shadecheck {
+namespace {
+
+// Renders the reference's own image, but crashes on a case whose summary says "crash" and hangs on
+// one that says "hang": a driver's worst behaviour, on demand.
+class MisbehavingBackend final : public Backend {
+  public:
+    MisbehavingBackend() {
+        info_.name = "misbehaving";
+        info_.api = "test";
+        info_.renderer = "a backend that crashes and hangs on demand";
+    }
+    const BackendInfo& describe() const override { return info_; }
+    std::optional<std::string> unsupportedReason(const Case& c) const override {
+        if (c.summary == "skip") return "this backend cannot draw it";
+        return std::nullopt;
+    }
+    Result<Image> render(const Case& c, const SceneGeometry& g) override {
+        if (c.summary == "crash") raise(SIGSEGV);
+        if (c.summary == "hang")
+            for (;;) pause();
+        if (c.summary == "error") return Error{"the driver said no"};
+        return renderReference(c, g, info_.precision).nominalImage();  // a conformant image
+    }
+
+  private:
+    BackendInfo info_;
+};
+
+Result<std::unique_ptr<Backend>> makeBackend(const std::string& name) {
+    if (name == "misbehaving") return std::unique_ptr<Backend>(new MisbehavingBackend);
+    return createBackend(name);
+}
+
+PreparedCase prepared(const std::string& summary) {
+    PreparedCase pc;
+    pc.c.summary = summary;
+    pc.c.width = 4;
+    pc.c.height = 2;
+    return pc;
+}
+
+TEST(Worker, CrashAndTimeoutCostOneCaseAndTheWorkerRestarts) {
+    std::vector<PreparedCase> cases = {prepared("fine"), prepared("crash"), prepared("hang"),
+                                       prepared("error"), prepared("skip")};
+    auto w = BackendWorker::start("misbehaving", makeBackend, cases, 10.0);
+    ASSERT_TRUE(w.ok()) << w.error().message;
+    BackendWorker& worker = **w;
+    EXPECT_EQ(worker.info().name, "misbehaving");
+
+    RenderReply fine = worker.render(0, 10.0);
+    ASSERT_EQ(fine.kind, RenderReply::Kind::image);
+    EXPECT_EQ(fine.image.width, 4);
+
+    RenderReply crash = worker.render(1, 10.0);
+    EXPECT_EQ(crash.kind, RenderReply::Kind::crash);
+    EXPECT_NE(crash.message.find("signal 11"), std::string::npos) << crash.message;
+
+    RenderReply hang = worker.render(2, 0.5);
+    EXPECT_EQ(hang.kind, RenderReply::Kind::timeout);
+    EXPECT_GE(hang.timeMs, 450.0);
+
+    EXPECT_EQ(worker.render(3, 10.0).kind, RenderReply::Kind::error);
+    RenderReply skip = worker.render(4, 10.0);
+    EXPECT_EQ(skip.kind, RenderReply::Kind::unsupported);
+    EXPECT_EQ(skip.message, "this backend cannot draw it");
+    EXPECT_EQ(worker.render(0, 10.0).kind, RenderReply::Kind::image);  // restarted after both
+}
+
+TEST(Worker, ABackendThatCannotStartSaysWhy) {
+    std::vector<PreparedCase> cases;
+    auto w = BackendWorker::start("no-such-backend", makeBackend, cases, 10.0);
+    ASSERT_FALSE(w.ok());
+    EXPECT_NE(w.error().message.find("unknown backend"), std::string::npos) << w.error().message;
+}
+
+TEST(Worker, ARunWithACrashingCaseStillWritesEveryResult) {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / "shadecheck-crash-run";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "cases");
+    for (const char* name : {"a_fine", "b_crash", "c_fine"}) {
+        std::string summary = std::string(name).substr(2);
+        std::ofstream(dir / "cases" / (std::string(name) + ".toml"))
+            << "summary = \"" << summary
+            << "\"\n[image]\nwidth = 4\nheight = 2\n[[objects]]\nshape = \"quad\"\n";
+    }
+    RunOptions o;
+    o.casesDir = (dir / "cases").string();
+    o.outDir = (dir / "out").string();
+    o.backends = {"misbehaving"};
+    o.makeBackend = makeBackend;
+    std::ostringstream out, err;
+    EXPECT_EQ(runCases(o, out, err), 1) << out.str() << err.str();
+    std::ifstream in(dir / "out" / "results.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    Result<RunReport> r = parseResultsJson(text.str());
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_EQ(r->results.size(), 3u);
+    EXPECT_EQ(r->results[0].status, Status::pass);
+    EXPECT_EQ(r->results[1].status, Status::crash);
+    EXPECT_NE(r->results[1].reason.find("signal 11"), std::string::npos);
+    EXPECT_EQ(r->results[2].status, Status::pass);  // the worker came back
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace shadecheck
