@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "scenes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,6 +14,9 @@
 
 namespace shadecheck {
 namespace {
+
+using test::orthoCase;
+using test::quad;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -310,27 +315,6 @@ TEST(AnalyticSphere, TexcoordsFollowTheUvSphereOfTheTessellation) {
 }
 
 // --- (d) Images: an orthographic camera whose view volume is [-1, 1]^2, from z = 2.
-
-Case orthoCase(int w, int h) {
-    Case c;
-    c.width = w;
-    c.height = h;
-    Orthographic o;
-    o.near = 0.5;
-    o.far = 10.0;
-    c.camera.projection = o;
-    c.camera.eye = {0, 0, 2};
-    c.camera.center = {0, 0, 0};
-    return c;
-}
-
-Object quad(Vec2d size, Vec3d at, Vec4d color) {
-    Object o;
-    o.shape = Quad{size, Diagonal::bottomLeftToTopRight};
-    o.transform.translate = at;
-    o.color = color;
-    return o;
-}
 
 int unorm8(double v) {
     return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));

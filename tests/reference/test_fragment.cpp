@@ -2,6 +2,8 @@
 // texturing and perspective correction, checked against closed forms computed here.
 #include <gtest/gtest.h>
 
+#include "scenes.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -12,16 +14,8 @@
 namespace shadecheck {
 namespace {
 
-// An orthographic view of [-1, 1]^2 looking down -z.
-Case orthoCase(int w, int h) {
-    Case c;
-    c.width = w;
-    c.height = h;
-    c.camera.projection = Orthographic{-1, 1, -1, 1, 0.5, 10};
-    c.camera.eye = {0, 0, 2};
-    c.camera.center = {0, 0, 0};
-    return c;
-}
+using test::orthoCase;
+using test::quad;
 
 std::size_t band_center(const BandImage& b) {
     return b.index(b.width / 2, b.height / 2) * 4;
@@ -30,6 +24,24 @@ std::size_t band_center(const BandImage& b) {
 Texture withTexels(Texture t) {
     t.image = generateTexels(t);
     return t;
+}
+
+// A plane receding from a perspective camera, textured with t.
+Case recedingPlane(Texture t) {
+    Case c;
+    c.width = c.height = 32;
+    c.camera.projection = Perspective{60.0, 0.5, 50.0};
+    c.camera.eye = {0, 1, 2};
+    c.camera.center = {0, 0, -3};
+    Object o;
+    o.shape = Quad{{2, 8}, Diagonal::bottomLeftToTopRight};
+    o.transform.rotateDegrees = -90;
+    o.transform.rotateAxis = {1, 0, 0};
+    o.transform.translate = {0, 0, -3};
+    t.wrapS = t.wrapT = TextureWrap::clampToEdge;
+    o.texture = withTexels(t);
+    c.objects.push_back(o);
+    return c;
 }
 
 TEST(Fragment, SpotConeEdgeOnAPlaneLiesAtItsRadius) {
@@ -100,24 +112,13 @@ TEST(Fragment, PerspectiveTexcoordsAreTheLecturesRationalFunction) {
     // clip(s, t) = c0 + s c1 + t c2, the window point (x', y') in NDC satisfies
     // x' w = x and y' w = y, two equations linear in (s, t); Cramer's rule gives s as a
     // ratio whose x' y' terms cancel.
-    Case c;
-    c.width = c.height = 32;
-    c.camera.projection = Perspective{60.0, 0.5, 50.0};
-    c.camera.eye = {0, 1, 2};
-    c.camera.center = {0, 0, -3};
-    Object o;
-    o.shape = Quad{{2, 8}, Diagonal::bottomLeftToTopRight};
-    o.transform.rotateDegrees = -90;
-    o.transform.rotateAxis = {1, 0, 0};
-    o.transform.translate = {0, 0, -3};
     Texture t;
     t.source = GradientImage{{0, 0, 0, 1}, {1, 0, 0, 1}, {0, 0, 0, 1}, {1, 0, 0, 1}};
     t.width = 256;
     t.height = 1;
-    t.wrapS = t.wrapT = TextureWrap::clampToEdge;
     t.envMode = TextureEnvMode::replace;
-    o.texture = withTexels(t);
-    c.objects.push_back(o);
+    Case c = recedingPlane(t);
+    const Object& o = c.objects[0];
     BandImage band = renderReference(c, buildGeometry(c), PrecisionProfile{});
 
     CameraMatrices m = cameraMatrices(c.camera, c.width, c.height);
@@ -144,23 +145,11 @@ TEST(Fragment, PerspectiveTexcoordsAreTheLecturesRationalFunction) {
 }
 
 TEST(Fragment, AffineInterpolationDiffersFromPerspectiveOnARecedingPlane) {
-    Case c;
-    c.width = c.height = 32;
-    c.camera.projection = Perspective{60.0, 0.5, 50.0};
-    c.camera.eye = {0, 1, 2};
-    c.camera.center = {0, 0, -3};
-    Object o;
-    o.shape = Quad{{2, 8}, Diagonal::bottomLeftToTopRight};
-    o.transform.rotateDegrees = -90;
-    o.transform.rotateAxis = {1, 0, 0};
-    o.transform.translate = {0, 0, -3};
     Texture t;
     t.source = GradientImage{{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 1, 0, 1}, {0, 1, 0, 1}};  // ramp in t
     t.width = 1;
     t.height = 256;
-    t.wrapS = t.wrapT = TextureWrap::clampToEdge;
-    o.texture = withTexels(t);
-    c.objects.push_back(o);
+    Case c = recedingPlane(t);
     BandImage perspective = renderReference(c, buildGeometry(c), PrecisionProfile{});
     c.render.texcoordInterpolation = TexcoordInterpolation::affine;
     BandImage affine = renderReference(c, buildGeometry(c), PrecisionProfile{});

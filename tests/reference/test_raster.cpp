@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "scenes.h"
+
 #include <cmath>
 
 #include "camera.h"
@@ -8,30 +10,11 @@
 namespace shadecheck {
 namespace {
 
+using test::orthoCase;
+using test::quad;
+
 PrecisionProfile profile() {
     return PrecisionProfile{};
-}
-
-// An orthographic camera whose view volume is [-1, 1]^2, looking down -z from z = 2.
-Case orthoCase(int w, int h) {
-    Case c;
-    c.width = w;
-    c.height = h;
-    Orthographic o;
-    o.near = 0.5;
-    o.far = 10.0;
-    c.camera.projection = o;
-    c.camera.eye = {0, 0, 2};
-    c.camera.center = {0, 0, 0};
-    return c;
-}
-
-Object quad(Vec2d size, Vec3d at, Vec4d color) {
-    Object o;
-    o.shape = Quad{size, Diagonal::bottomLeftToTopRight};
-    o.transform.translate = at;
-    o.color = color;
-    return o;
 }
 
 BandImage render(const Case& c) {
