@@ -165,7 +165,6 @@ class Rasterizer {
             f.texcoord.x += tw[i] * a.texcoord.x;
             f.texcoord.y += tw[i] * a.texcoord.y;
         }
-        tangentFrame(v, f);
         return f;
     }
 
@@ -187,13 +186,15 @@ class Rasterizer {
         FragmentInputs f, fx, fy;
     };
     Neighbourhood neighbourhood(const std::array<WindowVertex, 3>& v, const double (&b)[3],
-                                double area, int x, int y, bool front) const {
+                                double area, int x, int y, const Object& object, bool front) const {
         auto at = [&](double px, double py) {
             double bb[3] = {edge(v[1], v[2], px, py) / area, edge(v[2], v[0], px, py) / area,
                             edge(v[0], v[1], px, py) / area};
             return interpolate(v, bb, front);
         };
-        return {interpolate(v, b, front), at(x + 1.5, y + 0.5), at(x + 0.5, y + 1.5)};
+        Neighbourhood n{interpolate(v, b, front), at(x + 1.5, y + 0.5), at(x + 0.5, y + 1.5)};
+        if (object.normalMap) tangentFrame(v, n.f);
+        return n;
     }
 
     // How a pixel center relates to one triangle.
@@ -235,10 +236,14 @@ class Rasterizer {
         auto highest = [&](double a, double b, double c) {
             return std::ceil(std::max({a, b, c}) + margin);
         };
-        int x0 = std::max(0, static_cast<int>(lowest(v[0].x, v[1].x, v[2].x)));
-        int x1 = std::min(c_.width - 1, static_cast<int>(highest(v[0].x, v[1].x, v[2].x)));
-        int y0 = std::max(0, static_cast<int>(lowest(v[0].y, v[1].y, v[2].y)));
-        int y1 = std::min(c_.height - 1, static_cast<int>(highest(v[0].y, v[1].y, v[2].y)));
+        // The bounding box within the viewport (clamped before the conversion to int).
+        auto pixel = [](double coordinate, int size) {
+            return static_cast<int>(std::clamp(coordinate, 0.0, static_cast<double>(size - 1)));
+        };
+        int x0 = pixel(lowest(v[0].x, v[1].x, v[2].x), c_.width);
+        int x1 = pixel(highest(v[0].x, v[1].x, v[2].x), c_.width);
+        int y0 = pixel(lowest(v[0].y, v[1].y, v[2].y), c_.height);
+        int y1 = pixel(highest(v[0].y, v[1].y, v[2].y), c_.height);
 
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
@@ -263,7 +268,7 @@ class Rasterizer {
                 // The depth test against the cleared 1.0 (GL_LESS), and the depth range.
                 if (c_.render.depthTest && !(depth >= 0.0 && depth < 1.0)) continue;
                 std::size_t p = band_.index(x, c_.height - 1 - y);
-                auto inputs = [&] { return neighbourhood(v, b, area, x, y, front); };
+                auto inputs = [&] { return neighbourhood(v, b, area, x, y, object, front); };
                 if (pass_ == Pass::nominal)
                     nominalFragment(p, depth, cov, inputs, object, front);
                 else
