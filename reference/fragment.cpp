@@ -53,6 +53,17 @@ double texcoordError(double v, double vx, double vy, double positionError, doubl
     return slope(v, vx, vy) * positionError + kInterpolationOps * eps * (std::abs(v) + 1.0);
 }
 
+// The band of a texture's sample at the fragment.
+TexelBand textureBand(const Texture& t, const FragmentInputs& f, const FragmentInputs& fx,
+                      const FragmentInputs& fy, double positionError, const PrecisionProfile& p) {
+    const double eps = p.relativeError;
+    return sampleTextureBand(
+        t, f.texcoord.x, f.texcoord.y,
+        texcoordError(f.texcoord.x, fx.texcoord.x, fy.texcoord.x, positionError, eps),
+        texcoordError(f.texcoord.y, fx.texcoord.y, fy.texcoord.y, positionError, eps),
+        texelsPerPixel(t, f, fx, fy), p.subtexelBits);
+}
+
 const Texture* textureOf(const Object& o) {
     return o.texture && !o.texture->image.texels.empty() ? &*o.texture : nullptr;
 }
@@ -137,11 +148,7 @@ FragmentBand FragmentStage::band(const Object& o, bool front, const FragmentInpu
         Vec3<Interval> n = unit(uncertain(f.nEye, fx.nEye, fy.nEye, positionError, eps)) *
                            Interval(front ? 1.0 : -1.0);
         if (const Texture* map = normalMapOf(o)) {
-            TexelBand c = sampleTextureBand(
-                *map, f.texcoord.x, f.texcoord.y,
-                texcoordError(f.texcoord.x, fx.texcoord.x, fy.texcoord.x, positionError, eps),
-                texcoordError(f.texcoord.y, fx.texcoord.y, fy.texcoord.y, positionError, eps),
-                texelsPerPixel(*map, f, fx, fy), precision_.subtexelBits);
+            TexelBand c = textureBand(*map, f, fx, fy, positionError, precision_);
             auto component = [&](int k) { return Interval(2 * c.lo[k] - 1, 2 * c.hi[k] - 1, eps); };
             n = mappedNormal(n, f.tangent, f.bitangent,
                              Vec3<Interval>{component(0), component(1), component(2)});
@@ -170,11 +177,7 @@ FragmentBand FragmentStage::band(const Object& o, bool front, const FragmentInpu
     FragmentBand out;
     out.textureAmbiguous = textureAmbiguous;
     if (const Texture* t = textureOf(o)) {
-        TexelBand texel = sampleTextureBand(
-            *t, f.texcoord.x, f.texcoord.y,
-            texcoordError(f.texcoord.x, fx.texcoord.x, fy.texcoord.x, positionError, eps),
-            texcoordError(f.texcoord.y, fx.texcoord.y, fy.texcoord.y, positionError, eps),
-            texelsPerPixel(*t, f, fx, fy), precision_.subtexelBits);
+        TexelBand texel = textureBand(*t, f, fx, fy, positionError, precision_);
         out.textureAmbiguous = out.textureAmbiguous || texel.ambiguous;
         // All values are >= 0, so the environment is monotone in each input.
         priLo = textureEnvironment(t->envMode, t->format, priLo, texel.lo);

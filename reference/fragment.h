@@ -9,11 +9,10 @@
 
 #include "lighting.h"
 #include "precision.h"
+#include "texture.h"
 #include "vertex_stage.h"
 
 namespace shadecheck {
-
-using Rgba = std::array<double, 4>;
 
 // A fragment's inputs, interpolated from its triangle's vertices.
 struct FragmentInputs {
