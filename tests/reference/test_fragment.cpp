@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "camera.h"
+#include "judge.h"
 #include "raster.h"
 #include "texture.h"
 
@@ -211,6 +212,48 @@ TEST(Fragment, NormalMapOfTheFlatNormalChangesNothing) {
     c.objects[0].normalMap.reset();
     BandImage without = renderReference(c, buildGeometry(c), PrecisionProfile{});
     EXPECT_GT(toward.nominal[band_center(toward)], without.nominal[band_center(without)] + 0.1f);
+}
+
+}  // namespace
+}  // namespace shadecheck
+
+namespace shadecheck {
+namespace {
+
+TEST(Fragment, APixelOnATexelBoundaryHasTheTextureCause) {
+    // A 2 x 1 NEAREST texture, black and white, across an 8-pixel-wide quad: the pixel
+    // centers never fall on s = 1/2 exactly, but with 2 subtexel bits the boundary is
+    // within the coordinate error of the pixels next to it.
+    Case c = orthoCase(8, 1);
+    Object o = quad({2, 2}, {0, 0, 0}, {1, 1, 1, 1});
+    Texture t;
+    t.source = CheckerImage{2, 1, {0, 0, 0, 1}, {1, 1, 1, 1}};
+    t.width = 2;
+    t.height = 1;
+    t.magFilter = t.minFilter = TextureFilter::nearest;
+    t.wrapS = t.wrapT = TextureWrap::clampToEdge;  // no wrap-around at s = 0
+    o.texture = withTexels(t);
+    c.objects.push_back(o);
+    PrecisionProfile coarse;
+    coarse.subtexelBits = 2;
+    BandImage band = renderReference(c, buildGeometry(c), coarse);
+    // Pixel x samples u = 2 (x + 0.5) / 8, off by up to 1/4 texel: 3 and 4 straddle u = 1.
+    std::size_t left = band.index(3, 0), right = band.index(4, 0), clear = band.index(1, 0);
+    EXPECT_EQ(band.widest[left], Cause::texture);
+    EXPECT_EQ(band.widest[right], Cause::texture);
+    EXPECT_FLOAT_EQ(band.lo[left * 4], 0.f);  // either texel
+    EXPECT_FLOAT_EQ(band.hi[left * 4], 1.f);
+    EXPECT_NE(band.widest[clear], Cause::texture);
+    // A driver that picked the wrong texel far from the boundary fails with that cause
+    // (color: the texture was not ambiguous there), next to it passes.
+    Image driver = band.nominalImage();
+    driver.pixel(3, 0)[0] = driver.pixel(3, 0)[1] = driver.pixel(3, 0)[2] = 255;
+    Judgement j = *judge(band, driver, JudgeMode::band);
+    EXPECT_TRUE(j.pass());
+    driver.pixel(1, 0)[0] = 255;
+    j = *judge(band, driver, JudgeMode::band);
+    EXPECT_EQ(j.pixelsOutsideBand, 1u);
+    EXPECT_EQ(j.cause[band.index(1, 0)], Cause::color);
 }
 
 }  // namespace
