@@ -1,6 +1,6 @@
 # One ctest test per case and backend: `shadecheck run` on that case alone, so that a
 # failure names its case, and the test's folder keeps its report.
-set(SHADECHECK_CONFORMANCE_BACKENDS "gl-llvmpipe;gl-softpipe" CACHE STRING
+set(SHADECHECK_CONFORMANCE_BACKENDS "gl-llvmpipe;gl-softpipe;gl-zink" CACHE STRING
     "Backends that get a ctest test per case")
 
 file(GLOB_RECURSE case_files CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/cases"

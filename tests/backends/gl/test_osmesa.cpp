@@ -1,11 +1,14 @@
-// Known-answer tests of the OSMesa backends: scenes simple enough that the lighting equation
+// Known-answer tests of the GL backends, OSMesa (gl-llvmpipe, gl-softpipe) and EGL (gl-zink),
+// which share their fixed-function drawing: scenes simple enough that the lighting equation
 // (GL 2.1 section 2.14.1) can be worked out by hand, here in the comments.
 //
 // Mesa loads one Gallium driver per process, so each test must run in its own process: ctest
 // does that (gtest_discover_tests). Run by hand, filter to one driver a run:
 //   test_gl_osmesa --gtest_filter='*llvmpipe*:CreateOsmesaBackend.*'
 //   test_gl_osmesa --gtest_filter='*softpipe*'
+//   test_gl_osmesa --gtest_filter='*zink*'
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -20,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "egl_backend.h"
 #include "osmesa_backend.h"
 #include "texture.h"
 
@@ -121,10 +125,46 @@ TEST(CreateOsmesaBackend, RejectsASecondDriverInOneProcess) {
         << second.error().message;
 }
 
-class OsmesaDriver : public ::testing::TestWithParam<std::string> {
+// gl-zink sets what zink over lavapipe needs before EGL starts, and removes its private
+// XDG_RUNTIME_DIR once Mesa has started (it is needed only then; workers end with _exit).
+TEST(CreateEglZinkBackend, SetsTheDriverEnvironment) {
+    auto backend = createEglZinkBackend();
+    ASSERT_TRUE(backend.ok()) << backend.error().message;
+    EXPECT_EQ(backend.value()->describe().name, "gl-zink");
+    const char* software = std::getenv("LIBGL_ALWAYS_SOFTWARE");
+    const char* override = std::getenv("MESA_LOADER_DRIVER_OVERRIDE");
+    const char* runtimeDir = std::getenv("XDG_RUNTIME_DIR");
+    ASSERT_NE(software, nullptr);
+    ASSERT_NE(override, nullptr);
+    ASSERT_NE(runtimeDir, nullptr);
+    EXPECT_STREQ(software, "1");
+    EXPECT_STREQ(override, "zink");
+    EXPECT_NE(std::string(runtimeDir).find("shadecheck-xdg-"), std::string::npos) << runtimeDir;
+    EXPECT_EQ(access(runtimeDir, F_OK), -1) << runtimeDir << " was left behind";
+}
+
+// An OSMesa and an EGL context in one process share libglapi's current context: each backend
+// makes its own current again before every case, so they can take turns.
+TEST(CreateEglZinkBackend, TakesTurnsWithAnOsmesaContext) {
+    auto llvmpipe = createOsmesaBackend("llvmpipe");
+    ASSERT_TRUE(llvmpipe.ok()) << llvmpipe.error().message;
+    auto zink = createEglZinkBackend();
+    ASSERT_TRUE(zink.ok()) << zink.error().message;
+    Case c = orthoCase(8, 6);
+    SceneGeometry geometry;
+    addQuad(geometry, 0, -1.0f, -1.0f, 1.0f, 1.0f, 0.0f, {0.25f, 0.5f, 0.75f, 1.0f});
+    for (Backend* backend : {zink->get(), llvmpipe->get(), zink->get(), llvmpipe->get()}) {
+        auto image = backend->render(c, geometry);
+        ASSERT_TRUE(image.ok()) << image.error().message;
+        EXPECT_TRUE(allPixelsAre(*image, {64, 128, 191, 255})) << backend->describe().name;
+    }
+}
+
+class GlDriver : public ::testing::TestWithParam<std::string> {
   protected:
     void SetUp() override {
-        auto started = createOsmesaBackend(GetParam());
+        auto started =
+            GetParam() == "zink" ? createEglZinkBackend() : createOsmesaBackend(GetParam());
         ASSERT_TRUE(started.ok()) << started.error().message;
         backend_ = std::move(started.value());
     }
@@ -138,14 +178,15 @@ class OsmesaDriver : public ::testing::TestWithParam<std::string> {
     std::unique_ptr<Backend> backend_;
 };
 
-TEST_P(OsmesaDriver, DescribesTheRequestedDriver) {
+TEST_P(GlDriver, DescribesTheRequestedDriver) {
     const BackendInfo& info = backend_->describe();
     EXPECT_EQ(info.name, "gl-" + GetParam());
     EXPECT_EQ(info.api, "opengl");
     EXPECT_EQ(info.driver, GetParam());
     EXPECT_NE(info.renderer.find(GetParam()), std::string::npos) << info.renderer;
     EXPECT_NE(info.version.find("Compatibility Profile"), std::string::npos) << info.version;
-    // GL 2.1 asks SUBPIXEL_BITS >= 4; llvmpipe snaps to 1/256 pixel.
+    // GL 2.1 asks SUBPIXEL_BITS >= 4; llvmpipe snaps to 1/256 pixel. zink reports 4 though
+    // lavapipe underneath snaps to 1/256 too: the profile takes what the driver claims.
     EXPECT_GE(info.precision.subpixelBits, 4);
     if (GetParam() == "llvmpipe") {
         EXPECT_EQ(info.precision.subpixelBits, 8);
@@ -158,7 +199,7 @@ TEST_P(OsmesaDriver, DescribesTheRequestedDriver) {
 }
 
 // Lighting off: the color array's color, converted to UNORM8 (GL 2.1 section 2.14.9).
-TEST_P(OsmesaDriver, UnlitQuadIsItsColor) {
+TEST_P(GlDriver, UnlitQuadIsItsColor) {
     Case c = orthoCase(16, 12);
     SceneGeometry geometry;
     addQuad(geometry, 0, -1.0f, -1.0f, 1.0f, 1.0f, 0.0f, {0.25f, 0.5f, 0.75f, 1.0f});
@@ -174,7 +215,7 @@ TEST_P(OsmesaDriver, UnlitQuadIsItsColor) {
 //   c = e_m + a_m a_s + d_m d_0 (n . l) = 0 + (0, 0, 0)(0.2, 0.2, 0.2) + (0.5, 0.25, 1) * 1 * 1
 //     = (0.5, 0.25, 1.0), alpha = d_m's alpha = 1;
 // in 8-bit units (127.5, 63.75, 255, 255), allowed 1 LSB either way.
-TEST_P(OsmesaDriver, LitQuadUnderEyeLight) {
+TEST_P(GlDriver, LitQuadUnderEyeLight) {
     Case c = orthoCase(16, 16);
     c.render.lighting = true;
     c.lightModel.ambient = {0.2, 0.2, 0.2, 1.0};
@@ -192,7 +233,7 @@ TEST_P(OsmesaDriver, LitQuadUnderEyeLight) {
 
 // The Image's row 0 is the top: a quad over world y in [0, 1] (window rows h/2 .. h-1 from
 // the bottom) colors Image rows 0 .. h/2-1. The edge y = 0 lies between pixel centers.
-TEST_P(OsmesaDriver, RowZeroIsTheTopRow) {
+TEST_P(GlDriver, RowZeroIsTheTopRow) {
     Case c = orthoCase(10, 8);
     c.background = {0.0, 0.0, 1.0, 1.0};
     SceneGeometry geometry;
@@ -209,7 +250,7 @@ TEST_P(OsmesaDriver, RowZeroIsTheTopRow) {
 //   B, C: no light: a_m a_s = 0.4 -> (102, 102, 102); were light 0 still on, red would be 255.
 //   C: same size as A, depth test on, its quad behind A's (window z 0.75 against 0.25): it
 //   shows only if the depth buffer was cleared.
-TEST_P(OsmesaDriver, ReusesTheContextWithoutLeakingState) {
+TEST_P(GlDriver, ReusesTheContextWithoutLeakingState) {
     Material white;
     white.ambient = {1.0, 1.0, 1.0, 1.0};
     white.diffuse = {1.0, 1.0, 1.0, 1.0};
@@ -253,7 +294,7 @@ TEST_P(OsmesaDriver, ReusesTheContextWithoutLeakingState) {
 // half of the viewport.
 //   eye light (0, 0, 1, 0):   n . l = cos 60 = 0.5, c = 0.8 * 0.5 = 0.4 -> 102;
 //   world light (0, 0, 1, 0): l = n in eye space too, n . l = 1, c = 0.8 -> 204.
-TEST_P(OsmesaDriver, LightSpaceChoosesTheModelview) {
+TEST_P(GlDriver, LightSpaceChoosesTheModelview) {
     const double angle = 60.0 * std::acos(-1.0) / 180.0;
     Case c = orthoCase(32, 16);
     c.camera.center = {-std::sin(angle), 0.0, -std::cos(angle)};
@@ -276,7 +317,7 @@ TEST_P(OsmesaDriver, LightSpaceChoosesTheModelview) {
 }
 
 // Malformed input and GL errors are Errors naming the cause; the next case still renders.
-TEST_P(OsmesaDriver, ReportsErrorsAndRecovers) {
+TEST_P(GlDriver, ReportsErrorsAndRecovers) {
     Case c = orthoCase(8, 8);
     SceneGeometry geometry;
     addQuad(geometry, 0, -1.0f, -1.0f, 1.0f, 1.0f, 0.0f, {1.0f, 1.0f, 1.0f, 1.0f});
@@ -359,7 +400,7 @@ Case texturedCase(int size, const Texture& tex) {
 
 // NEAREST, each quadrant its texel exactly, whatever GL_UNPACK_ALIGNMENT the rows come with:
 // with 4 (or 8) each 6-byte RGB row is padded to 8 bytes, with 1 and 2 it is not.
-TEST_P(OsmesaDriver, NearestMagnificationShowsEachTexel) {
+TEST_P(GlDriver, NearestMagnificationShowsEachTexel) {
     for (int alignment : {1, 2, 4, 8}) {
         const Case c = texturedCase(16, twoByTwoTexture(TextureFilter::nearest, alignment));
         SceneGeometry geometry;
@@ -376,7 +417,7 @@ TEST_P(OsmesaDriver, NearestMagnificationShowsEachTexel) {
 //   Each value must also lie in the band of sampleTextureBand at 8 subtexel bits, widened to
 // the neighbouring integers (the UNORM8 conversion), with s and t off by up to 1/256 pixel
 // (vertex snapping) plus float32 interpolation.
-TEST_P(OsmesaDriver, LinearMagnificationIsBilinear) {
+TEST_P(GlDriver, LinearMagnificationIsBilinear) {
     const std::array<std::pair<int, int>, 4> runs = {{{16, 1}, {16, 4}, {50, 4}, {97, 1}}};
     for (const auto& [size, alignment] : runs) {
         const Texture tex = twoByTwoTexture(TextureFilter::linear, alignment);
@@ -419,7 +460,7 @@ TEST_P(OsmesaDriver, LinearMagnificationIsBilinear) {
 
 // MODULATE (table 3.21, RGB): C = Cf Ct, A = Af. A vertex color of one half halves every
 // texel; alpha is the fragment's. REPLACE: C = Ct, A = Af, the vertex color unseen.
-TEST_P(OsmesaDriver, TextureEnvironmentModulateAndReplace) {
+TEST_P(GlDriver, TextureEnvironmentModulateAndReplace) {
     Case c = texturedCase(16, twoByTwoTexture(TextureFilter::nearest, 4));
     SceneGeometry geometry;
     addQuad(geometry, 0, -1.0f, -1.0f, 1.0f, 1.0f, 0.0f, {0.5f, 0.5f, 0.5f, 0.75f});
@@ -438,7 +479,7 @@ TEST_P(OsmesaDriver, TextureEnvironmentModulateAndReplace) {
 }
 
 // RGBA: MODULATE multiplies alpha too (A = Af At), REPLACE takes the texel's (A = At).
-TEST_P(OsmesaDriver, RgbaTextureAlpha) {
+TEST_P(GlDriver, RgbaTextureAlpha) {
     Texture tex;
     tex.format = TexelFormat::rgba;
     tex.minFilter = tex.magFilter = TextureFilter::nearest;
@@ -455,7 +496,7 @@ TEST_P(OsmesaDriver, RgbaTextureAlpha) {
 
 // A texture binds for its own object's draw only: an untextured object drawn after it in the
 // same case, and the next case, show their plain color.
-TEST_P(OsmesaDriver, TexturesDoNotLeakBetweenDrawsOrCases) {
+TEST_P(GlDriver, TexturesDoNotLeakBetweenDrawsOrCases) {
     Case c = texturedCase(16, twoByTwoTexture(TextureFilter::nearest, 1));
     c.objects.push_back(Object{});  // object 1: untextured
     SceneGeometry geometry;
@@ -474,7 +515,7 @@ TEST_P(OsmesaDriver, TexturesDoNotLeakBetweenDrawsOrCases) {
 }
 
 // A texture without texels (loadTextures not run), or with a bad alignment, is an Error.
-TEST_P(OsmesaDriver, RejectsTexturesItCannotUpload) {
+TEST_P(GlDriver, RejectsTexturesItCannotUpload) {
     SceneGeometry geometry;
     addQuad(geometry, 0, -1.0f, -1.0f, 1.0f, 1.0f, 0.0f, {1.0f, 1.0f, 1.0f, 1.0f});
     Case c = texturedCase(8, Texture{});
@@ -489,7 +530,7 @@ TEST_P(OsmesaDriver, RejectsTexturesItCannotUpload) {
 }
 
 // What fixed function cannot express is a skip with a reason naming the GLSL path.
-TEST_P(OsmesaDriver, VetoesCasesThatNeedGlsl) {
+TEST_P(GlDriver, VetoesCasesThatNeedGlsl) {
     std::vector<Case> cases(6);
     cases[0].render.shadeModel = ShadeModel::phong;
     cases[1].render.texcoordInterpolation = TexcoordInterpolation::affine;
@@ -508,7 +549,8 @@ TEST_P(OsmesaDriver, VetoesCasesThatNeedGlsl) {
     EXPECT_EQ(backend_->unsupportedReason(textured), std::nullopt);
 }
 
-INSTANTIATE_TEST_SUITE_P(Gallium, OsmesaDriver, ::testing::Values("llvmpipe", "softpipe"),
+// llvmpipe and softpipe through OSMesa, zink (over lavapipe) through EGL and an FBO.
+INSTANTIATE_TEST_SUITE_P(Gallium, GlDriver, ::testing::Values("llvmpipe", "softpipe", "zink"),
                          [](const ::testing::TestParamInfo<std::string>& driver) {
                              return driver.param;
                          });
