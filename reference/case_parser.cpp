@@ -202,8 +202,10 @@ void readMaterial(TableReader& parent, const std::string& key, const toml::table
     r.color("diffuse", m.diffuse);
     r.color("specular", m.specular);
     r.color("emission", m.emission);
-    // GL rejects a shininess outside [0, 128] (GL 2.1 table 2.10).
-    r.number("shininess", m.shininess, 0.0, 128.0, "the shininess must be in [0, 128]");
+    // GL rejects a shininess outside [0, 128] (GL 2.1 table 2.10); the reference goes on to
+    // 4096 as an extension, which shaders can express and fixed function cannot.
+    r.number("shininess", m.shininess, 0.0, 4096.0,
+             "the shininess must be in [0, 128], or up to 4096 as an extension");
     r.finish();
 }
 

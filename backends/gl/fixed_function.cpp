@@ -295,8 +295,13 @@ std::optional<std::string> fixedFunctionUnsupported(const Case& c) {
     if (c.render.diffuseFalloff != DiffuseFalloff::attenuation)
         return "the lecture's 1/d diffuse falloff" + glsl;
     if (c.render.spotFactor != SpotFactor::exponent) return "the lecture's spot factor" + glsl;
-    for (const Object& object : c.objects)
+    for (const Object& object : c.objects) {
         if (object.normalMap) return "a normal map" + glsl;
+        // GL_SHININESS beyond [0, 128] is GL_INVALID_VALUE (GL 2.1 section 2.14.2).
+        for (const Material* m :
+             {&object.material, object.backMaterial ? &*object.backMaterial : nullptr})
+            if (m && m->shininess > 128.0) return "a shininess above 128 (an extension)" + glsl;
+    }
     return std::nullopt;
 }
 

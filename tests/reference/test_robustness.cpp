@@ -94,6 +94,10 @@ TEST(Robustness, ShininessZeroAndOneHundredTwentyEight) {
     m.shininess = 128.0;
     VertexColor<double> c = lit(m, l, {0, 0, -1}, {0, 0, 1});
     EXPECT_NEAR(c.primary.x, std::pow(std::cos(std::numbers::pi / 6), 128.0), 1e-15);
+    m.shininess = 1024.0;  // beyond GL's range, an extension: underflows to 0, no NaN
+    VertexColor<double> beyond = lit(m, l, {0, 0, -1}, {0, 0, 1});
+    ASSERT_TRUE(finite(beyond));
+    EXPECT_NEAR(beyond.primary.x, std::pow(std::cos(std::numbers::pi / 6), 1024.0), 1e-60);
     m.shininess = 0.0;  // 0^0 = 1 wherever n . l > 0
     EXPECT_NEAR(lit(m, l, {0, 0, -1}, {0, 0, 1}).primary.x, 1.0, 1e-12);
 }
