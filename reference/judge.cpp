@@ -31,11 +31,9 @@ Result<Judgement> judge(const BandImage& band, const Image& driver, JudgeMode mo
             error = std::max(error, std::abs(d - nominal));
             rounded = rounded && isRounded;
             if (mode == JudgeMode::band) {
-                // Either integer next to a value in the band is conformant (the UNORM
-                // conversion may round either way): one 1 LSB or more beyond it is not.
-                float beyond = std::max({0.f, 255.f * band.lo[i] - d, d - 255.f * band.hi[i]});
+                float beyond = lsbBeyondBand(driver.rgba[i], band.lo[i], band.hi[i]);
                 excess = std::max(excess, beyond);
-                inBand = inBand && beyond < 1.f;
+                inBand = inBand && withinBand(driver.rgba[i], band.lo[i], band.hi[i]);
             } else {
                 // --strict: only the correctly rounded nominal value.
                 excess = std::max(excess, isRounded ? 0.f : std::abs(d - nominal));

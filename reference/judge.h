@@ -42,6 +42,18 @@ struct Judgement {
     bool pass() const { return pixelsOutsideBand == 0; }
 };
 
+// How far (in LSB) an 8-bit driver value lies beyond the band [lo, hi] (in [0, 1]); 0
+// inside. Either integer next to a value in the band is conformant (the UNORM conversion may
+// round either way), so a value is outside when this is 1 or more.
+inline float lsbBeyondBand(int driver, float lo, float hi) {
+    float d = static_cast<float>(driver);
+    float below = 255.f * lo - d, above = d - 255.f * hi;
+    return below > 0.f ? below : above > 0.f ? above : 0.f;
+}
+inline bool withinBand(int driver, float lo, float hi) {
+    return lsbBeyondBand(driver, lo, hi) < 1.f;
+}
+
 // An error when the sizes differ.
 Result<Judgement> judge(const BandImage& band, const Image& driver, JudgeMode mode);
 

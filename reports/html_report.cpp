@@ -256,9 +256,7 @@ std::string worstPixel(const WorstPixel& w) {
     }
     html += "</tr><tr><th>driver</th>";
     for (std::size_t c = 0; c < 4; ++c) {
-        constexpr double kSlack = 1e-3;  // the band's bounds are floats
-        bool outside =
-            w.driver[c] < 255.0 * w.lo[c] - kSlack || w.driver[c] > 255.0 * w.hi[c] + kSlack;
+        bool outside = !withinBand(w.driver[c], w.lo[c], w.hi[c]);  // the judge's own rule
         html += std::string("<td class=\"n") + (outside ? " out" : "") + "\">" +
                 std::to_string(w.driver[c]) + "</td>";
     }
