@@ -34,14 +34,27 @@ std::vector<std::string> splitList(const std::string& s) {
     return out;
 }
 
-// --backends a,b,...: names, or "all" for every driver this build knows (not the reference
-// nor the analytic truth, which are no drivers to judge).
+// A name pattern with one '*' standing for any run of characters ("vk-*").
+bool matches(const std::string& pattern, const std::string& name) {
+    std::size_t star = pattern.find('*');
+    if (star == std::string::npos) return pattern == name;
+    std::string head = pattern.substr(0, star), tail = pattern.substr(star + 1);
+    return name.size() >= head.size() + tail.size() && name.starts_with(head) &&
+           name.ends_with(tail);
+}
+
+// --backends a,b,...: names, patterns such as vk-*, or "all" for every driver this build
+// knows (not the reference nor the analytic truth, which are no drivers to judge).
 Result<std::vector<std::string>> backendList(const std::string& arg) {
     std::vector<std::string> known = knownBackendNames(), names;
     for (const std::string& n : splitList(arg)) {
-        if (n == "all") {
+        if (n == "all" || n.find('*') != std::string::npos) {
+            std::size_t before = names.size();
             for (const std::string& k : known)
-                if (k != "reference" && k != "analytic") names.push_back(k);
+                if (n == "all" ? k != "reference" && k != "analytic" : matches(n, k))
+                    names.push_back(k);
+            if (names.size() == before && n != "all")
+                return Error{"--backends " + n + " matches no backend this build knows"};
             continue;
         }
         if (std::find(known.begin(), known.end(), n) == known.end()) {
