@@ -83,7 +83,8 @@ class Rasterizer {
     // nearest fragment that surely covers each pixel; the third widens each pixel's band by
     // every fragment that may be the visible one.
     void triangle(const ClipVertex (&tri)[3], const Object& object) {
-        std::vector<ClipVertex> poly = clipNearFar({tri[0], tri[1], tri[2]});
+        std::vector<ClipVertex> poly =
+            clipNearFar({tri[0], tri[1], tri[2]}, c_.render.texcoordInterpolation);
         if (poly.empty()) return;
         std::vector<Vec4d> win;
         for (const ClipVertex& v : poly) win.push_back(windowFromClip(v.clip, c_.width, c_.height));

@@ -66,7 +66,18 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t) {
             {l(a.texcoord.x, b.texcoord.x), l(a.texcoord.y, b.texcoord.y)}};
 }
 
-std::vector<ClipVertex> clipNearFar(std::vector<ClipVertex> poly) {
+std::vector<ClipVertex> clipNearFar(std::vector<ClipVertex> poly, TexcoordInterpolation texcoords) {
+    // The clipped point P = (1 - t) a + t b in clip space lies at the fraction
+    // s = t w_b / ((1 - t) w_a + t w_b) of the edge on screen.
+    auto cut = [texcoords](const ClipVertex& a, const ClipVertex& b, double t) {
+        ClipVertex p = lerp(a, b, t);
+        if (texcoords == TexcoordInterpolation::affine) {
+            double s = t * b.clip.w / ((1.0 - t) * a.clip.w + t * b.clip.w);
+            p.texcoord = {a.texcoord.x + s * (b.texcoord.x - a.texcoord.x),
+                          a.texcoord.y + s * (b.texcoord.y - a.texcoord.y)};
+        }
+        return p;
+    };
     for (double side : {1.0, -1.0}) {
         auto dist = [side](const ClipVertex& v) { return v.clip.w + side * v.clip.z; };
         std::vector<ClipVertex> out;
@@ -75,7 +86,7 @@ std::vector<ClipVertex> clipNearFar(std::vector<ClipVertex> poly) {
             const ClipVertex& b = poly[(i + 1) % poly.size()];
             double da = dist(a), db = dist(b);
             if (da >= 0.0) out.push_back(a);
-            if ((da >= 0.0) != (db >= 0.0)) out.push_back(lerp(a, b, da / (da - db)));
+            if ((da >= 0.0) != (db >= 0.0)) out.push_back(cut(a, b, da / (da - db)));
         }
         poly = std::move(out);
         if (poly.size() < 3) return {};

@@ -33,7 +33,11 @@ struct ClipVertex {
 ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t);
 
 // Clips a polygon against the near (z >= -w) and far (z <= w) planes (GL 2.1 section 2.12).
-std::vector<ClipVertex> clipNearFar(std::vector<ClipVertex> polygon);
+// With affine texture coordinates a new vertex takes the coordinate that keeps it linear in
+// screen space along the original edge (Vulkan's and GL 3's rule for noperspective).
+std::vector<ClipVertex> clipNearFar(
+    std::vector<ClipVertex> polygon,
+    TexcoordInterpolation texcoords = TexcoordInterpolation::perspective);
 
 struct VertexStage {
     CameraMatrices camera;

@@ -9,6 +9,7 @@ add_executable(test_reference
     test_raster.cpp
     test_robustness.cpp
     test_texture.cpp
+    test_vertex_stage.cpp
     test_analytic.cpp
 )
 target_link_libraries(test_reference PRIVATE shadecheck_reference GTest::gtest_main)
