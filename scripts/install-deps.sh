@@ -9,6 +9,7 @@ packages=(
     # libraries the code links
     libosmesa6-dev libegl-dev libgl1-mesa-dri libglm-dev
     libvulkan-dev mesa-vulkan-drivers glslc glslang-tools spirv-tools vulkan-tools
+    vulkan-validationlayers
     libopenimageio-dev openimageio-tools
     libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
     # tests and benchmarks
