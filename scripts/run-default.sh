@@ -7,7 +7,12 @@ bash scripts/install-deps.sh
 jobs="$(nproc)"
 cmake --preset default
 cmake --build --preset default --parallel "$jobs"
-# Exit 1 (a driver failed a case) still leaves a complete report to read.
+# A driver that fails a case (exit 1) is a finding of the run, not a failure of this
+# script: the report is complete either way. Bad input or usage (exit 2) is a failure.
 status=0
 ./build/apps/shadecheck/shadecheck run --backends all --out build/report || status=$?
+if [ "$status" -eq 1 ]; then
+    echo "run-default: some results were unexpected; the report shows which and why"
+    exit 0
+fi
 exit "$status"
