@@ -15,7 +15,8 @@ add_library(shadecheck_reference STATIC
     vec.cpp
 )
 target_include_directories(shadecheck_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shadecheck_reference PUBLIC PkgConfig::TOMLPP)
+find_package(Threads REQUIRED)
+target_link_libraries(shadecheck_reference PUBLIC PkgConfig::TOMLPP Threads::Threads)
 
 add_library(shadecheck_image_io STATIC image_io.cpp)
 target_link_libraries(shadecheck_image_io PUBLIC shadecheck_reference PRIVATE PkgConfig::OIIO)

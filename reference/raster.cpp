@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <tuple>
 #include <unordered_map>
 
 #include "fragment.h"
+#include "parallel.h"
 #include "vertex_stage.h"
 
 namespace shadecheck {
@@ -52,6 +54,12 @@ struct EdgeUse {
 
 enum class Pass { findSharedEdges, nominal, band };
 
+// A band of image rows, in GL window coordinates (y up): [begin, end).
+struct Rows {
+    int begin = 0;
+    int end = 0;
+};
+
 class Rasterizer {
   public:
     Rasterizer(const Case& c, const VertexStage& stage, const PrecisionProfile& precision)
@@ -73,21 +81,32 @@ class Rasterizer {
                     background(k);
     }
 
-    void beginPass(Pass pass) {
-        pass_ = pass;
-        sequence_ = 0;
-    }
+    void beginPass(Pass pass) { pass_ = pass; }
 
     // One primitive: clipped, its facing chosen, and rasterized as a fan. The first pass
     // finds the edges that triangles share; the second decides the nominal image and the
     // nearest fragment that surely covers each pixel; the third widens each pixel's band by
     // every fragment that may be the visible one.
-    void triangle(const ClipVertex (&tri)[3], const Object& object) {
-        std::vector<ClipVertex> poly =
-            clipNearFar({tri[0], tri[1], tri[2]}, c_.render.texcoordInterpolation);
-        if (poly.empty()) return;
+    // `sequence` is the primitive's place in the draw order; only rows in [rows.begin,
+    // rows.end) are touched, so threads given disjoint rows share the rasterizer.
+    void triangle(const std::array<const ClipVertex*, 3>& tri, const Object& object,
+                  std::size_t sequence, Rows rows) {
+        // Most triangles lie within the near and far planes: those need no clipping, and
+        // no copies of their vertices.
+        auto inside = [](const ClipVertex* v) {
+            return v->clip.w + v->clip.z >= 0.0 && v->clip.w - v->clip.z >= 0.0;
+        };
+        std::vector<ClipVertex> clipped;
+        std::vector<const ClipVertex*> poly(tri.begin(), tri.end());
+        if (!std::all_of(tri.begin(), tri.end(), inside)) {
+            clipped = clipNearFar({*tri[0], *tri[1], *tri[2]}, c_.render.texcoordInterpolation);
+            if (clipped.empty()) return;
+            poly.clear();
+            for (const ClipVertex& v : clipped) poly.push_back(&v);
+        }
         std::vector<Vec4d> win;
-        for (const ClipVertex& v : poly) win.push_back(windowFromClip(v.clip, c_.width, c_.height));
+        for (const ClipVertex* v : poly)
+            win.push_back(windowFromClip(v->clip, c_.width, c_.height));
         // The facing, from the clipped polygon's signed area (2.6), counter-clockwise front.
         double area = 0.0;
         for (std::size_t i = 0; i < win.size(); ++i) {
@@ -98,11 +117,10 @@ class Rasterizer {
         bool front = area > 0.0 || !c_.lightModel.twoSide;
         for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
             auto wv = [&](std::size_t k) {
-                return WindowVertex{win[k].x, win[k].y, win[k].z, win[k].w, &poly[k]};
+                return WindowVertex{win[k].x, win[k].y, win[k].z, win[k].w, poly[k]};
             };
-            rasterize({wv(0), wv(i), wv(i + 1)}, object, front);
+            rasterize({wv(0), wv(i), wv(i + 1)}, object, front, sequence, rows);
         }
-        ++sequence_;
     }
 
     BandImage finish() {
@@ -127,8 +145,8 @@ class Rasterizer {
 
     // Which fragment wins a pixel: the nearest with the depth test (GL_LESS, the first
     // drawn on a tie), the last drawn without it.
-    double key(double depth) const {
-        return c_.render.depthTest ? depth : -static_cast<double>(sequence_);
+    double key(double depth, std::size_t sequence) const {
+        return c_.render.depthTest ? depth : -static_cast<double>(sequence);
     }
 
     // The edge function of a -> b at p: positive on the left, twice the signed area.
@@ -206,7 +224,8 @@ class Rasterizer {
         bool byRule = true;      // the reference's own decision, with the tie rule
     };
 
-    void rasterize(std::array<WindowVertex, 3> v, const Object& object, bool front) {
+    void rasterize(std::array<WindowVertex, 3> v, const Object& object, bool front,
+                   std::size_t sequence, Rows rows) {
         double area = edge(v[0], v[1], v[2].x, v[2].y);
         if (area == 0.0 || !std::isfinite(area)) return;
         if (area < 0.0) {
@@ -243,8 +262,8 @@ class Rasterizer {
         };
         int x0 = pixel(lowest(v[0].x, v[1].x, v[2].x), c_.width);
         int x1 = pixel(highest(v[0].x, v[1].x, v[2].x), c_.width);
-        int y0 = pixel(lowest(v[0].y, v[1].y, v[2].y), c_.height);
-        int y1 = pixel(highest(v[0].y, v[1].y, v[2].y), c_.height);
+        int y0 = std::max(pixel(lowest(v[0].y, v[1].y, v[2].y), c_.height), rows.begin);
+        int y1 = std::min(pixel(highest(v[0].y, v[1].y, v[2].y), c_.height), rows.end - 1);
 
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
@@ -270,17 +289,17 @@ class Rasterizer {
                 if (c_.render.depthTest && !(depth >= 0.0 && depth < 1.0)) continue;
                 std::size_t p = band_.index(x, c_.height - 1 - y);
                 auto inputs = [&] { return neighbourhood(v, b, area, x, y, object, front); };
+                double k = key(depth, sequence);
                 if (pass_ == Pass::nominal)
-                    nominalFragment(p, depth, cov, inputs, object, front);
+                    nominalFragment(p, k, cov, inputs, object, front);
                 else
-                    bandFragment(p, depth, cov, inputs(), object, front);
+                    bandFragment(p, k, cov, inputs(), object, front);
             }
     }
 
     template <class Inputs>
-    void nominalFragment(std::size_t p, double depth, const Coverage& cov, Inputs inputs,
+    void nominalFragment(std::size_t p, double k, const Coverage& cov, Inputs inputs,
                          const Object& object, bool front) {
-        double k = key(depth);
         if (cov.surely) definiteKey_[p] = std::min(definiteKey_[p], k);
         if (!cov.byRule || !(k < nearestKey_[p])) return;
         nearestKey_[p] = k;
@@ -289,9 +308,8 @@ class Rasterizer {
         for (int ch = 0; ch < 4; ++ch) band_.nominal[p * 4 + ch] = static_cast<float>(color[ch]);
     }
 
-    void bandFragment(std::size_t p, double depth, const Coverage& cov, const Neighbourhood& n,
+    void bandFragment(std::size_t p, double k, const Coverage& cov, const Neighbourhood& n,
                       const Object& object, bool front) {
-        double k = key(depth);
         // This fragment may be the visible one: it may cover the pixel and nothing that
         // surely covers it is nearer.
         if (!(k <= definiteKey_[p] + depthTolerance_)) return;
@@ -332,7 +350,6 @@ class Rasterizer {
     double edgeTolerance_ = 0.0;
     double depthTolerance_ = 0.0;
     Pass pass_ = Pass::findSharedEdges;
-    std::size_t sequence_ = 0;
 };
 
 }  // namespace
@@ -341,23 +358,42 @@ BandImage renderReference(const Case& c, const SceneGeometry& geometry,
                           const PrecisionProfile& precision) {
     VertexStage stage = runVertexStage(c, geometry, precision);
     Rasterizer raster(c, stage, precision);
-    for (Pass pass : {Pass::findSharedEdges, Pass::nominal, Pass::band}) {
-        raster.beginPass(pass);
+    // Every primitive in draw order, over the given rows.
+    auto draw = [&](Rows rows) {
+        std::size_t sequence = 0;
         for (const Draw& d : geometry.draws)
             for (std::size_t i = d.firstVertex; i + 2 < d.firstVertex + d.vertexCount; i += 3) {
-                ClipVertex tri[3] = {stage.vertices[i], stage.vertices[i + 1],
-                                     stage.vertices[i + 2]};
+                std::array<const ClipVertex*, 3> tri = {&stage.vertices[i], &stage.vertices[i + 1],
+                                                        &stage.vertices[i + 2]};
                 // Flat shading: the provoking vertex, GL's last (section 2.14.7), or the
                 // first where the API being judged takes that one.
+                std::optional<std::array<ClipVertex, 3>> flat;
                 if (c.render.shadeModel == ShadeModel::flat) {
-                    const ClipVertex provoking =
-                        tri[precision.provokingVertex == PrecisionProfile::ProvokingVertex::last
-                                ? 2
-                                : 0];
-                    for (ClipVertex& v : tri) v.front = provoking.front, v.back = provoking.back;
+                    flat.emplace();
+                    const ClipVertex& provoking =
+                        *tri[precision.provokingVertex == PrecisionProfile::ProvokingVertex::last
+                                 ? 2
+                                 : 0];
+                    for (std::size_t k = 0; k < 3; ++k) {
+                        (*flat)[k] = *tri[k];
+                        (*flat)[k].front = provoking.front;
+                        (*flat)[k].back = provoking.back;
+                        tri[k] = &(*flat)[k];
+                    }
                 }
-                raster.triangle(tri, c.objects[d.objectIndex]);
+                raster.triangle(tri, c.objects[d.objectIndex], sequence++, rows);
             }
+    };
+    // The shared edges are found once; the nominal and band passes split the rows between
+    // the cores, each strip's pixels written by one thread only.
+    raster.beginPass(Pass::findSharedEdges);
+    draw({0, c.height});
+    for (Pass pass : {Pass::nominal, Pass::band}) {
+        raster.beginPass(pass);
+        parallelFor(static_cast<std::size_t>(c.height), 16,
+                    [&](std::size_t begin, std::size_t end) {
+                        draw({static_cast<int>(begin), static_cast<int>(end)});
+                    });
     }
     return raster.finish();
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "parallel.h"
+
 namespace shadecheck {
 
 namespace {
@@ -109,10 +111,16 @@ VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
     const LightingOptions options = LightingOptions::of(c.render);
 
     out.vertices.resize(geometry.vertices.size());
-    for (const Draw& d : geometry.draws) {
-        const Object& object = c.objects[d.objectIndex];
-        const Material& back = object.backMaterial ? *object.backMaterial : object.material;
-        for (std::size_t i = d.firstVertex; i < d.firstVertex + d.vertexCount; ++i) {
+    // Which object each vertex belongs to.
+    std::vector<std::size_t> objectOf(geometry.vertices.size(), 0);
+    for (const Draw& d : geometry.draws)
+        std::fill_n(objectOf.begin() + static_cast<std::ptrdiff_t>(d.firstVertex), d.vertexCount,
+                    d.objectIndex);
+    // Each vertex on its own: the vertices are split between the cores.
+    parallelFor(geometry.vertices.size(), 1024, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const Object& object = c.objects[objectOf[i]];
+            const Material& back = object.backMaterial ? *object.backMaterial : object.material;
             const Vertex& vx = geometry.vertices[i];
             ClipVertex& v = out.vertices[i];
             v.pEye = transform<double>(eyeFromWorld, vx.position, 1.0, 0.0);
@@ -134,7 +142,7 @@ VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
             v.front = light(object.material, 1.0);
             v.back = c.lightModel.twoSide ? light(back, -1.0) : v.front;
         }
-    }
+    });
     return out;
 }
 

@@ -6,6 +6,7 @@ add_executable(test_reference
     test_interval.cpp
     test_judge.cpp
     test_lighting.cpp
+    test_parallel.cpp
     test_raster.cpp
     test_robustness.cpp
     test_texture.cpp

@@ -1,0 +1,30 @@
+// Work split over the machine's cores: no pool, no global state; each call starts its
+// threads and joins them before it returns.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace shadecheck {
+
+// How many threads are worth starting for `items` independent items of which each thread
+// should get at least `minimumPerThread`.
+inline std::size_t workerCount(std::size_t items, std::size_t minimumPerThread) {
+    std::size_t cores = std::max<std::size_t>(1, std::thread::hardware_concurrency());
+    return std::clamp<std::size_t>(items / std::max<std::size_t>(1, minimumPerThread), 1, cores);
+}
+
+// Calls body(begin, end) on disjoint ranges covering [0, items), one range per thread.
+template <class Body>
+void parallelFor(std::size_t items, std::size_t minimumPerThread, const Body& body) {
+    std::size_t n = workerCount(items, minimumPerThread);
+    std::vector<std::thread> threads;
+    for (std::size_t k = 1; k < n; ++k)
+        threads.emplace_back([&, k] { body(items * k / n, items * (k + 1) / n); });
+    body(0, items / n);
+    for (std::thread& t : threads) t.join();
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,27 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <vector>
+
+#include "parallel.h"
+
+namespace shadecheck {
+namespace {
+
+TEST(Parallel, EveryItemIsVisitedExactlyOnce) {
+    for (std::size_t items : {0u, 1u, 7u, 1000u, 4097u}) {
+        std::vector<std::atomic<int>> visits(items);
+        parallelFor(items, 1, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) ++visits[i];
+        });
+        for (std::size_t i = 0; i < items; ++i) EXPECT_EQ(visits[i].load(), 1) << items << " " << i;
+    }
+}
+
+TEST(Parallel, SmallJobsStayOnOneThread) {
+    EXPECT_EQ(workerCount(10, 16), 1u);
+    EXPECT_GE(workerCount(1 << 20, 16), 1u);
+}
+
+}  // namespace
+}  // namespace shadecheck
