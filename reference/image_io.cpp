@@ -111,4 +111,12 @@ Result<bool> loadTextures(Case& c) {
     return true;
 }
 
+Result<Case> loadCase(const std::string& path, const std::string& id) {
+    Result<Case> c = parseCaseFile(path, id);
+    if (!c) return c;
+    Result<bool> textures = loadTextures(*c);
+    if (!textures) return textures.error();
+    return c;
+}
+
 }  // namespace shadecheck

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "case.h"
+#include "case_parser.h"
 #include "image.h"
 #include "result.h"
 
@@ -22,5 +23,9 @@ Result<bool> writePng(const std::string& path, const Image& image);
 // are reversed: the picture appears upright on a quad whose t grows upward. An Error names
 // the object and the file.
 Result<bool> loadTextures(Case& c);
+
+// A case as the harness uses it: parsed (case_parser.h), its textures loaded or generated.
+// Problems with either come back as file:line:col or file-naming messages.
+Result<Case> loadCase(const std::string& path, const std::string& id);
 
 }  // namespace shadecheck

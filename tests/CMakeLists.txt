@@ -1,5 +1,24 @@
 include(GoogleTest)
 
+# gtest_discover_tests for a test binary whose tests carry several labels (and, optionally,
+# environment entries). gtest_discover_tests(PROPERTIES LABELS "unit;gl") flattens the list
+# in CMake 3.25 (LABELS becomes "unit" and a property named "gl" appears), so a file that
+# ctest reads after discovering the tests sets the properties instead.
+function(shadecheck_discover_tests target)
+    cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LABELS;ENVIRONMENT")
+    gtest_discover_tests(${target} TEST_LIST ${target}_TESTS NO_PRETTY_VALUES)
+    set(properties "LABELS \"${arg_LABELS}\"")
+    if(arg_ENVIRONMENT)
+        string(APPEND properties " ENVIRONMENT \"${arg_ENVIRONMENT}\"")
+    endif()
+    set(file ${CMAKE_CURRENT_BINARY_DIR}/${target}_properties.cmake)
+    file(WRITE ${file}
+         "if(${target}_TESTS)\n"
+         "  set_tests_properties(\${${target}_TESTS} PROPERTIES ${properties})\n"
+         "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${file})
+endfunction()
+
 add_subdirectory(reference)
 add_subdirectory(backends/gl)
 add_subdirectory(backends/vulkan)

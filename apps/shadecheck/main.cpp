@@ -76,7 +76,7 @@ int listCases(const std::string& dir) {
     }
     int code = 0;
     for (const CaseFile& f : *files) {
-        Result<Case> c = parseCaseFile(f.path, f.id);
+        Result<Case> c = loadCase(f.path, f.id);
         if (!c) {
             std::cerr << c.error().message << "\n";
             code = 2;
@@ -89,10 +89,9 @@ int listCases(const std::string& dir) {
 
 int renderCase(const std::string& path, const std::string& backendName, const std::string& out) {
     std::string id = std::filesystem::path(path).stem().string();
-    Result<Case> c = parseCaseFile(path, id);
-    Result<bool> textures = c ? loadTextures(*c) : Result<bool>(c.error());
-    if (!textures) {
-        std::cerr << textures.error().message << "\n";
+    Result<Case> c = loadCase(path, id);
+    if (!c) {
+        std::cerr << c.error().message << "\n";
         return 2;
     }
     Result<std::unique_ptr<Backend>> backend = createBackend(backendName);

@@ -34,8 +34,8 @@ Status verdict(const Case& c, bool inBand) {
     return inBand ? Status::pass : Status::fail;
 }
 
-// Case ids become folder names; they hold only [A-Za-z0-9._-], which the parser ensures
-// through the file names, but anything else is replaced to be safe.
+// Case ids and backend names become file and folder names: every character but
+// [A-Za-z0-9._-] (a space, a quote, a slash in a device name) becomes '_'.
 std::string safeName(const std::string& s) {
     std::string r = s;
     for (char& ch : r)
@@ -95,11 +95,10 @@ class Run {
         }
         for (const CaseFile& f : *files) {
             if (!std::regex_search(f.id, filter)) continue;
-            Result<Case> c = parseCaseFile(f.path, f.id);
-            Result<bool> textures = c ? loadTextures(*c) : Result<bool>(c.error());
-            if (!textures) {
-                err_ << textures.error().message << "\n";
-                report_.caseErrors.push_back({f.path, textures.error().message});
+            Result<Case> c = loadCase(f.path, f.id);
+            if (!c) {
+                err_ << c.error().message << "\n";
+                report_.caseErrors.push_back({f.path, c.error().message});
                 continue;
             }
             SceneGeometry g = buildGeometry(*c);

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "image_io.h"
 
@@ -51,6 +52,23 @@ TEST(ImageIo, FileTexturesHaveTheirBottomRowFirst) {
     ASSERT_EQ(texels.texels.size(), 6u);
     EXPECT_EQ(texels.texels[2], 255);  // row 0 (t = 0) is the picture's bottom: blue
     EXPECT_EQ(texels.texels[3], 255);  // row 1 is red
+    std::filesystem::remove_all(dir);
+}
+
+TEST(ImageIo, LoadCaseParsesAndLoadsTexturesOrSaysWhichFileIsMissing) {
+    std::filesystem::path dir = std::filesystem::temp_directory_path() / "shadecheck-loadcase";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "case.toml") << "[[objects]]\nshape = \"quad\"\n[objects.texture]\n"
+                                        "source = \"file\"\npath = \"missing.png\"\n";
+    Result<Case> missing = loadCase((dir / "case.toml").string(), "case");
+    ASSERT_FALSE(missing.ok());
+    EXPECT_NE(missing.error().message.find("missing.png"), std::string::npos)
+        << missing.error().message;
+    std::ofstream(dir / "checker.toml")
+        << "[[objects]]\nshape = \"quad\"\n[objects.texture]\nwidth = 4\n";
+    Result<Case> checker = loadCase((dir / "checker.toml").string(), "checker");
+    ASSERT_TRUE(checker.ok()) << checker.error().message;
+    EXPECT_EQ(checker->objects[0].texture->image.texels.size(), 4u * 8u * 4u);  // 4 x 8 RGBA
     std::filesystem::remove_all(dir);
 }
 

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <thread>
 #include <vector>
 
 #include "parallel.h"
@@ -18,9 +20,12 @@ TEST(Parallel, EveryItemIsVisitedExactlyOnce) {
     }
 }
 
-TEST(Parallel, SmallJobsStayOnOneThread) {
+TEST(Parallel, SmallJobsStayOnOneThreadLargeOnesUseEveryCore) {
     EXPECT_EQ(workerCount(10, 16), 1u);
-    EXPECT_GE(workerCount(1 << 20, 16), 1u);
+    EXPECT_EQ(workerCount(0, 16), 1u);
+    std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+    EXPECT_EQ(workerCount(std::size_t{1} << 20, 16), cores);
+    EXPECT_EQ(workerCount(32, 16), std::min<std::size_t>(2, cores));
 }
 
 }  // namespace

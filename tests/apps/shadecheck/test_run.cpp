@@ -112,7 +112,7 @@ TEST_F(RunTest, ABackendThatCannotStartIsSkippedWithItsReason) {
     EXPECT_EQ(skips, 1);
 }
 
-TEST_F(RunTest, ADriverImageOutsideTheBandFails) {
+TEST_F(RunTest, ANegativeCaseThatPassesIsAnUnexpectedPass) {
     // A negative case: the scene is fine, but the case says the driver must not match it;
     // a conformant driver then gives an unexpected pass, which fails the run.
     write("quad.toml", "expect = \"fail\"\n" + std::string(kGoodCase));
@@ -128,9 +128,8 @@ TEST(EveryCase, RendersOnTheReferenceAndTheAnalyticBackends) {
         Result<std::unique_ptr<Backend>> backend = createBackend(name);
         ASSERT_TRUE(backend.ok()) << backend.error().message;
         for (const CaseFile& f : *files) {
-            Result<Case> c = parseCaseFile(f.path, f.id);
+            Result<Case> c = loadCase(f.path, f.id);
             ASSERT_TRUE(c.ok()) << c.error().message;
-            ASSERT_TRUE(loadTextures(*c).ok()) << f.path;
             Result<Image> img = (*backend)->render(*c, buildGeometry(*c));
             ASSERT_TRUE(img.ok()) << name << " " << f.id << ": " << img.error().message;
             EXPECT_EQ(img->width, c->width) << f.id;

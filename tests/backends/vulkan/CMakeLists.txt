@@ -1,20 +1,9 @@
 # The Vulkan backend's unit tests, each in its own process (gtest_discover_tests), and one
 # run of every case on vk-lavapipe under the Khronos validation layer that fails on any
 # validation message (the backend turns each into a render error, which the run prints).
-include(GoogleTest)
-
 add_executable(test_vulkan test_vulkan.cpp)
 target_link_libraries(test_vulkan PRIVATE shadecheck_vulkan GTest::gtest_main)
-gtest_discover_tests(test_vulkan TEST_LIST test_vulkan_TESTS NO_PRETTY_VALUES)
-
-# gtest_discover_tests(PROPERTIES LABELS "unit;vulkan") flattens the list in CMake 3.25, so a
-# file that ctest reads after the discovered tests sets the labels (as tests/backends/gl).
-set(properties_file ${CMAKE_CURRENT_BINARY_DIR}/test_vulkan_properties.cmake)
-file(WRITE ${properties_file}
-     "if(test_vulkan_TESTS)\n"
-     "  set_tests_properties(\${test_vulkan_TESTS} PROPERTIES LABELS \"unit;vulkan\")\n"
-     "endif()\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${properties_file})
+shadecheck_discover_tests(test_vulkan LABELS unit vulkan)
 
 # Every case under the validation layer. The run's own verdicts (a case outside its band)
 # are the conformance tests' business: this test passes when the run finishes and fails on
