@@ -65,6 +65,7 @@ Json resultJson(const CaseResult& r) {
     Json j;
     j["case"] = r.caseId;
     j["backend"] = r.backend;
+    j["path"] = r.path;
     j["status"] = statusName(r.status);
     j["reason"] = r.reason;
     j["pixels"] = r.pixels;
@@ -122,6 +123,7 @@ CaseResult readResult(const Json& j) {
     CaseResult r;
     r.caseId = j.at("case").get<std::string>();
     r.backend = j.at("backend").get<std::string>();
+    r.path = j.value("path", "");
     std::string status = j.at("status").get<std::string>();
     bool known = false;
     for (Status s : kStatuses) {

@@ -17,7 +17,7 @@ namespace shadecheck {
 //                       precision_reason
 //   skipped_backends[]  name, reason
 //   case_errors[]       path, message
-//   results[]           case, backend, status (statusName), reason, pixels,
+//   results[]           case, backend, path, status (statusName), reason, pixels,
 //                       pixels_outside_band, max_error_lsb, mean_error_lsb, exact, time_ms,
 //                       case_path, summary,
 //                       images {reference, driver, heatmap, mask}: only the images that

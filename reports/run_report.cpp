@@ -24,6 +24,10 @@ const char* statusName(Status s) {
     return "unknown";
 }
 
+std::string resultKey(const CaseResult& r) {
+    return r.caseId + " " + r.backend + " " + r.path;
+}
+
 bool isUnexpected(Status s) {
     // A skip, a known failure and a flake (failed, then passed on a rerun) are expected
     // (deqp-runner's baseline semantics); the rest make the run fail.

@@ -21,6 +21,11 @@ struct CaseResult {
     std::string casePath;
     std::string summary;
     std::string backend;
+    // Which of the backend's paths drew the image: "fixed-function" or "glsl" for OpenGL
+    // (a case that both can express runs on both, one row each), "glsl" for Vulkan (GLSL
+    // compiled to SPIR-V), "cpu" for reference and analytic. A row is identified by
+    // (case, backend, path): see resultKey.
+    std::string path;
     Status status = Status::skip;
     std::string reason;
     std::size_t pixels = 0;
@@ -36,6 +41,9 @@ struct CaseResult {
     std::string maskImage;     // pixels outside the band, colored by cause
     WorstPixel worst;
 };
+
+// "case backend path": what identifies a row across runs (compare, merge, baselines).
+std::string resultKey(const CaseResult& r);
 
 // A case file that could not be read: "file:line:col: message".
 struct CaseError {

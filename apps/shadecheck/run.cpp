@@ -155,6 +155,7 @@ class Run {
         for (auto& worker : workers_) {
             const BackendInfo& info = worker->info();
             CaseResult r = resultFor(pc.c, info.name);
+            r.path = info.api == "opengl" ? "fixed-function" : info.api == "vulkan" ? "glsl" : "cpu";
             RenderReply reply = worker->render(index, o_.timeoutSeconds);
             r.timeMs = reply.timeMs;
             switch (reply.kind) {

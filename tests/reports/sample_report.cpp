@@ -10,6 +10,7 @@ CaseResult result(const std::string& caseId, const std::string& backend, Status 
     r.casePath = "cases/" + caseId + ".toml";
     r.summary = "summary of " + caseId;
     r.backend = backend;
+    r.path = backend.starts_with("gl-") ? "fixed-function" : "glsl";
     r.status = status;
     r.reason = reason;
     return r;

@@ -78,12 +78,13 @@ TEST(ResultsJson, AComparedResultHasNumbersImagesAndTheWorstPixel) {
     Json doc = parsed(report);
     ASSERT_EQ(doc["results"].size(), report.results.size());
     const Json& r = doc["results"][1];
-    EXPECT_EQ(keys(r), (std::set<std::string>{"case", "backend", "status", "reason", "pixels",
+    EXPECT_EQ(keys(r), (std::set<std::string>{"case", "backend", "path", "status", "reason", "pixels",
                                               "pixels_outside_band", "max_error_lsb",
                                               "mean_error_lsb", "exact", "time_ms", "case_path",
                                               "summary", "images", "worst_pixel"}));
     EXPECT_EQ(r["case"], "lighting.spot.cutoff");
     EXPECT_EQ(r["backend"], "vk-lavapipe");
+    EXPECT_EQ(r["path"], "glsl");
     EXPECT_EQ(r["status"], "fail");
     EXPECT_EQ(r["reason"], "3 pixels outside the band");
     EXPECT_EQ(r["pixels"], 4096);
