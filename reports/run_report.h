@@ -28,6 +28,12 @@ struct CaseResult {
     std::string path;
     Status status = Status::skip;
     std::string reason;
+    // Where the baseline (--baseline) names this row as a known failure, a flake or a skip:
+    // "FILE:LINE: the reason written above the entry"; empty otherwise.
+    std::string baseline;
+    // For a negative case (expect = "fail"): the change the reference was rendered with,
+    // e.g. "material.shininess 32 -> 33"; empty otherwise.
+    std::string perturbation;
     std::size_t pixels = 0;
     std::size_t pixelsOutsideBand = 0;
     double maxErrorLsb = 0.0;
