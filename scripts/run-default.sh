@@ -10,7 +10,9 @@ cmake --build --preset default --parallel "$jobs"
 # A driver that fails a case (exit 1) is a finding of the run, not a failure of this
 # script: the report is complete either way. Bad input or usage (exit 2) is a failure.
 status=0
-./build/apps/shadecheck/shadecheck run --backends all --out build/report || status=$?
+# The project's baseline: known failures count as expected-fail, shown with their reason.
+./build/apps/shadecheck/shadecheck run --backends all --baseline tests/conformance/baseline.txt \
+    --out build/report || status=$?
 if [ "$status" -eq 1 ]; then
     echo "run-default: some results were unexpected; the report shows which and why"
     exit 0

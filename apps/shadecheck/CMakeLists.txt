@@ -1,6 +1,11 @@
 # The command-line program and the harness behind `run`.
 add_library(shadecheck_harness STATIC
+    baseline.cpp
+    compare.cpp
+    merge.cpp
+    progress.cpp
     run.cpp
+    run_folder.cpp
     worker.cpp
 )
 target_include_directories(shadecheck_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,12 +1,16 @@
 // shadecheck: the command line (DESIGN.md fixes its subcommands and options).
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 
 #include "backend.h"
 #include "case_parser.h"
+#include "compare.h"
 #include "image_io.h"
+#include "merge.h"
 #include "run.h"
 
 namespace {
@@ -151,6 +155,38 @@ int main(int argc, char** argv) {
     runCmd->add_option("--timeout", run.timeoutSeconds, "Seconds a backend may take for one case")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    runCmd->add_option("--baseline", run.baselineFile,
+                       "Known failures, flakes and skips, each with its reason (docs/harness.md)");
+    CLI::Option* fraction =
+        runCmd->add_option("--fraction", run.fraction, "Run one shard of N: every Nth case")
+            ->check(CLI::PositiveNumber);
+    runCmd
+        ->add_option("--fraction-start", run.fractionStart,
+                     "Which shard, 1..N: the cases at index K-1 modulo N in sorted id order")
+        ->needs(fraction)
+        ->check(CLI::PositiveNumber);
+    runCmd->add_option("--jobs", run.jobs, "Backends that render at the same time")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    runCmd->add_flag("--ctest-measurements", run.ctestMeasurements,
+                     "Print <DartMeasurementFile> tags with the images of each failure (CDash)");
+
+    std::vector<std::string> compareDirs;
+    std::string compareOut;
+    CLI::App* compareCmd = app.add_subcommand(
+        "compare", "Regressions, fixes and changes from run A to run B (exit 1 on a regression)");
+    compareCmd->add_option("RUN_DIRS", compareDirs, "RUN_DIR_A RUN_DIR_B: two run folders")
+        ->required()
+        ->expected(2);
+    compareCmd->add_option("--out", compareOut, "The folder for index.html and compare.json")
+        ->required();
+
+    std::vector<std::string> shardDirs;
+    std::string mergeOut;
+    CLI::App* mergeCmd =
+        app.add_subcommand("merge", "Join the run folders of shards (--fraction) into one run");
+    mergeCmd->add_option("SHARD_DIRS", shardDirs, "The shards' run folders")->required();
+    mergeCmd->add_option("--out", mergeOut, "The folder of the merged run")->required();
 
     try {
         app.parse(argc, argv);
@@ -162,11 +198,15 @@ int main(int argc, char** argv) {
 
     if (*list) return listCases(casesDir);
     if (*render) return renderCase(casePath, backendName, imagePath);
+    if (*compareCmd)
+        return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, std::cerr);
+    if (*mergeCmd) return mergeRuns(shardDirs, mergeOut, std::cout, std::cerr);
     Result<std::vector<std::string>> names = backendList(backends);
     if (!names) {
         std::cerr << names.error().message << "\n";
         return 2;
     }
     run.backends = *names;
+    run.progressLine = isatty(STDOUT_FILENO) != 0;
     return runCases(run, std::cout, std::cerr);
 }

@@ -1,18 +1,24 @@
 #include "run.h"
 
+#include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <ostream>
 #include <regex>
+#include <thread>
 #include <tuple>
 
 #include "atomic_file.h"
+#include "baseline.h"
 #include "case_parser.h"
 #include "error_images.h"
 #include "html_report.h"
 #include "image_io.h"
 #include "judge.h"
 #include "junit.h"
+#include "progress.h"
 #include "raster.h"
 #include "results_json.h"
 #include "run_report.h"
@@ -50,6 +56,31 @@ ProfileKey keyOf(const PrecisionProfile& p) {
     return {p.subpixelBits, p.subtexelBits, p.colorBits, p.relativeError};
 }
 
+// What the backends of one case share: the reference's bands, one per precision profile,
+// and the path of its image. Backends that render at the same time (--jobs) take turns.
+struct CaseReference {
+    std::mutex mutex;
+    std::map<ProfileKey, BandImage> bands;
+    std::string referencePath;
+};
+
+// Runs task(0) ... task(count - 1) on at most `jobs` threads at once (in this thread when
+// jobs is 1); returns when all are done.
+template <class Task>
+void forEachParallel(std::size_t count, std::size_t jobs, const Task& task) {
+    if (jobs <= 1 || count <= 1) {
+        for (std::size_t i = 0; i < count; ++i) task(i);
+        return;
+    }
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> threads;
+    for (std::size_t t = 0; t < std::min(jobs, count); ++t)
+        threads.emplace_back([&] {
+            for (std::size_t i; (i = next.fetch_add(1)) < count;) task(i);
+        });
+    for (std::thread& t : threads) t.join();
+}
+
 class Run {
   public:
     Run(const RunOptions& o, std::ostream& out, std::ostream& err) : o_(o), out_(out), err_(err) {}
@@ -57,7 +88,7 @@ class Run {
     int execute() {
         report_.toolVersion = SHADECHECK_VERSION;
         report_.heatmapScaleLsb = kHeatmapScaleLsb;
-        if (!loadCases()) return 2;
+        if (!loadBaseline() || !loadCases()) return 2;
         std::error_code ec;
         fs::create_directories(o_.outDir, ec);
         if (ec) {
@@ -65,8 +96,16 @@ class Run {
             return 2;
         }
         startBackends();
-        std::size_t done = 0, total = cases_.size() * workers_.size();
-        for (std::size_t i = 0; i < cases_.size(); ++i) runCase(i, done, total);
+        Progress progress(out_, o_.progressLine, cases_.size());
+        std::vector<std::size_t> everyWorker;
+        for (std::size_t w = 0; w < workers_.size(); ++w) everyWorker.push_back(w);
+        std::vector<Rerun> reruns;
+        for (std::size_t i = 0; i < cases_.size(); ++i) {
+            progress.caseStarted(i + 1, cases_[i].c.id);
+            for (CaseResult& r : runCase(i, everyWorker)) settle(std::move(r), i, progress, reruns);
+        }
+        rerunFailures(reruns, progress);
+        progress.finish();
         for (const SkippedBackend& s : report_.skippedBackends)
             for (const PreparedCase& pc : cases_) {
                 CaseResult r = resultFor(pc.c, s.name);
@@ -93,8 +132,10 @@ class Run {
             err_ << "--filter '" << o_.filter << "': " << e.what() << "\n";
             return false;
         }
+        std::size_t selected = 0;  // the cases --filter kept so far, for --fraction
         for (const CaseFile& f : *files) {
             if (!std::regex_search(f.id, filter)) continue;
+            if (selected++ % o_.fraction != o_.fractionStart - 1) continue;
             Result<Case> c = loadCase(f.path, f.id);
             if (!c) {
                 err_ << c.error().message << "\n";
@@ -104,6 +145,26 @@ class Run {
             SceneGeometry g = buildGeometry(*c);
             cases_.push_back({std::move(*c), std::move(g)});
         }
+        // By path, as `merge` orders them too.
+        std::stable_sort(report_.caseErrors.begin(), report_.caseErrors.end(),
+                         [](const CaseError& a, const CaseError& b) { return a.path < b.path; });
+        return true;
+    }
+
+    // --baseline FILE, and the shard's numbers (checked here too: the library is no CLI).
+    bool loadBaseline() {
+        if (o_.fraction < 1 || o_.fractionStart < 1 || o_.fractionStart > o_.fraction) {
+            err_ << "--fraction-start " << o_.fractionStart << " must lie in 1.." << o_.fraction
+                 << " (--fraction)\n";
+            return false;
+        }
+        if (o_.baselineFile.empty()) return true;
+        Result<Baseline> b = Baseline::load(o_.baselineFile);
+        if (!b) {
+            err_ << b.error().message << "\n";
+            return false;
+        }
+        baseline_ = std::move(*b);
         return true;
     }
 
@@ -136,27 +197,54 @@ class Run {
     // Writes an image below the run folder; returns its path relative to it, or "" (with
     // the reason on stderr) if it could not be written.
     std::string image(const std::string& caseId, const std::string& name, const Image& img) {
-        fs::path rel = fs::path("images") / safeName(caseId) / (safeName(name) + ".png");
+        fs::path rel =
+            fs::path("images") / safeName(caseId) / (safeName(name) + imageSuffix_ + ".png");
         fs::path full = fs::path(o_.outDir) / rel;
         std::error_code ec;
         fs::create_directories(full.parent_path(), ec);
         Result<bool> w = writePng(full.string(), img);
         if (!w) {
+            std::lock_guard<std::mutex> lock(errMutex_);  // backends judge in parallel
             err_ << w.error().message << "\n";
             return "";
         }
         return rel.generic_string();
     }
 
-    void runCase(std::size_t index, std::size_t& done, std::size_t total) {
+    // Case `index` on the given workers, at most --jobs of them at once; the rows in the
+    // order of `workerIds`, whatever the number of jobs.
+    std::vector<CaseResult> runCase(std::size_t index, const std::vector<std::size_t>& workerIds) {
+        CaseReference reference;
+        std::vector<std::vector<CaseResult>> rows(workerIds.size());
+        out_.flush();  // a worker that restarts forks: its child must not inherit unwritten output
+        forEachParallel(workerIds.size(), o_.jobs, [&](std::size_t k) {
+            rows[k] = backendRows(index, *workers_[workerIds[k]], reference);
+        });
+        std::vector<CaseResult> all;
+        for (std::vector<CaseResult>& r : rows)
+            for (CaseResult& row : r) all.push_back(std::move(row));
+        return all;
+    }
+
+    // The rows one backend gives one case, judged by the case's own expectation.
+    std::vector<CaseResult> backendRows(std::size_t index, BackendWorker& worker,
+                                        CaseReference& reference) {
         const PreparedCase& pc = cases_[index];
-        std::map<ProfileKey, BandImage> bands;
-        std::string referencePath;
-        for (auto& worker : workers_) {
-            const BackendInfo& info = worker->info();
+        std::vector<CaseResult> rows;
+        {
+            const BackendInfo& info = worker.info();
             CaseResult r = resultFor(pc.c, info.name);
-            r.path = info.api == "opengl" ? "fixed-function" : info.api == "vulkan" ? "glsl" : "cpu";
-            RenderReply reply = worker->render(index, o_.timeoutSeconds);
+            r.path = info.api == "opengl"   ? "fixed-function"
+                     : info.api == "vulkan" ? "glsl"
+                                            : "cpu";
+            if (const BaselineEntry* skip = baseline_.skip(r)) {
+                r.status = Status::skip;
+                r.reason = "skipped by the baseline";
+                r.baseline = skip->citation();
+                rows.push_back(std::move(r));
+                return rows;
+            }
+            RenderReply reply = worker.render(index, o_.timeoutSeconds);
             r.timeMs = reply.timeMs;
             switch (reply.kind) {
                 case RenderReply::Kind::unsupported:
@@ -177,23 +265,77 @@ class Run {
                     break;
                 case RenderReply::Kind::image: {
                     ProfileKey key = keyOf(info.precision);
-                    auto it = bands.find(key);
-                    if (it == bands.end())
-                        it = bands.emplace(key, renderReference(pc.c, pc.geometry, info.precision))
+                    std::unique_lock<std::mutex> lock(reference.mutex);
+                    auto it = reference.bands.find(key);
+                    if (it == reference.bands.end())
+                        it = reference.bands
+                                 .emplace(key, renderReference(pc.c, pc.geometry, info.precision))
                                  .first;
-                    if (referencePath.empty())
-                        referencePath = image(pc.c.id, "reference", it->second.nominalImage());
+                    if (reference.referencePath.empty())
+                        reference.referencePath =
+                            image(pc.c.id, "reference", it->second.nominalImage());
+                    r.referenceImage = reference.referencePath;
+                    lock.unlock();  // the band is read-only from here on
                     judgeImage(pc.c, it->second, reply.image, r);
-                    r.referenceImage = referencePath;
                     break;
                 }
             }
-            ++done;
-            out_ << "[" << done << "/" << total << "] " << statusName(r.status) << " " << info.name
-                 << " " << pc.c.id;
-            if (!r.reason.empty()) out_ << ": " << r.reason;
-            out_ << std::endl;
-            report_.results.push_back(std::move(r));
+            rows.push_back(std::move(r));
+        }
+        return rows;
+    }
+
+    // A failure the baseline does not explain, to be run once more.
+    struct Rerun {
+        std::size_t caseIndex;
+        std::size_t row;  // in report_.results
+    };
+
+    // A row of the run is final but for a rerun: the baseline judges it, it is printed
+    // (with CDash's measurement tags where it is unexpected) and recorded.
+    void settle(CaseResult r, std::size_t caseIndex, Progress& progress,
+                std::vector<Rerun>& reruns) {
+        if (applyBaseline(baseline_, r)) reruns.push_back({caseIndex, report_.results.size()});
+        progress.result(r);
+        if (isUnexpected(r.status)) measurements(r, progress);
+        report_.results.push_back(std::move(r));
+    }
+
+    // Each unexpected failure runs once more (its images get a "-rerun" suffix, so that the
+    // first failure's stay); one that then passes was a flake. deqp-runner does the same.
+    void rerunFailures(const std::vector<Rerun>& reruns, Progress& progress) {
+        imageSuffix_ = "-rerun";
+        for (const Rerun& rerun : reruns) {
+            CaseResult& first = report_.results[rerun.row];
+            std::size_t worker = workers_.size();
+            for (std::size_t w = 0; w < workers_.size(); ++w)
+                if (workers_[w]->info().name == first.backend) worker = w;
+            if (worker == workers_.size()) continue;
+            for (const CaseResult& again : runCase(rerun.caseIndex, {worker})) {
+                if (resultKey(again) != resultKey(first)) continue;
+                if (again.status == Status::pass) {
+                    first.status = Status::flake;
+                    first.reason = "failed, then passed on a rerun: " + first.reason;
+                }
+                progress.note("rerun " + resultLine(again) + " -> " + statusName(first.status));
+            }
+        }
+        imageSuffix_.clear();
+    }
+
+    // <DartMeasurementFile> tags: ctest passes them to CDash, which shows the images of a
+    // failing test.
+    void measurements(const CaseResult& r, Progress& progress) {
+        if (!o_.ctestMeasurements) return;
+        std::string row = r.backend + (r.path.empty() ? "" : " " + r.path);
+        for (const auto& [what, rel] :
+             {std::pair<const char*, const std::string&>{"driver", r.driverImage},
+              {"heatmap", r.heatmapImage},
+              {"mask", r.maskImage}}) {
+            if (rel.empty()) continue;
+            progress.note(
+                "<DartMeasurementFile name=\"" + row + " " + what + "\" type=\"image/png\">" +
+                fs::absolute(fs::path(o_.outDir) / rel).string() + "</DartMeasurementFile>");
         }
     }
 
@@ -258,6 +400,9 @@ class Run {
     std::ostream& out_;
     std::ostream& err_;
     RunReport report_;
+    Baseline baseline_;
+    std::string imageSuffix_;
+    std::mutex errMutex_;  // "-rerun" while failures run a second time
     std::vector<PreparedCase> cases_;
     std::vector<std::unique_ptr<BackendWorker>> workers_;
 };

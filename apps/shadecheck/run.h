@@ -17,6 +17,14 @@ struct RunOptions {
     std::string filter;  // ECMAScript regex on case ids; empty: all
     bool strict = false;
     double timeoutSeconds = 60.0;  // per case and backend
+    std::string baselineFile;      // --baseline: known failures, flakes, skips; empty: none
+    // --fraction N --fraction-start K: only the cases whose index among the selected ones,
+    // in sorted id order, is K-1 modulo N (deqp-runner's interleaved shards).
+    std::size_t fraction = 1;
+    std::size_t fractionStart = 1;
+    std::size_t jobs = 1;            // backends rendering at the same time
+    bool ctestMeasurements = false;  // print CDash's <DartMeasurementFile> tags for failures
+    bool progressLine = false;       // one updating line (a terminal), not a line per result
     BackendFactory makeBackend = createBackend;
 };
 

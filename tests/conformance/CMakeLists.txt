@@ -1,7 +1,11 @@
 # One ctest test per case and backend: `shadecheck run` on that case alone, so that a
-# failure names its case, and the test's folder keeps its report.
-set(SHADECHECK_CONFORMANCE_BACKENDS "gl-llvmpipe;gl-softpipe;gl-zink" CACHE STRING
+# failure names its case, and the test's folder keeps its report. The project's baseline
+# (baseline.txt here) names the known failures, and a failing test prints CDash's
+# measurement tags, so that CDash shows its driver image, heatmap and mask.
+set(SHADECHECK_CONFORMANCE_BACKENDS "gl-llvmpipe;gl-softpipe;gl-zink;vk-lavapipe" CACHE STRING
     "Backends that get a ctest test per case")
+set(SHADECHECK_BASELINE "${CMAKE_CURRENT_SOURCE_DIR}/baseline.txt" CACHE FILEPATH
+    "The known failures, flakes and skips of the conformance tests")
 
 file(GLOB_RECURSE case_files CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/cases"
      "${PROJECT_SOURCE_DIR}/cases/*.toml")
@@ -16,7 +20,14 @@ foreach(case_file IN LISTS case_files)
                          --cases "${PROJECT_SOURCE_DIR}/cases"
                          --filter "^${case_regex}$"
                          --backends "${backend}"
+                         --baseline "${SHADECHECK_BASELINE}"
+                         --ctest-measurements
                          --out "${CMAKE_BINARY_DIR}/conformance/${backend}/${case_id}")
         set_tests_properties("${test_name}" PROPERTIES LABELS "conformance;${backend}" TIMEOUT 300)
+        if(backend STREQUAL "vk-lavapipe")
+            # Only lavapipe's ICD: the others cost instance creation time (platform notes).
+            set_tests_properties("${test_name}" PROPERTIES
+                ENVIRONMENT "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
+        endif()
     endforeach()
 endforeach()

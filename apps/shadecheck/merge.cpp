@@ -1,0 +1,104 @@
+#include "merge.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <ostream>
+#include <set>
+
+#include "run_folder.h"
+
+namespace shadecheck {
+
+namespace fs = std::filesystem;
+
+Result<RunReport> mergeReports(const std::vector<RunReport>& shards) {
+    RunReport merged;
+    if (shards.empty()) return Error{"merge needs at least one shard"};
+    merged.toolVersion = shards[0].toolVersion;
+    merged.heatmapScaleLsb = shards[0].heatmapScaleLsb;
+    std::set<std::string> started, skipped, keys;
+    for (const RunReport& s : shards) {
+        for (const BackendInfo& b : s.backends)
+            if (started.insert(b.name).second) merged.backends.push_back(b);
+        for (const SkippedBackend& b : s.skippedBackends)
+            if (skipped.insert(b.name).second) merged.skippedBackends.push_back(b);
+        for (const CaseError& e : s.caseErrors) merged.caseErrors.push_back(e);
+        for (const CaseResult& r : s.results) {
+            if (!keys.insert(resultKey(r)).second)
+                return Error{"the row '" + resultKey(r) +
+                             "' is in two shards (shards of one run cover disjoint cases)"};
+            merged.results.push_back(r);
+        }
+    }
+    // A run writes its rows case by case, the started backends in order within a case,
+    // then the skipped backends' rows, backend by backend; a stable sort keeps each
+    // backend's own order of paths.
+    std::map<std::string, std::size_t> startedOrder, skippedOrder;
+    for (const BackendInfo& b : merged.backends) startedOrder.emplace(b.name, startedOrder.size());
+    for (const SkippedBackend& b : merged.skippedBackends)
+        skippedOrder.emplace(b.name, skippedOrder.size());
+    auto rank = [&](const CaseResult& r) {
+        auto s = startedOrder.find(r.backend);
+        if (s != startedOrder.end()) return std::make_tuple(0, std::string(r.caseId), s->second);
+        auto k = skippedOrder.find(r.backend);
+        std::size_t order = k == skippedOrder.end() ? skippedOrder.size() : k->second;
+        return std::make_tuple(1, std::string(), order);
+    };
+    std::stable_sort(merged.results.begin(), merged.results.end(),
+                     [&](const CaseResult& a, const CaseResult& b) {
+                         auto ra = rank(a), rb = rank(b);
+                         if (ra != rb) return ra < rb;
+                         // Skipped backends: case by case within each backend.
+                         return std::get<0>(ra) == 1 && a.caseId < b.caseId;
+                     });
+    std::stable_sort(merged.caseErrors.begin(), merged.caseErrors.end(),
+                     [](const CaseError& a, const CaseError& b) { return a.path < b.path; });
+    return merged;
+}
+
+int mergeRuns(const std::vector<std::string>& shardDirs, const std::string& outDir,
+              std::ostream& out, std::ostream& err) {
+    std::vector<RunReport> shards;
+    for (const std::string& dir : shardDirs) {
+        Result<RunReport> r = readRunFolder(dir);
+        if (!r) {
+            err << r.error().message << "\n";
+            return 2;
+        }
+        shards.push_back(std::move(*r));
+    }
+    Result<RunReport> merged = mergeReports(shards);
+    if (!merged) {
+        err << merged.error().message << "\n";
+        return 2;
+    }
+    Result<bool> written = writeRunFiles(outDir, *merged);
+    if (!written) {
+        err << written.error().message << "\n";
+        return 2;
+    }
+    // The images keep their paths relative to the run folder.
+    for (const std::string& dir : shardDirs) {
+        fs::path images = fs::path(dir) / "images";
+        if (!fs::is_directory(images)) continue;
+        std::error_code ec;
+        fs::copy(images, fs::path(outDir) / "images",
+                 fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+        if (ec) {
+            err << images.string() << ": " << ec.message() << "\n";
+            return 2;
+        }
+    }
+    bool unexpected = false;
+    for (const CaseResult& r : merged->results) unexpected = unexpected || isUnexpected(r.status);
+    out << "merged " << shardDirs.size() << " shards: " << merged->results.size() << " results"
+        << (merged->caseErrors.empty()
+                ? ""
+                : ", " + std::to_string(merged->caseErrors.size()) + " bad case files")
+        << "\nreport: " << fs::absolute(fs::path(outDir) / "index.html").string() << "\n";
+    if (!merged->caseErrors.empty()) return 2;
+    return unexpected ? 1 : 0;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,68 @@
+#include "progress.h"
+
+#include <ostream>
+
+namespace shadecheck {
+
+namespace {
+
+// The updating line stays shorter than a narrow terminal, so that it never wraps (a
+// wrapped line cannot be redrawn with a carriage return).
+constexpr std::size_t kLineWidth = 79;
+
+}  // namespace
+
+std::string resultLine(const CaseResult& r) {
+    std::string line = std::string(statusName(r.status)) + " " + r.backend;
+    if (!r.path.empty()) line += " (" + r.path + ")";
+    line += " " + r.caseId;
+    if (!r.reason.empty()) line += ": " + r.reason;
+    if (!r.baseline.empty()) line += " [baseline " + r.baseline + "]";
+    return line;
+}
+
+std::string Progress::prefix() const {
+    return "[" + std::to_string(number_) + "/" + std::to_string(total_) + "] ";
+}
+
+void Progress::caseStarted(std::size_t number, const std::string& caseId) {
+    number_ = number;
+    caseId_ = caseId;
+    if (updatingLine_) redraw();
+}
+
+void Progress::result(const CaseResult& r) {
+    if (isUnexpected(r.status)) ++failures_;
+    if (!updatingLine_) {
+        out_ << prefix() << resultLine(r) << std::endl;
+        return;
+    }
+    // A pass only moves the counter; anything else stays on the screen.
+    if (r.status != Status::pass) note(prefix() + resultLine(r));
+    redraw();
+}
+
+void Progress::note(const std::string& line) {
+    clear();
+    out_ << line << std::endl;
+    if (updatingLine_ && number_ > 0) redraw();
+}
+
+void Progress::finish() {
+    clear();
+    out_.flush();
+}
+
+void Progress::clear() {
+    if (updatingLine_ && lineShown_) out_ << "\r\033[K";
+    lineShown_ = false;
+}
+
+void Progress::redraw() {
+    std::string line = prefix() + std::to_string(failures_) + " unexpected  " + caseId_;
+    if (line.size() > kLineWidth) line = line.substr(0, kLineWidth - 3) + "...";
+    out_ << "\r\033[K" << line << std::flush;
+    lineShown_ = true;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,41 @@
+#include "run_folder.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "atomic_file.h"
+#include "html_report.h"
+#include "junit.h"
+#include "results_json.h"
+
+namespace shadecheck {
+
+namespace fs = std::filesystem;
+
+Result<RunReport> readRunFolder(const std::string& dir) {
+    fs::path file = fs::path(dir) / "results.json";
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return Error{file.string() + ": cannot open (is " + dir + " a run folder?)"};
+    std::stringstream s;
+    s << in.rdbuf();
+    Result<RunReport> r = parseResultsJson(s.str());
+    if (!r) return Error{file.string() + ": " + r.error().message};
+    return r;
+}
+
+Result<bool> writeRunFiles(const std::string& dir, const RunReport& report) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return Error{dir + ": " + ec.message()};
+    for (const auto& [name, text] :
+         {std::pair<const char*, std::string>{"results.json", resultsJson(report)},
+          {"junit.xml", junitXml(report)},
+          {"index.html", htmlReport(report)}}) {
+        Result<bool> w = writeFileAtomically((fs::path(dir) / name).string(), text);
+        if (!w) return w;
+    }
+    return true;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,19 @@
+// Reading and writing a run's folder: results.json, junit.xml and index.html, for the
+// subcommands that work on finished runs (compare, merge).
+#pragma once
+
+#include <string>
+
+#include "result.h"
+#include "run_report.h"
+
+namespace shadecheck {
+
+// DIR/results.json, parsed; an error names the file.
+Result<RunReport> readRunFolder(const std::string& dir);
+
+// DIR/results.json, DIR/junit.xml and DIR/index.html, each written whole (the folder is
+// created). The images are the caller's.
+Result<bool> writeRunFiles(const std::string& dir, const RunReport& report);
+
+}  // namespace shadecheck

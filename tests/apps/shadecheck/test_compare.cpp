@@ -1,0 +1,108 @@
+// `shadecheck compare`: two real runs of real cases, one against itself and one against a
+// run in which a case changed.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "compare.h"
+#include "run_fixture.h"
+
+namespace shadecheck {
+namespace {
+
+using harness_test::quadCase;
+namespace fs = std::filesystem;
+
+class CompareTest : public harness_test::RunFixture {
+  protected:
+    int compare(const std::string& a, const std::string& b) {
+        out_.str("");
+        err_.str("");
+        return compareRuns((dir_ / a).string(), (dir_ / b).string(), (dir_ / "cmp").string(), out_,
+                           err_);
+    }
+    nlohmann::json compareJsonFile() {
+        std::ifstream in(dir_ / "cmp" / "compare.json");
+        return nlohmann::json::parse(in);
+    }
+};
+
+TEST_F(CompareTest, ARunAgainstItselfShowsNoChanges) {
+    writeCase("a.toml", quadCase("fine"));
+    writeCase("b.toml", quadCase("wrong"));
+    EXPECT_EQ(run(options({"provoking", "reference"}, "run1")), 1) << err_.str();
+    EXPECT_EQ(compare("run1", "run1"), 0) << out_.str() << err_.str();
+    nlohmann::json j = compareJsonFile();
+    for (const char* list : {"regressions", "fixes", "changes", "added", "removed"}) {
+        EXPECT_EQ(j["counts"][list], 0) << list;
+        EXPECT_TRUE(j[list].empty()) << list;
+    }
+    EXPECT_EQ(j["counts"]["unchanged"], 4);
+    EXPECT_NE(out_.str().find("0 regressions"), std::string::npos) << out_.str();
+    std::ifstream html(dir_ / "cmp" / "index.html");
+    std::stringstream page;
+    page << html.rdbuf();
+    EXPECT_NE(page.str().find("No changes"), std::string::npos);
+}
+
+TEST_F(CompareTest, AChangedCaseIsARegressionAndTheReverseAFix) {
+    writeCase("a.toml", quadCase("fine"));
+    writeCase("gone.toml", quadCase("fine"));
+    EXPECT_EQ(run(options({"provoking"}, "before")), 0) << out_.str() << err_.str();
+    writeCase("a.toml", quadCase("wrong"));  // the driver now gets it wrong
+    fs::remove(dir_ / "cases" / "gone.toml");
+    writeCase("new.toml", quadCase("fine <&>"));
+    EXPECT_EQ(run(options({"provoking"}, "after")), 1);
+
+    EXPECT_EQ(compare("before", "after"), 1) << out_.str() << err_.str();
+    nlohmann::json j = compareJsonFile();
+    ASSERT_EQ(j["regressions"].size(), 1u) << j.dump(2);
+    EXPECT_EQ(j["regressions"][0]["case"], "a");
+    EXPECT_EQ(j["regressions"][0]["a"]["status"], "pass");
+    EXPECT_EQ(j["regressions"][0]["b"]["status"], "fail");
+    EXPECT_EQ(j["regressions"][0]["b"]["pixels_outside_band"], 64);
+    ASSERT_EQ(j["added"].size(), 1u);
+    EXPECT_EQ(j["added"][0]["case"], "new");
+    EXPECT_FALSE(j["added"][0].contains("a"));
+    ASSERT_EQ(j["removed"].size(), 1u);
+    EXPECT_EQ(j["removed"][0]["case"], "gone");
+    EXPECT_NE(out_.str().find("regressions: a provoking cpu: pass -> fail"), std::string::npos)
+        << out_.str();
+
+    EXPECT_EQ(compare("after", "before"), 0);  // the other way round: a fix, no regression
+    j = compareJsonFile();
+    EXPECT_EQ(j["counts"]["fixes"], 1);
+    EXPECT_EQ(j["counts"]["regressions"], 0);
+}
+
+TEST_F(CompareTest, AFailureWithADifferentErrorIsAChange) {
+    RunReport a, b;
+    CaseResult r;
+    r.caseId = "c";
+    r.backend = "x";
+    r.status = Status::fail;
+    r.reason = "3 of 64 pixels outside the band";
+    r.pixelsOutsideBand = 3;
+    a.results.push_back(r);
+    r.reason = "<script> 5 of 64 pixels outside the band";
+    r.pixelsOutsideBand = 5;
+    b.results.push_back(r);
+    Comparison c = compareReports(a, b);
+    ASSERT_EQ(c.changes.size(), 1u);
+    EXPECT_TRUE(c.regressions.empty());
+    EXPECT_EQ(c.changes[0].a.pixelsOutsideBand, 3u);
+    EXPECT_EQ(c.changes[0].b.pixelsOutsideBand, 5u);
+    std::string html = compareHtml(c, "A", "B", "a/index.html", "b/index.html");
+    EXPECT_EQ(html.find("<script>"), std::string::npos);  // escaped
+    EXPECT_NE(html.find("&lt;script&gt; 5 of 64"), std::string::npos);
+    EXPECT_EQ(compareReports(a, a).changes.size(), 0u);
+}
+
+TEST_F(CompareTest, AFolderWithoutResultsIsBadInput) {
+    fs::create_directories(dir_ / "empty");
+    EXPECT_EQ(compare("empty", "empty"), 2);
+    EXPECT_NE(err_.str().find("results.json"), std::string::npos) << err_.str();
+}
+
+}  // namespace
+}  // namespace shadecheck

@@ -1,0 +1,99 @@
+// Shards (--fraction N --fraction-start K) and `shadecheck merge`: real runs of real cases.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "merge.h"
+#include "results_json.h"
+#include "run_fixture.h"
+
+namespace shadecheck {
+namespace {
+
+using harness_test::quadCase;
+namespace fs = std::filesystem;
+
+class ShardTest : public harness_test::RunFixture {
+  protected:
+    void SetUp() override {
+        RunFixture::SetUp();
+        // Seven cases in three folders; one wrong, one that cannot be read.
+        for (const char* id : {"a/one", "a/two", "b/three", "b/four", "c", "d/e/five"})
+            writeCase(std::string(id) + ".toml", quadCase(id));
+        writeCase("b/wrong.toml", quadCase("wrong"));
+        writeCase("b/bad.toml", "[image]\nwidth = = 4\n");
+    }
+    // results.json without the times, which differ from run to run.
+    std::string withoutTimes(const std::string& out) {
+        RunReport r = results(out);
+        for (CaseResult& c : r.results) c.timeMs = 0.0;
+        return resultsJson(r);
+    }
+};
+
+TEST_F(ShardTest, ShardsCoverEveryCaseOnceAndTheirMergeIsTheFullRun) {
+    std::vector<std::string> backends = {"provoking", "reference", "no-such-backend"};
+    EXPECT_EQ(run(options(backends, "full")), 2);  // the bad case file
+    constexpr std::size_t kShards = 3;
+    std::vector<std::string> shardDirs;
+    std::multiset<std::string> rows;
+    std::size_t caseErrors = 0;
+    for (std::size_t k = 1; k <= kShards; ++k) {
+        std::string out = "shard" + std::to_string(k);
+        RunOptions o = options(backends, out);
+        o.fraction = kShards;
+        o.fractionStart = k;
+        run(o);
+        RunReport r = results(out);
+        EXPECT_FALSE(r.results.empty()) << out;
+        for (const CaseResult& c : r.results) rows.insert(resultKey(c));
+        caseErrors += r.caseErrors.size();
+        shardDirs.push_back((dir_ / out).string());
+    }
+    RunReport full = results("full");
+    ASSERT_EQ(full.results.size(), 21u);  // 7 cases x 3 backends
+    std::multiset<std::string> fullRows;
+    for (const CaseResult& c : full.results) fullRows.insert(resultKey(c));
+    EXPECT_EQ(rows, fullRows);  // every row exactly once
+    EXPECT_EQ(caseErrors, 1u);
+
+    // Sorted ids: a.one a.two b.bad b.four b.three b.wrong c d.e.five; shard 2 of 3 has
+    // indices 1, 4, 7.
+    std::set<std::string> second;
+    for (const CaseResult& c : results("shard2").results) second.insert(c.caseId);
+    EXPECT_EQ(second, (std::set<std::string>{"a.two", "b.three", "d.e.five"}));
+
+    std::ostringstream out, err;
+    EXPECT_EQ(mergeRuns(shardDirs, (dir_ / "merged").string(), out, err), 2) << err.str();
+    EXPECT_EQ(withoutTimes("merged"), withoutTimes("full"));
+    for (const char* f : {"results.json", "junit.xml", "index.html"})
+        EXPECT_TRUE(fs::exists(dir_ / "merged" / f)) << f;
+    for (const CaseResult& c : results("merged").results) {
+        if (!c.driverImage.empty()) {
+            EXPECT_TRUE(fs::exists(dir_ / "merged" / c.driverImage)) << c.driverImage;
+        }
+    }
+}
+
+TEST_F(ShardTest, ABadFractionIsBadInput) {
+    RunOptions o = options({"reference"});
+    o.fraction = 2;
+    o.fractionStart = 3;
+    EXPECT_EQ(run(o), 2);
+    EXPECT_NE(err_.str().find("--fraction-start 3 must lie in 1..2"), std::string::npos)
+        << err_.str();
+}
+
+TEST(Merge, ARowInTwoShardsIsAnError) {
+    RunReport a;
+    CaseResult r;
+    r.caseId = "c";
+    r.backend = "x";
+    a.results.push_back(r);
+    Result<RunReport> m = mergeReports({a, a});
+    ASSERT_FALSE(m.ok());
+    EXPECT_NE(m.error().message.find("in two shards"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shadecheck

@@ -1,0 +1,110 @@
+// What a run prints: one updating line on a terminal, plain lines elsewhere, CDash's
+// measurement tags for failures; and --jobs, which must not change the results.
+#include <gtest/gtest.h>
+
+#include "progress.h"
+#include "results_json.h"
+#include "run_fixture.h"
+
+namespace shadecheck {
+namespace {
+
+using harness_test::quadCase;
+namespace fs = std::filesystem;
+
+CaseResult result(const std::string& caseId, Status status) {
+    CaseResult r;
+    r.caseId = caseId;
+    r.backend = "gl-llvmpipe";
+    r.path = "fixed-function";
+    r.status = status;
+    return r;
+}
+
+TEST(Progress, PlainLinesWhenNotATerminal) {
+    std::ostringstream out;
+    Progress p(out, false, 2);
+    p.caseStarted(1, "a");
+    p.result(result("a", Status::pass));
+    p.caseStarted(2, "b");
+    p.result(result("b", Status::fail));
+    p.finish();
+    EXPECT_EQ(out.str(),
+              "[1/2] pass gl-llvmpipe (fixed-function) a\n"
+              "[2/2] fail gl-llvmpipe (fixed-function) b\n");
+    EXPECT_EQ(p.failures(), 1u);
+}
+
+TEST(Progress, OneUpdatingLineOnATerminal) {
+    std::ostringstream out;
+    Progress p(out, true, 2);
+    p.caseStarted(1, "a");
+    p.result(result("a", Status::pass));
+    p.caseStarted(2, "b");
+    p.result(result("b", Status::crash));
+    p.finish();
+    std::string s = out.str();
+    // The line is redrawn in place, never ended by a newline of its own...
+    EXPECT_NE(s.find("\r\033[K[1/2] 0 unexpected  a"), std::string::npos) << s;
+    EXPECT_NE(s.find("\r\033[K[2/2] 1 unexpected  b"), std::string::npos) << s;
+    // ...a pass leaves nothing behind, the crash stays as a line of its own...
+    EXPECT_EQ(s.find("pass gl-llvmpipe"), std::string::npos) << s;
+    EXPECT_NE(s.find("\r\033[K[2/2] crash gl-llvmpipe (fixed-function) b\n"), std::string::npos)
+        << s;
+    // ...and the last thing written clears the line.
+    EXPECT_TRUE(s.ends_with("\r\033[K")) << s;
+}
+
+TEST(Progress, TheUpdatingLineNeverWraps) {
+    std::ostringstream out;
+    Progress p(out, true, 1);
+    p.caseStarted(1, std::string(200, 'x'));
+    std::string s = out.str();
+    EXPECT_LE(s.size() - std::string("\r\033[K").size(), 79u);
+    EXPECT_TRUE(s.ends_with("...")) << s;
+}
+
+using RunOutput = harness_test::RunFixture;
+
+TEST_F(RunOutput, AFailurePrintsMeasurementTagsForItsImages) {
+    writeCase("bad.toml", quadCase("wrong"));
+    writeCase("good.toml", quadCase("fine"));
+    RunOptions o = options({"provoking"});
+    o.ctestMeasurements = true;
+    EXPECT_EQ(run(o), 1);
+    std::string s = out_.str();
+    for (const char* what : {"driver", "heatmap", "mask"}) {
+        std::string file =
+            what == std::string("driver") ? "provoking" : std::string("provoking-") + what;
+        fs::path png = fs::absolute(dir_ / "out" / "images" / "bad" / (file + ".png"));
+        std::string tag = "<DartMeasurementFile name=\"provoking cpu " + std::string(what) +
+                          "\" type=\"image/png\">" + png.string() + "</DartMeasurementFile>\n";
+        EXPECT_NE(s.find(tag), std::string::npos) << tag << "\n" << s;
+        EXPECT_TRUE(fs::exists(png)) << png;
+    }
+    EXPECT_EQ(s.find("images/good"), std::string::npos) << s;  // a pass gets none
+    EXPECT_EQ(run(options({"provoking"})), 1);                 // and without the option, no tags
+    EXPECT_EQ(out_.str().find("DartMeasurementFile"), std::string::npos);
+}
+
+TEST_F(RunOutput, JobsDoNotChangeTheResults) {
+    writeCase("a.toml", quadCase("fine"));
+    writeCase("b.toml", quadCase("wrong"));
+    writeCase("c/d.toml", quadCase("fine", "0.9, 0.1, 0.3"));
+    std::vector<std::string> backends = {"provoking", "gl-llvmpipe", "reference"};
+    std::vector<std::string> documents;
+    for (std::size_t jobs : {1u, 3u, 2u}) {
+        RunOptions o = options(backends, "jobs" + std::to_string(jobs));
+        o.jobs = jobs;
+        EXPECT_EQ(run(o), 1) << err_.str();
+        RunReport r = results("jobs" + std::to_string(jobs));
+        ASSERT_EQ(r.results.size(), 9u);
+        for (CaseResult& c : r.results) c.timeMs = 0.0;
+        documents.push_back(resultsJson(r));
+    }
+    EXPECT_EQ(documents[0], documents[1]);
+    EXPECT_EQ(documents[0], documents[2]);
+}
+
+}  // namespace
+}  // namespace shadecheck
