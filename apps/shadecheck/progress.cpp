@@ -38,8 +38,10 @@ void Progress::result(const CaseResult& r) {
         return;
     }
     // A pass only moves the counter; anything else stays on the screen.
-    if (r.status != Status::pass) note(prefix() + resultLine(r));
-    redraw();
+    if (r.status != Status::pass)
+        note(prefix() + resultLine(r));  // which redraws the updating line below it
+    else
+        redraw();
 }
 
 void Progress::note(const std::string& line) {

@@ -18,8 +18,8 @@ namespace shadecheck::harness_test {
 namespace fs = std::filesystem;
 
 // Draws the reference's own (conformant) image, except where the case's summary asks for
-// trouble: "wrong" inverts every pixel; "flaky" crashes on its first render only (a file
-// next to the cases remembers that it has), as a driver's race would.
+// trouble: "wrong" inverts every pixel, "crash" crashes every time; "flaky" crashes on its first
+// render only (a file next to the cases remembers that it has), as a driver's race would.
 class ProvokingBackend final : public Backend {
   public:
     explicit ProvokingBackend(fs::path flakeMarker) : marker_(std::move(flakeMarker)) {
@@ -32,6 +32,7 @@ class ProvokingBackend final : public Backend {
         return std::nullopt;
     }
     Result<Image> render(const Case& c, const SceneGeometry& g) override {
+        if (c.summary == "crash") raise(SIGSEGV);
         if (c.summary == "flaky" && !fs::exists(marker_)) {
             std::ofstream(marker_) << "crashed once\n";
             raise(SIGSEGV);

@@ -91,6 +91,7 @@ TEST_F(RunOutput, JobsDoNotChangeTheResults) {
     writeCase("a.toml", quadCase("fine"));
     writeCase("b.toml", quadCase("wrong"));
     writeCase("c/d.toml", quadCase("fine", "0.9, 0.1, 0.3"));
+    writeCase("e.toml", quadCase("crash"));  // the worker restarts: a fork from a job's thread
     std::vector<std::string> backends = {"provoking", "gl-llvmpipe", "reference"};
     std::vector<std::string> documents;
     for (std::size_t jobs : {1u, 3u, 2u}) {
@@ -98,7 +99,8 @@ TEST_F(RunOutput, JobsDoNotChangeTheResults) {
         o.jobs = jobs;
         EXPECT_EQ(run(o), 1) << err_.str();
         RunReport r = results("jobs" + std::to_string(jobs));
-        ASSERT_EQ(r.results.size(), 9u);
+        ASSERT_EQ(r.results.size(), 12u);
+        EXPECT_EQ(r.results[9].status, Status::crash);  // e on provoking, in --backends order
         for (CaseResult& c : r.results) c.timeMs = 0.0;
         documents.push_back(resultsJson(r));
     }
