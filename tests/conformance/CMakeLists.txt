@@ -4,6 +4,12 @@
 # measurement tags, so that CDash shows its driver image, heatmap and mask.
 set(SHADECHECK_CONFORMANCE_BACKENDS "gl-llvmpipe;gl-softpipe;gl-zink;vk-lavapipe" CACHE STRING
     "Backends that get a ctest test per case")
+# A build folder configured before vk-lavapipe joined still holds the old default in its
+# cache; that default (not a choice someone made) becomes the new one.
+if(SHADECHECK_CONFORMANCE_BACKENDS STREQUAL "gl-llvmpipe;gl-softpipe;gl-zink")
+    set_property(CACHE SHADECHECK_CONFORMANCE_BACKENDS PROPERTY VALUE
+                 "gl-llvmpipe;gl-softpipe;gl-zink;vk-lavapipe")
+endif()
 set(SHADECHECK_BASELINE "${CMAKE_CURRENT_SOURCE_DIR}/baseline.txt" CACHE FILEPATH
     "The known failures, flakes and skips of the conformance tests")
 
