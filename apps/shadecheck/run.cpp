@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <regex>
 #include <thread>
@@ -168,11 +169,19 @@ class Run {
         return true;
     }
 
+    // Starts the workers, up to --jobs at once (a context can take a tenth of a second or
+    // more); they are listed, and run, in --backends order whatever the number of jobs.
     void startBackends() {
-        for (const std::string& name : o_.backends) {
-            out_.flush();  // a forked child must not inherit unwritten output
-            Result<std::unique_ptr<BackendWorker>> w =
-                BackendWorker::start(name, o_.makeBackend, cases_, kStartTimeoutSeconds);
+        std::vector<std::optional<Result<std::unique_ptr<BackendWorker>>>> started(
+            o_.backends.size());
+        out_.flush();  // a forked child must not inherit unwritten output
+        forEachParallel(o_.backends.size(), o_.jobs, [&](std::size_t k) {
+            started[k] =
+                BackendWorker::start(o_.backends[k], o_.makeBackend, cases_, kStartTimeoutSeconds);
+        });
+        for (std::size_t k = 0; k < o_.backends.size(); ++k) {
+            const std::string& name = o_.backends[k];
+            Result<std::unique_ptr<BackendWorker>>& w = *started[k];
             if (!w) {
                 out_ << "skip " << name << ": " << w.error().message << "\n";
                 report_.skippedBackends.push_back({name, w.error().message});
