@@ -243,9 +243,7 @@ class Run {
         {
             const BackendInfo& info = worker.info();
             CaseResult r = resultFor(pc.c, info.name);
-            r.path = info.api == "opengl"   ? "fixed-function"
-                     : info.api == "vulkan" ? "glsl"
-                                            : "cpu";
+            r.path = info.api == "opengl" ? "fixed-function" : info.api == "vulkan" ? "glsl" : "cpu";
             if (const BaselineEntry* skip = baseline_.skip(r)) {
                 r.status = Status::skip;
                 r.reason = "skipped by the baseline";
