@@ -8,6 +8,7 @@ add_library(shadecheck_reference STATIC
     geometry.cpp
     image.cpp
     judge.cpp
+    perturbation.cpp
     raster.cpp
     fragment.cpp
     vertex_stage.cpp

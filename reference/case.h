@@ -198,11 +198,20 @@ struct RenderState {
 
 enum class Expectation { pass, fail };
 
+// One entry of a negative case's [perturb] table: the driver draws the case as written, the
+// reference is rendered with this parameter changed (reference/perturbation.h lists the keys).
+struct Perturbation {
+    std::string key;                          // "objects.0.material.shininess", "provoking_vertex"
+    std::variant<double, std::string> value;  // a number, or a name ("nearest", "first")
+    std::string where;                        // "file:line:col" of the entry, for messages
+};
+
 struct Case {
     std::string id;    // the dotted path below cases/: lighting/torus.toml is "lighting.torus"
     std::string path;  // the file it came from
     std::string summary;
     Expectation expect = Expectation::pass;
+    std::vector<Perturbation> perturbations;  // expect = "fail" only; applied in order
 
     int width = 64;
     int height = 64;

@@ -10,6 +10,7 @@
 
 #include <toml++/toml.h>
 
+#include "perturbation.h"
 #include "toml_reader.h"
 
 namespace shadecheck {
@@ -267,6 +268,46 @@ void readCamera(TableReader& r, Camera& cam) {
     r.finish();
 }
 
+// A negative case's [perturb] table: each key names a parameter (perturbation.h), each
+// value is what the reference renders it with. Checked against the parsed case, so that a
+// bad key or value is reported where it is written.
+void readPerturbations(TableReader& r, Case& c, std::vector<std::string>& errors) {
+    const toml::table* t = r.table("perturb");
+    if (!t) return;
+    if (c.expect != Expectation::fail) {
+        r.error("perturb",
+                "'perturb' is unused: it belongs to a negative case (expect = \"fail\")");
+        return;
+    }
+    if (t->empty()) r.error("perturb", "'perturb' is empty: a negative case changes something");
+    Case scratch = c;
+    PrecisionProfile profile;
+    for (const auto& [key, node] : *t) {
+        std::ostringstream where;
+        where << r.path() << ":" << key.source().begin.line << ":" << key.source().begin.column;
+        Perturbation p{std::string(key.str()), 0.0, where.str()};
+        if (node.is_integer())
+            p.value = static_cast<double>(*node.value<std::int64_t>());
+        else if (node.is_floating_point())
+            p.value = *node.value<double>();
+        else if (node.is_string())
+            p.value = *node.value<std::string>();
+        else {
+            errors.push_back(p.where + ": 'perturb." + p.key + "' must be a number or a string" +
+                             (node.is_table() ? " (write a dotted key in quotes: \"" + p.key +
+                                                    ".<key>\" = value)"
+                                              : ""));
+            continue;
+        }
+        Result<std::string> applied = applyPerturbation(p, scratch, profile);
+        if (!applied) {
+            errors.push_back(p.where + ": perturb: " + applied.error().message);
+            continue;
+        }
+        c.perturbations.push_back(p);
+    }
+}
+
 Case readCase(const toml::table& root, const std::string& path, const std::string& id,
               std::vector<std::string>& errors) {
     Case c;
@@ -354,6 +395,7 @@ Case readCase(const toml::table& root, const std::string& path, const std::strin
     }
     if (c.objects.empty() && errors.empty())
         r.error(root.source(), "a case needs at least one [[objects]] entry");
+    readPerturbations(r, c, errors);
     r.finish();
     return c;
 }

@@ -13,6 +13,7 @@
 #include "image_io.h"
 #include "judge.h"
 #include "junit.h"
+#include "perturbation.h"
 #include "raster.h"
 #include "results_json.h"
 #include "run_report.h"
@@ -179,8 +180,11 @@ class Run {
                     ProfileKey key = keyOf(info.precision);
                     auto it = bands.find(key);
                     if (it == bands.end())
-                        it = bands.emplace(key, renderReference(pc.c, pc.geometry, info.precision))
+                        it = bands
+                                 .emplace(key, renderPerturbedReference(pc.c, pc.geometry,
+                                                                        info.precision))
                                  .first;
+                    r.perturbation = perturbationDescription(pc.c);
                     if (referencePath.empty())
                         referencePath = image(pc.c.id, "reference", it->second.nominalImage());
                     judgeImage(pc.c, it->second, reply.image, r);

@@ -7,6 +7,7 @@ add_executable(test_reference
     test_judge.cpp
     test_lighting.cpp
     test_parallel.cpp
+    test_perturbation.cpp
     test_raster.cpp
     test_robustness.cpp
     test_texture.cpp

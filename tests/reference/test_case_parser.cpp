@@ -252,6 +252,43 @@ TEST(CaseParser, TextureMistakes) {
         << variant;
 }
 
+TEST(CaseParser, PerturbErrorsNameTheirLineAndColumn) {
+    const std::string lit = R"([render]
+lighting = true
+[[lights]]
+position = [0, 0, 1, 1]
+quadratic_attenuation = 1
+constant_attenuation = 0
+[[objects]]
+shape = "quad"
+)";
+    // Only a negative case may change its reference.
+    std::string e = errorOf(lit + "[perturb]\n\"lights.0.spot_cutoff\" = 31\n");
+    EXPECT_NE(e.find("cases/t.toml:9:1: 'perturb' is unused"), std::string::npos) << e;
+    const std::string negative = "expect = \"fail\"\n" + lit + "[perturb]\n";
+    // Line 11, column 1 is the entry's key: 1 expect, 2-9 the scene, 10 [perturb].
+    e = errorOf(negative + "\"lights.1.spot_cutoff\" = 31\n");
+    EXPECT_NE(e.find("cases/t.toml:11:1: perturb: index 1 is past the case's 1 lights"),
+              std::string::npos)
+        << e;
+    e = errorOf(negative + "\"lights.0.spot_cutoff\" = 95\n");
+    EXPECT_NE(e.find(":11:1: perturb: 'lights.0.spot_cutoff' = 95 is out of range"),
+              std::string::npos)
+        << e;
+    e = errorOf(negative + "\"lights.0.quadratic_attenuation\" = 0\n");
+    EXPECT_NE(e.find("every attenuation coefficient"), std::string::npos) << e;
+    e = errorOf(negative + "\"objects.0.material.gloss\" = 3\n");
+    EXPECT_NE(e.find("unknown object key 'objects.0.material.gloss'"), std::string::npos) << e;
+    e = errorOf(negative + "provoking_vertex = 1\n");
+    EXPECT_NE(e.find("'provoking_vertex' takes \"first\" or \"last\""), std::string::npos) << e;
+    // An unquoted dotted key is a TOML table: the message says how to write it.
+    e = errorOf(negative + "lights.0.spot_cutoff = 31\n");
+    EXPECT_NE(e.find("write a dotted key in quotes"), std::string::npos) << e;
+    e = errorOf(negative);
+    EXPECT_NE(e.find("'perturb' is empty"), std::string::npos) << e;
+    EXPECT_TRUE(parse(negative + "\"lights.0.position_scale\" = 1.01\n").ok());
+}
+
 TEST(CaseParser, CaseIdsAreDottedPaths) {
     namespace fs = std::filesystem;
     fs::path dir = fs::temp_directory_path() / "shadecheck-test-ids";

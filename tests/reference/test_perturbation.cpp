@@ -1,0 +1,148 @@
+#include <gtest/gtest.h>
+
+#include "scenes.h"
+
+#include <cmath>
+
+#include "case_parser.h"
+#include "geometry.h"
+#include "perturbation.h"
+
+namespace shadecheck {
+namespace {
+
+using test::orthoCase;
+using test::quad;
+
+// A lit quad filling the view, a positional light 1 above its center in eye space (the
+// camera looks down -z from z = 2, so the quad is at eye z = -2 and the light at eye z = -1).
+Case litQuad() {
+    Case c = orthoCase(8, 8);
+    c.render.lighting = true;
+    c.lightModel.ambient = {0, 0, 0, 1};
+    Light l = Light::defaults(0);
+    l.position = {0, 0, -1, 1};
+    l.specular = {0, 0, 0, 1};
+    l.quadraticAttenuation = 1.0;
+    c.lights.push_back(l);
+    Object o = quad({2, 2}, {0, 0, 0}, {1, 1, 1, 1});
+    o.material.ambient = {0, 0, 0, 1};
+    o.material.diffuse = {0.5, 0.5, 0.5, 1};
+    c.objects.push_back(o);
+    return c;
+}
+
+Perturbation number(const std::string& key, double v) {
+    return Perturbation{key, v, "t.toml:1:1"};
+}
+Perturbation name(const std::string& key, const std::string& v) {
+    return Perturbation{key, v, "t.toml:1:1"};
+}
+
+TEST(Perturbation, SetsTheNamedParameterAndDescribesTheChange) {
+    Case c = litQuad();
+    c.objects[0].material.shininess = 32;
+    c.expect = Expectation::fail;
+    c.perturbations = {number("objects.0.material.shininess", 33),
+                       number("lights.0.spot_cutoff", 31), number("lights.0.position_scale", 1.01),
+                       number("lights.0.quadratic_attenuation", 0.5)};
+    Case p = perturbedReference(c);
+    EXPECT_DOUBLE_EQ(p.objects[0].material.shininess, 33);
+    EXPECT_DOUBLE_EQ(p.lights[0].spotCutoff, 31);
+    EXPECT_DOUBLE_EQ(p.lights[0].position.z, -1.01);
+    EXPECT_DOUBLE_EQ(p.lights[0].position.w, 1);  // only x, y, z scale
+    EXPECT_DOUBLE_EQ(p.lights[0].quadraticAttenuation, 0.5);
+    EXPECT_TRUE(p.perturbations.empty());
+    EXPECT_DOUBLE_EQ(c.objects[0].material.shininess, 32);  // the case itself is unchanged
+    EXPECT_EQ(perturbationDescription(c),
+              "objects.0.material.shininess 32 -> 33; lights.0.spot_cutoff 180 -> 31; "
+              "lights.0.position (0, 0, -1, 1) x 1.01; lights.0.quadratic_attenuation 1 -> 0.5");
+}
+
+TEST(Perturbation, ProvokingVertexChangesTheProfileNotTheCase) {
+    Case c = litQuad();
+    c.perturbations = {name("provoking_vertex", "first")};
+    PrecisionProfile gl;
+    EXPECT_EQ(perturbedPrecision(c, gl).provokingVertex, PrecisionProfile::ProvokingVertex::first);
+    EXPECT_EQ(perturbationDescription(c), "provoking_vertex last -> first");
+}
+
+TEST(Perturbation, FilterOfATexture) {
+    Case c = litQuad();
+    c.objects[0].texture = Texture{};
+    c.perturbations = {name("objects.0.texture.min_filter", "nearest")};
+    EXPECT_EQ(perturbedReference(c).objects[0].texture->minFilter, TextureFilter::nearest);
+    EXPECT_EQ(perturbationDescription(c), "objects.0.texture.min_filter linear -> nearest");
+}
+
+TEST(Perturbation, RejectsWhatTheCaseCannotMean) {
+    Case c = litQuad();
+    PrecisionProfile profile;
+    auto fails = [&](const Perturbation& p) {
+        Case copy = c;
+        return !applyPerturbation(p, copy, profile).ok();
+    };
+    EXPECT_TRUE(fails(number("lights.1.spot_cutoff", 30)));         // one light only
+    EXPECT_TRUE(fails(number("lights.x.spot_cutoff", 30)));         // not an index
+    EXPECT_TRUE(fails(number("lights.0.spot_cutoff", 91)));         // [0, 90] or 180
+    EXPECT_TRUE(fails(number("lights.0.spot_exponent", 129)));      // [0, 128]
+    EXPECT_TRUE(fails(name("lights.0.spot_cutoff", "wide")));       // a number
+    EXPECT_TRUE(fails(number("lights.0.colour", 1)));               // no such key
+    EXPECT_TRUE(fails(number("objects.0.texture.min_filter", 1)));  // the quad has no texture
+    EXPECT_TRUE(fails(name("provoking_vertex", "middle")));
+    EXPECT_TRUE(fails(number("camera.fovy", 30)));
+    // A positional light with every coefficient 0 has no attenuation (k_c = 1 keeps one).
+    EXPECT_FALSE(fails(number("lights.0.quadratic_attenuation", 0)));
+    c.lights[0].constantAttenuation = 0.0;
+    EXPECT_TRUE(fails(number("lights.0.quadratic_attenuation", 0)));
+    EXPECT_FALSE(fails(number("lights.0.spot_cutoff", 180)));
+}
+
+TEST(Perturbation, ReferenceOfAttenuationAgainstNoneByHand) {
+    // Gouraud: the quad's four corners (+-1, +-1) are all at d^2 = 1 + 1 + 1 = 3 from the
+    // light, with n . l = 1 / sqrt(3), so every pixel has the corners' color. k_c = 1,
+    // k_q = 1: 0.5 / sqrt(3) / (1 + 3); k_q perturbed to 0: 0.5 / sqrt(3).
+    Case c = litQuad();
+    c.lights[0].constantAttenuation = 1.0;
+    c.lights[0].quadraticAttenuation = 1.0;
+    c.expect = Expectation::fail;
+    SceneGeometry g = buildGeometry(c);
+    const double unattenuated = 0.5 / std::sqrt(3.0);
+    BandImage asWritten = renderPerturbedReference(c, g, PrecisionProfile{});
+    c.perturbations = {number("lights.0.quadratic_attenuation", 0)};
+    BandImage perturbed = renderPerturbedReference(c, g, PrecisionProfile{});
+    for (int y : {0, 4, 7})
+        for (int x : {0, 3, 7}) {
+            std::size_t i = asWritten.index(x, y) * 4;
+            EXPECT_NEAR(asWritten.nominal[i], unattenuated / 4.0, 1e-5);
+            EXPECT_NEAR(perturbed.nominal[i], unattenuated, 1e-5);
+        }
+}
+
+TEST(Parser, ReadsAPerturbTableOfANegativeCase) {
+    Result<Case> r = parseCaseText(R"(expect = "fail"
+[render]
+lighting = true
+[[lights]]
+spot_cutoff = 30
+[[objects]]
+shape = "quad"
+[objects.material]
+shininess = 32
+[perturb]
+"objects.0.material.shininess" = 33
+"lights.0.spot_cutoff" = 31.5
+provoking_vertex = "first"
+)",
+                                   "cases/n.toml", "n");
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_EQ(r->perturbations.size(), 3u);
+    EXPECT_NE(perturbationDescription(*r).find("objects.0.material.shininess 32 -> 33"),
+              std::string::npos);
+    EXPECT_NE(perturbationDescription(*r).find("lights.0.spot_cutoff 30 -> 31.5"),
+              std::string::npos);
+    EXPECT_EQ(r->perturbations[0].where.rfind("cases/n.toml:", 0), 0u);
+}
+
+}  // namespace
+}  // namespace shadecheck
