@@ -5,6 +5,7 @@ add_library(shadecheck_reports STATIC
     html_report.cpp
     junit.cpp
     markup_escape.cpp
+    negative_cases.cpp
     number_format.cpp
     report_layout.cpp
     results_json.cpp
