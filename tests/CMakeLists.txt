@@ -20,6 +20,7 @@ function(shadecheck_discover_tests target)
 endfunction()
 
 add_subdirectory(reference)
+add_subdirectory(cases)
 add_subdirectory(backends/gl)
 add_subdirectory(backends/vulkan)
 add_subdirectory(reports)
