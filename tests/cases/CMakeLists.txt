@@ -3,3 +3,10 @@ add_executable(test_cases test_coverage.cpp)
 target_link_libraries(test_cases PRIVATE shadecheck_reference GTest::gtest_main)
 target_compile_definitions(test_cases PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shadecheck_discover_tests(test_cases LABELS unit)
+
+# The negative cases, judged against the reference's own image (no driver needed). A binary
+# of its own: it loads cases with their textures through OpenImageIO (platform-notes.md).
+add_executable(test_negative_cases test_negative_cases.cpp)
+target_link_libraries(test_negative_cases PRIVATE shadecheck_image_io GTest::gtest_main)
+target_compile_definitions(test_negative_cases PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+shadecheck_discover_tests(test_negative_cases LABELS unit)
