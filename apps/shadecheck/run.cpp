@@ -19,6 +19,7 @@
 #include "image_io.h"
 #include "judge.h"
 #include "junit.h"
+#include "perturbation.h"
 #include "progress.h"
 #include "raster.h"
 #include "results_json.h"
@@ -276,13 +277,15 @@ class Run {
                     auto it = reference.bands.find(key);
                     if (it == reference.bands.end())
                         it = reference.bands
-                                 .emplace(key, renderReference(pc.c, pc.geometry, info.precision))
+                                 .emplace(key, renderPerturbedReference(pc.c, pc.geometry,
+                                                                        info.precision))
                                  .first;
                     if (reference.referencePath.empty())
                         reference.referencePath =
                             image(pc.c.id, "reference", it->second.nominalImage());
                     r.referenceImage = reference.referencePath;
                     lock.unlock();  // the band is read-only from here on
+                    r.perturbation = perturbationDescription(pc.c);
                     judgeImage(pc.c, it->second, reply.image, r);
                     break;
                 }
