@@ -56,6 +56,51 @@ Result<bool> writePng(const std::string& path, const Image& image) {
     return true;
 }
 
+Result<bool> writeExr(const std::string& path, int width, int height,
+                      const std::vector<std::string>& channels, const std::vector<float>& values) {
+    const auto n = static_cast<int>(channels.size());
+    if (width < 1 || height < 1 || n < 1 ||
+        values.size() !=
+            static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * channels.size())
+        return Error{path + ": " + std::to_string(values.size()) + " values for a " +
+                     std::to_string(width) + "x" + std::to_string(height) + "x" +
+                     std::to_string(n) + " image"};
+    std::string tmp = path + ".tmp";
+    {
+        auto out = OIIO::ImageOutput::create(path);
+        if (!out) return Error{path + ": " + OIIO::geterror()};
+        OIIO::ImageSpec spec(width, height, n, OIIO::TypeDesc::FLOAT);
+        spec.channelnames = channels;
+        spec.alpha_channel = -1;  // no channel is alpha, whatever its name
+        spec.attribute("compression", "zip");
+        if (!out->open(tmp, spec)) return Error{path + ": " + out->geterror()};
+        if (!out->write_image(OIIO::TypeDesc::FLOAT, values.data()) || !out->close()) {
+            std::filesystem::remove(tmp);
+            return Error{path + ": " + out->geterror()};
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) return Error{path + ": " + ec.message()};
+    return true;
+}
+
+Result<FloatImage> readExr(const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) return Error{path + ": " + OIIO::geterror()};
+    const OIIO::ImageSpec& spec = in->spec();
+    FloatImage image;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.channels = spec.channelnames;
+    image.values.resize(static_cast<std::size_t>(spec.width) *
+                        static_cast<std::size_t>(spec.height) *
+                        static_cast<std::size_t>(spec.nchannels));
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.values.data()))
+        return Error{path + ": " + in->geterror()};
+    return image;
+}
+
 namespace {
 
 // A PNG as texels in `format` (RGB drops alpha); row 0 of the result is the picture's

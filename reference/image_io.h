@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "case.h"
 #include "case_parser.h"
@@ -14,6 +15,22 @@ namespace shadecheck {
 Result<Image> readPng(const std::string& path);
 // Writes the file whole or not at all (a temporary file renamed into place).
 Result<bool> writePng(const std::string& path, const Image& image);
+
+// A float image as OpenEXR (32-bit float, ZIP-compressed scanlines):
+// `channels` names the channels, `values` holds width * height * channels.size() floats,
+// pixel after pixel, row 0 at the top. Whole or not at all, like writePng. OpenEXR keeps
+// channels sorted by name (readers give them back in that order): name them in that order.
+Result<bool> writeExr(const std::string& path, int width, int height,
+                      const std::vector<std::string>& channels, const std::vector<float>& values);
+
+// What writeExr wrote: the channel names and the values, as floats.
+struct FloatImage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::string> channels;
+    std::vector<float> values;  // width * height * channels.size(), row 0 at the top
+};
+Result<FloatImage> readExr(const std::string& path);
 
 // Fills Texture::image of every object's texture and normal map: a FileImage is read from its
 // PNG (the path relative to the directory of c.path) and converted to the texture's format

@@ -70,11 +70,16 @@ Rgb8 magmaColor(double t) {
 }
 
 Image errorHeatmap(const Judgement& judgement, double scaleLsb) {
-    Image image(judgement.width, judgement.height);
-    for (int y = 0; y < judgement.height; ++y) {
-        for (int x = 0; x < judgement.width; ++x) {
-            std::size_t i = static_cast<std::size_t>(y) * judgement.width + x;
-            double error = i < judgement.errorLsb.size() ? judgement.errorLsb[i] : 0.0;
+    return lsbHeatmap(judgement.errorLsb, judgement.width, judgement.height, scaleLsb);
+}
+
+Image lsbHeatmap(const std::vector<float>& perPixelLsb, int width, int height, double scaleLsb) {
+    Image image(width, height);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                            static_cast<std::size_t>(x);
+            double error = i < perPixelLsb.size() ? perPixelLsb[i] : 0.0;
             // On the fixed scale; NaN (no comparison possible) saturates.
             double t =
                 scaleLsb > 0.0 ? error / scaleLsb : (error > 0.0 || std::isnan(error) ? 1.0 : 0.0);
@@ -82,6 +87,63 @@ Image errorHeatmap(const Judgement& judgement, double scaleLsb) {
         }
     }
     return image;
+}
+
+std::vector<float> bandWidthLsb(const BandImage& band) {
+    std::vector<float> width(band.size(), 0.f);
+    for (std::size_t i = 0; i < band.size(); ++i)
+        for (std::size_t c = 0; c < 4; ++c)
+            width[i] = std::max(width[i], 255.f * (band.hi[i * 4 + c] - band.lo[i * 4 + c]));
+    return width;
+}
+
+std::vector<float> differenceLsb(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size()) return {};
+    std::vector<float> d(a.rgba.size() / 4, 0.f);
+    for (std::size_t i = 0; i < d.size(); ++i)
+        for (std::size_t c = 0; c < 4; ++c)
+            d[i] = std::max(d[i], std::abs(static_cast<float>(a.rgba[i * 4 + c]) -
+                                           static_cast<float>(b.rgba[i * 4 + c])));
+    return d;
+}
+
+Image magnifyRegion(const Image& image, int cx, int cy, int radius, int scale) {
+    const int cells = 2 * radius, side = cells * scale + 1;
+    Image out(side, side);
+    const Rgb8 grid{96, 96, 96};
+    for (int j = 0; j < cells; ++j) {
+        for (int i = 0; i < cells; ++i) {
+            // Source pixel (sx, sy); the centre pixel is cell (radius, radius).
+            int sx = cx - radius + i, sy = cy - radius + j;
+            bool inside = sx >= 0 && sy >= 0 && sx < image.width && sy < image.height;
+            Rgb8 rgb{128, 128, 128};
+            if (inside) {
+                const std::uint8_t* p = image.pixel(sx, sy);
+                rgb = {p[0], p[1], p[2]};
+            } else if ((i + j) % 2 == 0) {
+                rgb = {160, 160, 160};
+            }
+            for (int y = 0; y <= scale; ++y)
+                for (int x = 0; x <= scale; ++x) {
+                    bool line = x == 0 || y == 0 || x == scale || y == scale;
+                    setPixel(out, i * scale + x, j * scale + y, line ? grid : rgb);
+                }
+        }
+    }
+    // The centre pixel: a black outline inside a white one, visible on any color.
+    int x0 = radius * scale, y0 = radius * scale;
+    for (int k = 0; k <= scale; ++k) {
+        for (int d = 0; d < 2; ++d) {
+            Rgb8 rgb = d == 0 ? Rgb8{255, 255, 255} : Rgb8{0, 0, 0};
+            int lo = d, hi = scale - d;
+            if (k < lo || k > hi) continue;
+            setPixel(out, x0 + k, y0 + lo, rgb);
+            setPixel(out, x0 + k, y0 + hi, rgb);
+            setPixel(out, x0 + lo, y0 + k, rgb);
+            setPixel(out, x0 + hi, y0 + k, rgb);
+        }
+    }
+    return out;
 }
 
 Rgb8 causeColor(Cause cause) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "band.h"
 #include "image.h"
@@ -25,6 +26,25 @@ Rgb8 magmaColor(double t);
 // at or above the scale saturate to the last color; with a scale that is not positive,
 // every nonzero error does. Opaque, judgement.width x judgement.height.
 Image errorHeatmap(const Judgement& judgement, double scaleLsb);
+
+// Any per-pixel quantity in LSB (perPixelLsb[y * width + x]) through magma on the fixed
+// scale [0, scaleLsb], as errorHeatmap does; missing entries read as 0.
+Image lsbHeatmap(const std::vector<float>& perPixelLsb, int width, int height, double scaleLsb);
+
+// The band's width: per pixel the widest channel's 255 * (hi - lo) in LSB (drawn with
+// lsbHeatmap on a fixed scale, where a coverage-ambiguous pixel, whose band may span 0..255,
+// saturates).
+std::vector<float> bandWidthLsb(const BandImage& band);
+
+// Per pixel, the largest channel's |a - b| in LSB (8-bit values). Sizes must match; where
+// they do not, the result is empty.
+std::vector<float> differenceLsb(const Image& a, const Image& b);
+
+// A (2 * radius) x (2 * radius) region centred on (cx, cy), each pixel drawn as a
+// `scale` x `scale` block (nearest neighbour) with one-pixel grey grid lines between pixels
+// and the centre pixel outlined in white and black; pixels outside the image are a mid grey
+// checker. The size is 2 * radius * scale + 1 on each side.
+Image magnifyRegion(const Image& image, int cx, int cy, int radius, int scale);
 
 // The color that marks a pixel outside its band, by the bound it broke (Okabe and Ito's
 // palette, told apart with every common color vision deficiency):

@@ -62,6 +62,20 @@ img.px { width: 256px; height: auto; image-rendering: crisp-edges; image-renderi
 .swatch { display: inline-block; width: 12px; height: 12px; vertical-align: -1px;
           border: 1px solid #888; margin: 0 4px 0 10px; }
 table.worst td.out { background: #fbd2ce; font-weight: 600; }
+.path { font-family: ui-monospace, monospace; font-size: 12px; color: var(--muted); }
+img.zoom { image-rendering: crisp-edges; image-rendering: pixelated; border: 1px solid var(--line); }
+.zoomrow { display: flex; gap: 12px; flex-wrap: wrap; align-items: flex-start; margin-top: 8px; }
+/* Blink between reference and driver: a checkbox, no script. Unchecked shows the reference. */
+.flip { position: relative; }
+.flip input { margin: 0 4px 0 0; }
+.flip .stack { position: relative; width: 256px; }
+.flip .stack img { display: block; }
+.flip .stack img.flip-driver { position: absolute; left: 0; top: 0; visibility: hidden; }
+.flip input:checked ~ .stack img.flip-driver { visibility: visible; }
+.flip .on-driver { display: none; }
+.flip input:checked ~ label .on-driver { display: inline; }
+.flip input:checked ~ label .on-reference { display: none; }
+table.diffs img { width: 96px; image-rendering: pixelated; display: block; }
 )css";
 
 std::string esc(std::string_view text) {
@@ -144,6 +158,35 @@ std::string caseErrors(const RunReport& report) {
     return html + "</ul></section>\n";
 }
 
+// A driver's results by what they say about it: exact (every pixel the correctly rounded
+// nominal value), conformant (inside the band, not exact), failing (outside it, or no image:
+// fail, crash, timeout, unexpected pass), and the rest (skip, expected fail, flake).
+std::string driverCounts(const RunReport& report, const std::vector<Column>& columns) {
+    std::string html =
+        "<h3>Per driver</h3><table id=\"driver-counts\"><thead><tr><th>backend</th><th>path</th>"
+        "<th>exact</th><th>conformant</th><th>failing</th><th>other</th></tr></thead><tbody>";
+    for (const Column& c : columns) {
+        std::size_t exact = 0, conformant = 0, failing = 0, other = 0;
+        for (const CaseResult& r : report.results) {
+            if (r.backend != c.backend || r.path != c.path) continue;
+            if (r.status == Status::pass) {
+                ++(r.exact && r.pixels > 0 ? exact : conformant);
+            } else if (isUnexpected(r.status)) {
+                ++failing;
+            } else {
+                ++other;
+            }
+        }
+        auto cell = [](std::size_t n) {
+            return std::string("<td class=\"n") + (n == 0 ? " zero" : "") + "\">" +
+                   std::to_string(n) + "</td>";
+        };
+        html += "<tr><th>" + esc(c.backend) + "</th><td class=\"path\">" + esc(c.path) + "</td>" +
+                cell(exact) + cell(conformant) + cell(failing) + cell(other) + "</tr>";
+    }
+    return html + "</tbody></table>";
+}
+
 std::string summary(const RunReport& report, const std::vector<std::string>& backends) {
     std::string html = "<section id=\"summary\"><h2>Summary</h2><table><thead><tr><th>backend</th>";
     for (Status s : kStatuses) html += "<th>" + badge(s) + "</th>";
@@ -166,31 +209,40 @@ std::string summary(const RunReport& report, const std::vector<std::string>& bac
     return html + "</tbody></table></section>\n";
 }
 
-std::string matrix(const std::vector<CaseRow>& rows, const std::vector<std::string>& backends) {
+// A row's anchor: its case's, '/' and its backend, and '/' and its path where it has one.
+std::string rowAnchor(const std::string& caseAnchor, const Column& c, std::size_t index) {
+    std::string a = anchor(caseAnchor + "/", c.backend, index);
+    return c.path.empty() ? a : a + "/" + anchor("", c.path, index);
+}
+
+std::string matrix(const RunReport& report, const std::vector<CaseRow>& rows,
+                   const std::vector<Column>& columns) {
     std::string html =
         "<section id=\"matrix\"><h2>Cases &times; backends</h2><p class=\"muted\">"
         "Status and the largest error against the nominal value, in LSB.</p>"
         "<table class=\"matrix\"><thead><tr><th>case</th>";
-    for (const std::string& name : backends) html += "<th>" + esc(name) + "</th>";
+    for (const Column& c : columns)
+        html +=
+            "<th>" + esc(c.backend) + "<br><span class=\"path\">" + esc(c.path) + "</span></th>";
     html += "</tr></thead><tbody>";
     for (std::size_t i = 0; i < rows.size(); ++i) {
         std::string caseAnchor = anchor("case-", rows[i].caseId, i);
         html += "<tr><th><a href=\"#" + esc(caseAnchor) + "\">" + esc(rows[i].caseId) + "</a></th>";
-        for (std::size_t b = 0; b < backends.size(); ++b) {
-            const CaseResult* r = rows[i].resultFor(backends[b]);
+        for (std::size_t b = 0; b < columns.size(); ++b) {
+            const CaseResult* r = rows[i].resultFor(columns[b]);
             if (!r) {
                 html += "<td class=\"muted\">&ndash;</td>";
                 continue;
             }
             html += (r->reason.empty() ? "<td>" : "<td title=\"" + esc(r->reason) + "\">") +
-                    "<a href=\"#" + esc(anchor(caseAnchor + "/", backends[b], b)) + "\">" +
+                    "<a href=\"#" + esc(rowAnchor(caseAnchor, columns[b], b)) + "\">" +
                     badge(r->status);
             if (r->pixels > 0) html += "<small>" + lsb(r->maxErrorLsb) + "</small>";
             html += "</a></td>";
         }
         html += "</tr>";
     }
-    return html + "</tbody></table></section>\n";
+    return html + "</tbody></table>" + driverCounts(report, columns) + "</section>\n";
 }
 
 std::string backendsSection(const RunReport& report) {
@@ -231,7 +283,19 @@ std::string reading(const RunReport& report) {
            magmaLegendSvg(report.heatmapScaleLsb, "magma-reading") +
            "<p><b>Cause mask</b>: pixels outside the band of conformant values, colored by the "
            "bound they broke:</p><p>" +
-           causeLegend() + "</p></section>\n";
+           causeLegend() +
+           "</p><p><b>Band width</b>: per pixel, the widest channel's hi &minus; lo in LSB on "
+           "a fixed scale; coverage-ambiguous pixels (either side of an edge may cover them) "
+           "saturate:</p>" +
+           magmaLegendSvg(report.bandWidthScaleLsb, "band-reading") +
+           "<p><b>Blink</b>: check the box to see the driver's image over the reference. "
+           "<b>Worst region</b>: 16 &times; 16 pixels around the worst pixel (outlined), each "
+           "drawn as a 12 &times; 12 block with the pixel grid. <b>Driver against driver</b>: "
+           "|a &minus; b| on the heatmap's scale. <b>Interpolation artefacts</b>: each lit mesh "
+           "drawn with Gouraud (smooth) and Phong shading, against each other and the analytic "
+           "truth; max, mean and 99th percentile in LSB, and the highlight energy Gouraud "
+           "loses (the positive part of Phong &minus; Gouraud luma, relative to Phong's).</p>"
+           "</section>\n";
 }
 
 std::string figure(const std::string& path, const char* caption, const std::string& extra = "") {
@@ -263,12 +327,35 @@ std::string worstPixel(const WorstPixel& w) {
     return html + "</tr></tbody></table>";
 }
 
+// The blink toggle: the reference with the driver's image over it, shown while the
+// checkbox is checked (CSS :checked, no script).
+std::string flip(const CaseResult& r, const std::string& id) {
+    if (r.referenceImage.empty() || r.driverImage.empty()) return "";
+    std::string box = esc("flip-" + id);
+    return "<figure class=\"flip\"><input type=\"checkbox\" id=\"" + box + "\"><label for=\"" +
+           box +
+           "\">blink: <span class=\"on-reference\">reference</span><span "
+           "class=\"on-driver\">driver</span></label><div class=\"stack\"><img class=\"px "
+           "flip-reference\" src=\"" +
+           esc(urlPath(r.referenceImage)) +
+           "\" alt=\"reference\"><img class=\"px flip-driver\" src=\"" +
+           esc(urlPath(r.driverImage)) +
+           "\" alt=\"driver\"></div><figcaption>check to see the "
+           "driver over the reference</figcaption></figure>";
+}
+
+std::string zoomFigure(const std::string& path, const char* caption) {
+    if (path.empty()) return "";
+    return "<figure><img class=\"zoom\" src=\"" + esc(urlPath(path)) + "\" alt=\"" + caption +
+           "\"><figcaption>" + caption + "</figcaption></figure>";
+}
+
 std::string resultRow(const CaseResult& r, const std::string& id, std::size_t legendIndex,
-                      double scaleLsb) {
+                      const RunReport& report) {
     std::string html = "<div class=\"result" +
                        std::string(isUnexpected(r.status) ? " unexpected" : "") + "\" id=\"" +
                        esc(id) + "\"><div class=\"head\">" + badge(r.status) + "<b>" +
-                       esc(r.backend) + "</b>";
+                       esc(r.backend) + "</b><span class=\"path\">" + esc(r.path) + "</span>";
     if (!r.reason.empty()) html += "<span class=\"pre\">" + esc(r.reason) + "</span>";
     html += "</div>";
     if (r.pixels > 0) {
@@ -286,17 +373,88 @@ std::string resultRow(const CaseResult& r, const std::string& id, std::size_t le
     } else if (r.timeMs > 0.0) {
         html += "<p class=\"muted\">" + formatFixed(r.timeMs, 1) + " ms</p>";
     }
+    std::string n = std::to_string(legendIndex);
     std::string images =
         figure(r.referenceImage, "reference") + figure(r.driverImage, "driver") +
+        figure(r.analyticImage, "analytic truth") +
         figure(r.heatmapImage, "error heatmap",
-               magmaLegendSvg(scaleLsb, "magma-" + std::to_string(legendIndex))) +
-        figure(r.maskImage, "cause mask", "<p class=\"muted\">" + causeLegend() + "</p>");
+               magmaLegendSvg(report.heatmapScaleLsb, "magma-" + n)) +
+        figure(r.maskImage, "cause mask", "<p class=\"muted\">" + causeLegend() + "</p>") +
+        figure(r.bandWidthImage, "band width",
+               magmaLegendSvg(report.bandWidthScaleLsb, "band-" + n)) +
+        flip(r, id);
     if (!images.empty()) html += "<div class=\"images\">" + images + "</div>";
-    return html + worstPixel(r.worst) + "</div>";
+    std::string zoom = zoomFigure(r.zoomReferenceImage, "reference, worst region") +
+                       zoomFigure(r.zoomDriverImage, "driver, worst region") +
+                       zoomFigure(r.zoomHeatmapImage, "heatmap, worst region");
+    std::string worst = worstPixel(r.worst);
+    if (!zoom.empty() || !worst.empty())
+        html += "<div class=\"zoomrow worst-region\">" + zoom + "<div>" + worst + "</div></div>";
+    if (!r.errorExr.empty())
+        html +=
+            "<p class=\"muted\">Float error maps (OpenEXR; channels bandwidth, error, "
+            "excess, in LSB): <a href=\"" +
+            esc(urlPath(r.errorExr)) + "\">" + esc(r.errorExr) + "</a></p>";
+    return html + "</div>";
 }
 
-std::string cases(const std::vector<CaseRow>& rows, const std::vector<std::string>& backends,
-                  double scaleLsb) {
+std::string statsCells(const DifferenceStats& s) {
+    return "<td class=\"n\">" + lsb(s.maxLsb) + "</td><td class=\"n\">" + lsb(s.meanLsb) +
+           "</td><td class=\"n\">" + lsb(s.p99Lsb) + "</td><td>" +
+           (s.image.empty() ? std::string()
+                            : "<a href=\"" + esc(urlPath(s.image)) + "\"><img src=\"" +
+                                  esc(urlPath(s.image)) + "\" alt=\"difference\"></a>") +
+           "</td>";
+}
+
+// Each pair of drivers that both drew the case, against each other.
+std::string driverDifferences(const RunReport& report, const std::string& caseId) {
+    std::string body;
+    for (const DriverDifference& d : report.driverDifferences) {
+        if (d.caseId != caseId) continue;
+        body += "<tr><td>" + esc(d.a) + "</td><td>" + esc(d.b) + "</td><td class=\"n\">" +
+                std::to_string(d.pixelsDiffering) + "</td>" + statsCells(d.stats) + "</tr>";
+    }
+    if (body.empty()) return "";
+    return "<details class=\"driver-diffs\"><summary>Driver against driver</summary><table "
+           "class=\"diffs\"><thead><tr><th>a</th><th>b</th><th>pixels differing</th><th>max "
+           "LSB</th><th>mean LSB</th><th>p99 LSB</th><th>|a &minus; b|</th></tr></thead><tbody>" +
+           body + "</tbody></table></details>";
+}
+
+// Gouraud against Phong against the analytic truth, per source.
+std::string artefacts(const RunReport& report, const std::string& caseId) {
+    std::string body;
+    auto thumb = [](const std::string& path) {
+        return path.empty() ? std::string("<td></td>")
+                            : "<td><img src=\"" + esc(urlPath(path)) + "\" alt=\"\"></td>";
+    };
+    for (const InterpolationArtefacts& a : report.artefacts) {
+        if (a.caseId != caseId) continue;
+        body += "<tr><th>" + esc(a.source) + "</th>";
+        if (!a.notExpressible.empty()) {
+            body += thumb(a.gouraudImage) + thumb(a.phongImage) +
+                    "<td colspan=\"13\" class=\"muted\">not expressible: " + esc(a.notExpressible) +
+                    "</td></tr>";
+            continue;
+        }
+        body += thumb(a.gouraudImage) + thumb(a.phongImage) + statsCells(a.gouraudPhong) +
+                statsCells(a.gouraudTruth) + statsCells(a.phongTruth) + "<td class=\"n\">" +
+                formatFixed(100.0 * a.highlightEnergyLost, 2) + "%</td></tr>";
+    }
+    if (body.empty()) return "";
+    return "<details class=\"artefacts\" open><summary>Interpolation artefacts: Gouraud, Phong, "
+           "analytic truth</summary><table class=\"diffs\"><thead><tr><th rowspan=\"2\">source</th>"
+           "<th rowspan=\"2\">Gouraud</th><th rowspan=\"2\">Phong</th><th colspan=\"4\">Gouraud "
+           "&minus; Phong</th><th colspan=\"4\">Gouraud &minus; truth</th><th colspan=\"4\">Phong "
+           "&minus; truth</th><th rowspan=\"2\">highlight energy Gouraud loses</th></tr><tr>"
+           "<th>max</th><th>mean</th><th>p99</th><th></th><th>max</th><th>mean</th><th>p99</th>"
+           "<th></th><th>max</th><th>mean</th><th>p99</th><th></th></tr></thead><tbody>" +
+           body + "</tbody></table></details>";
+}
+
+std::string cases(const RunReport& report, const std::vector<CaseRow>& rows,
+                  const std::vector<Column>& columns) {
     std::string html = "<section id=\"cases\"><h2>Cases</h2>";
     std::size_t legendIndex = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -307,12 +465,12 @@ std::string cases(const std::vector<CaseRow>& rows, const std::vector<std::strin
         if (!row.summary.empty()) html += "<p class=\"pre\">" + esc(row.summary) + "</p>";
         if (!row.casePath.empty())
             html += "<p class=\"muted\"><code>" + esc(row.casePath) + "</code></p>";
-        for (std::size_t b = 0; b < backends.size(); ++b) {
-            const CaseResult* r = row.resultFor(backends[b]);
+        for (std::size_t b = 0; b < columns.size(); ++b) {
+            const CaseResult* r = row.resultFor(columns[b]);
             if (!r) continue;
-            html +=
-                resultRow(*r, anchor(caseAnchor + "/", backends[b], b), legendIndex++, scaleLsb);
+            html += resultRow(*r, rowAnchor(caseAnchor, columns[b], b), legendIndex++, report);
         }
+        html += driverDifferences(report, row.caseId) + artefacts(report, row.caseId);
         html += "</section>\n";
     }
     return html + "</section>\n";
@@ -323,6 +481,7 @@ std::string cases(const std::vector<CaseRow>& rows, const std::vector<std::strin
 std::string htmlReport(const RunReport& report) {
     std::vector<std::string> backends = backendOrder(report);
     std::vector<CaseRow> rows = caseRows(report);
+    std::vector<Column> columns = columnOrder(report);
     // No script may run and nothing may be fetched but the run's own images.
     return std::string(
                "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -331,8 +490,8 @@ std::string htmlReport(const RunReport& report) {
                "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
                "<title>shadecheck run</title><style>") +
            kStyle + "</style></head><body>\n" + header(report, rows.size()) + caseErrors(report) +
-           summary(report, backends) + matrix(rows, backends) + backendsSection(report) +
-           reading(report) + cases(rows, backends, report.heatmapScaleLsb) + "</body></html>\n";
+           summary(report, backends) + matrix(report, rows, columns) + backendsSection(report) +
+           reading(report) + cases(report, rows, columns) + "</body></html>\n";
 }
 
 }  // namespace shadecheck

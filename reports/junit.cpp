@@ -62,17 +62,37 @@ std::string details(const CaseResult& r) {
     return text;
 }
 
+// The Jenkins attachments convention: one [[ATTACHMENT|path]] line per image of a failure,
+// the path relative to the run folder (where junit.xml lies).
+std::string attachments(const CaseResult& r) {
+    std::string text;
+    for (const std::string* path :
+         {&r.referenceImage, &r.driverImage, &r.heatmapImage, &r.maskImage, &r.zoomDriverImage,
+          &r.zoomHeatmapImage, &r.errorExr}) {
+        if (!path->empty()) text += "[[ATTACHMENT|" + *path + "]]\n";
+    }
+    return text;
+}
+
+// The case id and, where the row names one, the path: "lighting.torus [glsl]".
+std::string testName(const CaseResult& r) {
+    return r.path.empty() ? r.caseId : r.caseId + " [" + r.path + "]";
+}
+
 std::string testcase(const CaseResult& r, Counts& counts) {
     ++counts.tests;
     counts.seconds += seconds(r);
     std::string xml = "    <testcase" + attribute("classname", r.backend) +
-                      attribute("name", r.caseId) + attribute("time", formatShort(seconds(r), 6));
+                      attribute("name", testName(r)) + attribute("time", formatShort(seconds(r), 6));
     std::string message = r.reason.empty() ? statusName(r.status) : r.reason;
     if (isUnexpected(r.status)) {
         ++counts.failures;
         xml += ">\n      <failure" + attribute("message", message) +
                attribute("type", statusName(r.status)) + ">" + escapeXml(details(r)) +
-               "</failure>\n    </testcase>\n";
+               "</failure>\n";
+        std::string files = attachments(r);
+        if (!files.empty()) xml += "      <system-out>" + escapeXml(files) + "</system-out>\n";
+        xml += "    </testcase>\n";
     } else if (r.status == Status::skip) {
         ++counts.skipped;
         xml += ">\n      <skipped" + attribute("message", message) + "/>\n    </testcase>\n";

@@ -16,6 +16,29 @@ std::vector<std::string> backendOrder(const RunReport& report) {
     return names;
 }
 
+std::vector<Column> columnOrder(const RunReport& report) {
+    std::vector<Column> columns;
+    for (const std::string& backend : backendOrder(report)) {
+        std::size_t first = columns.size();
+        for (const CaseResult& r : report.results) {
+            if (r.backend != backend) continue;
+            bool known =
+                std::any_of(columns.begin() + static_cast<std::ptrdiff_t>(first), columns.end(),
+                            [&](const Column& c) { return c.path == r.path; });
+            if (!known) columns.push_back({backend, r.path});
+        }
+        if (columns.size() == first) columns.push_back({backend, ""});
+    }
+    return columns;
+}
+
+const CaseResult* CaseRow::resultFor(const Column& column) const {
+    for (const CaseResult* r : results) {
+        if (r->backend == column.backend && r->path == column.path) return r;
+    }
+    return nullptr;
+}
+
 const CaseResult* CaseRow::resultFor(const std::string& backend) const {
     for (const CaseResult* r : results) {
         if (r->backend == backend) return r;

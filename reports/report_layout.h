@@ -13,6 +13,20 @@ namespace shadecheck {
 // result names.
 std::vector<std::string> backendOrder(const RunReport& report);
 
+// A column of the matrix: a backend and one of its paths ("" where a row names none, e.g. a
+// backend that could not start).
+struct Column {
+    std::string backend;
+    std::string path;
+
+    // "backend path", or the backend alone without a path.
+    std::string label() const { return path.empty() ? backend : backend + " " + path; }
+};
+
+// Every (backend, path) once, backends in backendOrder, each backend's paths in the order
+// its results name them.
+std::vector<Column> columnOrder(const RunReport& report);
+
 // One case and its results, one per backend that ran it, in the order of report.results.
 struct CaseRow {
     std::string caseId;
@@ -21,6 +35,7 @@ struct CaseRow {
     std::vector<const CaseResult*> results;  // point into the report
 
     const CaseResult* resultFor(const std::string& backend) const;
+    const CaseResult* resultFor(const Column& column) const;
 };
 
 // The cases in the order of their first result.

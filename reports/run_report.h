@@ -46,6 +46,16 @@ struct CaseResult {
     std::string heatmapImage;  // error against the nominal value, on a fixed LSB scale
     std::string maskImage;     // pixels outside the band, colored by cause
     WorstPixel worst;
+    // The analytic truth (the exact surfaces, ray-cast once per case in the parent).
+    std::string analyticImage;
+    // The band's width, hi - lo of the widest channel in LSB, on a fixed scale.
+    std::string bandWidthImage;
+    // The worst region magnified (nearest neighbour, with the pixel grid).
+    std::string zoomReferenceImage;
+    std::string zoomDriverImage;
+    std::string zoomHeatmapImage;
+    // The float error maps as OpenEXR: channels error, excess and band width, in LSB.
+    std::string errorExr;
 };
 
 // "case backend path": what identifies a row across runs (compare, merge, baselines).
@@ -63,13 +73,46 @@ struct SkippedBackend {
     std::string reason;
 };
 
+// Two images of the same size compared pixel by pixel, in LSB (largest channel).
+struct DifferenceStats {
+    double maxLsb = 0.0;
+    double meanLsb = 0.0;
+    double p99Lsb = 0.0;  // the 99th percentile
+    std::string image;    // heatmap on the run's fixed scale; empty if not written
+};
+
+// Gouraud (smooth) against Phong against the analytic truth, for one case with a lit mesh
+// and one source: "reference", or a backend and path.
+struct InterpolationArtefacts {
+    std::string caseId;
+    std::string source;
+    // Empty where the source drew both variants; else why not (e.g. Phong on fixed function).
+    std::string notExpressible;
+    std::string gouraudImage, phongImage, truthImage;
+    DifferenceStats gouraudPhong, gouraudTruth, phongTruth;
+    // The specular highlight energy Gouraud loses: the sum over pixels of the positive part
+    // of (Phong - Gouraud) luminance, relative to the sum of Phong's luminance.
+    double highlightEnergyLost = 0.0;
+};
+
+// Two drivers' images of the same case, against each other.
+struct DriverDifference {
+    std::string caseId;
+    std::string a, b;  // "backend path"
+    std::size_t pixelsDiffering = 0;
+    DifferenceStats stats;
+};
+
 struct RunReport {
     std::string toolVersion;
     std::vector<BackendInfo> backends;  // those that started
     std::vector<SkippedBackend> skippedBackends;
     std::vector<CaseResult> results;
     std::vector<CaseError> caseErrors;
-    double heatmapScaleLsb = 0.0;  // the heatmap's full scale
+    double heatmapScaleLsb = 0.0;    // the heatmap's full scale
+    double bandWidthScaleLsb = 0.0;  // the band width image's full scale
+    std::vector<InterpolationArtefacts> artefacts;
+    std::vector<DriverDifference> driverDifferences;
 };
 
 }  // namespace shadecheck

@@ -14,6 +14,8 @@ packages=(
     libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
     # tests and benchmarks
     libgtest-dev libgmock-dev libbenchmark-dev
+    # the browser test of the HTML report (tests/reports/test_browser_report.cpp)
+    chromium
 )
 
 sudo=""

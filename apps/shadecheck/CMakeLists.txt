@@ -1,5 +1,6 @@
 # The command-line program and the harness behind `run`.
 add_library(shadecheck_harness STATIC
+    artefacts.cpp
     run.cpp
     worker.cpp
 )

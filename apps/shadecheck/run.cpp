@@ -6,6 +6,7 @@
 #include <regex>
 #include <tuple>
 
+#include "artefacts.h"
 #include "atomic_file.h"
 #include "case_parser.h"
 #include "error_images.h"
@@ -25,6 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kHeatmapScaleLsb = 16.0;
+constexpr double kBandWidthScaleLsb = 16.0;
 constexpr double kStartTimeoutSeconds = 60.0;
 
 // The verdict on one rendered image, from the case's expectation.
@@ -58,6 +60,7 @@ class Run {
         report_.toolVersion = SHADECHECK_VERSION;
         report_.heatmapScaleLsb = kHeatmapScaleLsb;
         if (!loadCases()) return 2;
+        extras_.addVariants(cases_);  // Gouraud/Phong variants, drawn but never reported
         std::error_code ec;
         fs::create_directories(o_.outDir, ec);
         if (ec) {
@@ -75,6 +78,7 @@ class Run {
                 report_.results.push_back(r);
             }
         workers_.clear();
+        extras_.finish(report_);  // variant rows out; artefacts and driver differences in
         if (!writeOutputs()) return 2;
         return exitCode();
     }
@@ -195,6 +199,7 @@ class Run {
             out_ << std::endl;
             report_.results.push_back(std::move(r));
         }
+        extras_.afterCase(pc, report_.results);  // analytic truth, driver against driver
     }
 
     void judgeImage(const Case& c, const BandImage& band, const Image& driver, CaseResult& r) {
@@ -215,10 +220,16 @@ class Run {
             r.reason = std::to_string(j->pixelsOutsideBand) + " of " + std::to_string(j->pixels) +
                        " pixels outside the band; worst at (" + std::to_string(j->worst.x) + ", " +
                        std::to_string(j->worst.y) + "), cause " + causeName(j->worst.cause);
-        std::string base = r.backend;
+        // A backend may draw a case on several paths: each row names its images by both.
+        std::string base = r.backend + (r.path.empty() ? "" : "-" + r.path);
         r.driverImage = image(r.caseId, base, driver);
+        if (isVariantId(r.caseId)) {  // an interpolation variant: the image is all it needs
+            extras_.judged(band, driver, *j, r);
+            return;
+        }
         r.heatmapImage = image(r.caseId, base + "-heatmap", errorHeatmap(*j, kHeatmapScaleLsb));
         r.maskImage = image(r.caseId, base + "-mask", causeMask(*j, driver));
+        extras_.judged(band, driver, *j, r);
     }
 
     bool writeOutputs() {
@@ -258,6 +269,7 @@ class Run {
     std::ostream& out_;
     std::ostream& err_;
     RunReport report_;
+    ReportExtras extras_{o_.outDir, err_, kHeatmapScaleLsb, kBandWidthScaleLsb};
     std::vector<PreparedCase> cases_;
     std::vector<std::unique_ptr<BackendWorker>> workers_;
 };

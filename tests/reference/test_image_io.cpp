@@ -27,6 +27,26 @@ TEST(ImageIo, PngRoundTripKeepsUnassociatedAlpha) {
     std::filesystem::remove(path);
 }
 
+TEST(ImageIo, ExrRoundTripKeepsTheChannelNamesAndTheFloats) {
+    // Values no 8-bit or half-float file could keep: fractions of an LSB and large ones. The
+    // channels are named in OpenEXR's (sorted) order.
+    std::vector<float> values = {0.0f, 0.125f, 255.0f, 1.0e-3f, 3.3333333f, 1.0e6f};
+    std::string path =
+        (std::filesystem::temp_directory_path() / "shadecheck-roundtrip.exr").string();
+    ASSERT_TRUE(writeExr(path, 1, 2, {"bandwidth", "error", "excess"}, values).ok());
+    Result<FloatImage> back = readExr(path);
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_EQ(back->width, 1);
+    EXPECT_EQ(back->height, 2);
+    EXPECT_EQ(back->channels, (std::vector<std::string>{"bandwidth", "error", "excess"}));
+    EXPECT_EQ(back->values, values);
+    std::filesystem::remove(path);
+    // A size that does not match the values is an error, and writes nothing.
+    Result<bool> bad = writeExr(path, 2, 2, {"error"}, values);
+    EXPECT_FALSE(bad.ok());
+    EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 TEST(ImageIo, MissingFileIsAnErrorNamingIt) {
     Result<Image> r = readPng("/nonexistent/shadecheck.png");
     ASSERT_FALSE(r.ok());

@@ -13,3 +13,10 @@ add_executable(test_reports
 target_link_libraries(test_reports PRIVATE
     shadecheck_reports nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(test_reports PROPERTIES LABELS unit)
+
+# The report in headless Chromium, from a real run (llvmpipe and a deliberately wrong
+# driver); skipped with the reason where chromium is not installed.
+add_executable(test_browser_report test_browser_report.cpp)
+target_link_libraries(test_browser_report PRIVATE
+    shadecheck_harness nlohmann_json::nlohmann_json GTest::gtest_main)
+shadecheck_discover_tests(test_browser_report LABELS unit gl browser)

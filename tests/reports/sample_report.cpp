@@ -31,6 +31,12 @@ CaseResult compared(const std::string& caseId, const std::string& backend, Statu
     r.driverImage = stem + ".png";
     r.heatmapImage = stem + ".heatmap.png";
     r.maskImage = stem + ".mask.png";
+    r.analyticImage = caseId + "/analytic.png";
+    r.bandWidthImage = stem + ".band.png";
+    r.zoomReferenceImage = stem + ".zoom-reference.png";
+    r.zoomDriverImage = stem + ".zoom-driver.png";
+    r.zoomHeatmapImage = stem + ".zoom-heatmap.png";
+    r.errorExr = stem + ".error.exr";
     r.worst.x = 10;
     r.worst.y = 20;
     r.worst.nominal = {0.5f, 0.25f, 0.125f, 1.0f};
@@ -48,6 +54,7 @@ RunReport sampleReport() {
     RunReport report;
     report.toolVersion = "0.1.0-test";
     report.heatmapScaleLsb = 4.0;
+    report.bandWidthScaleLsb = 8.0;
 
     BackendInfo gl;
     gl.name = "gl-llvmpipe";
@@ -86,6 +93,32 @@ RunReport sampleReport() {
         result("lighting.torus", "gl-llvmpipe", Status::timeout, "no image after 10 s"),
         compared("lighting.torus", "vk-lavapipe", Status::flake, "failed, then passed", 0, 0.3),
     };
+
+    // Interpolation artefacts of the torus: the reference's numbers, and a driver that
+    // cannot draw Phong (a hostile reason, to be escaped).
+    InterpolationArtefacts reference;
+    reference.caseId = "lighting.torus";
+    reference.source = "reference";
+    reference.gouraudImage = "lighting.torus/reference-gouraud.png";
+    reference.phongImage = "lighting.torus/reference-phong.png";
+    reference.truthImage = "lighting.torus/analytic.png";
+    reference.gouraudPhong = {12.5, 1.25, 9.0, "lighting.torus/gouraud-vs-phong.png"};
+    reference.gouraudTruth = {13.5, 1.5, 10.0, "lighting.torus/gouraud-vs-truth.png"};
+    reference.phongTruth = {2.0, 0.125, 1.0, "lighting.torus/phong-vs-truth.png"};
+    reference.highlightEnergyLost = 0.0425;
+    InterpolationArtefacts fixedFunction;
+    fixedFunction.caseId = "lighting.torus";
+    fixedFunction.source = "gl-llvmpipe fixed-function";
+    fixedFunction.notExpressible = std::string("Phong: skip, ") + kHostileReason;
+    report.artefacts = {reference, fixedFunction};
+
+    DriverDifference d;
+    d.caseId = "lighting.spot.cutoff";
+    d.a = "gl-llvmpipe fixed-function";
+    d.b = kHostileId;
+    d.pixelsDiffering = 17;
+    d.stats = {3.0, 0.0625, 1.0, "lighting.spot.cutoff/diff.png"};
+    report.driverDifferences = {d};
     return report;
 }
 

@@ -141,5 +141,69 @@ TEST(MagmaLegend, FractionalScalesAndHostileIdsStayWellFormed) {
     EXPECT_EQ(occurrences(svg, "<svg"), 1u);
 }
 
+TEST(BandWidth, IsTheWidestChannelsHiMinusLoInLsb) {
+    BandImage band(2, 1);
+    // Pixel 0: green is 4 LSB wide, the others less; pixel 1: the whole range (coverage).
+    for (std::size_t c = 0; c < 4; ++c) {
+        band.lo[c] = 0.5f;
+        band.hi[c] = 0.5f + (c == 1 ? 4.f : 1.f) / 255.f;
+        band.lo[4 + c] = 0.f;
+        band.hi[4 + c] = 1.f;
+    }
+    std::vector<float> width = bandWidthLsb(band);
+    ASSERT_EQ(width.size(), 2u);
+    EXPECT_NEAR(width[0], 4.f, 1e-3f);
+    EXPECT_NEAR(width[1], 255.f, 1e-3f);
+    // Drawn on a fixed 16 LSB scale, the coverage pixel saturates.
+    Image img = lsbHeatmap(width, 2, 1, 16.0);
+    EXPECT_EQ(rgbAt(img, 0, 0), magmaColor(0.25));
+    EXPECT_EQ(rgbAt(img, 1, 0), kMagmaLast);
+}
+
+TEST(DifferenceLsb, IsTheLargestChannelsAbsoluteDifferenceOrEmptyForOtherSizes) {
+    Image a(2, 1), b(2, 1);
+    a.pixel(0, 0)[0] = 10;
+    b.pixel(0, 0)[0] = 13;
+    b.pixel(0, 0)[2] = 1;
+    a.pixel(1, 0)[3] = 255;
+    b.pixel(1, 0)[3] = 250;
+    std::vector<float> d = differenceLsb(a, b);
+    ASSERT_EQ(d.size(), 2u);
+    EXPECT_EQ(d[0], 3.f);
+    EXPECT_EQ(d[1], 5.f);
+    EXPECT_TRUE(differenceLsb(a, Image(1, 2)).empty());
+}
+
+TEST(MagnifyRegion, DrawsEachPixelAsABlockWithTheGridAndTheCentreOutlined) {
+    Image img(8, 8);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) {
+            std::uint8_t* p = img.pixel(x, y);
+            p[0] = static_cast<std::uint8_t>(x * 30);
+            p[1] = static_cast<std::uint8_t>(y * 30);
+            p[3] = 255;
+        }
+    const int radius = 2, scale = 6;
+    Image z = magnifyRegion(img, 5, 3, radius, scale);
+    ASSERT_EQ(z.width, 2 * radius * scale + 1);
+    ASSERT_EQ(z.height, z.width);
+    // Cell (i, j) shows source pixel (5 - 2 + i, 3 - 2 + j); its inside is that pixel.
+    EXPECT_EQ(rgbAt(z, 0 * scale + 3, 0 * scale + 3), (Rgb8{90, 30, 0}));
+    EXPECT_EQ(rgbAt(z, 3 * scale + 3, 1 * scale + 3), (Rgb8{180, 60, 0}));
+    // Grid lines between the cells.
+    EXPECT_EQ(rgbAt(z, scale, 3), (Rgb8{96, 96, 96}));
+    EXPECT_EQ(rgbAt(z, 3, 0), (Rgb8{96, 96, 96}));
+    // The centre cell (radius, radius) is the pixel itself, outlined white then black.
+    EXPECT_EQ(rgbAt(z, radius * scale + 3, radius * scale + 3), (Rgb8{150, 90, 0}));
+    EXPECT_EQ(rgbAt(z, radius * scale, radius * scale + 3), (Rgb8{255, 255, 255}));
+    EXPECT_EQ(rgbAt(z, radius * scale + 1, radius * scale + 3), (Rgb8{0, 0, 0}));
+    // Outside the image: grey, not a wrapped or clamped pixel.
+    Image edge = magnifyRegion(img, 0, 0, radius, scale);
+    Rgb8 outside = rgbAt(edge, 3, 3);
+    EXPECT_EQ(outside[0], outside[1]);
+    EXPECT_EQ(outside[1], outside[2]);
+    EXPECT_EQ(rgbAt(edge, radius * scale + 3, radius * scale + 3), (Rgb8{0, 0, 0}));
+}
+
 }  // namespace
 }  // namespace shadecheck

@@ -67,7 +67,7 @@ TEST(HtmlReport, EveryLinkInThePageHasItsTarget) {
     for (const std::string& link : links) EXPECT_TRUE(ids.count(link)) << link;
     // Plain ids give stable anchors.
     EXPECT_TRUE(ids.count("case-lighting.spot.cutoff"));
-    EXPECT_TRUE(ids.count("case-lighting.spot.cutoff/vk-lavapipe"));
+    EXPECT_TRUE(ids.count("case-lighting.spot.cutoff/vk-lavapipe/glsl"));
 }
 
 TEST(HtmlReport, ShowsTheImagesEnlargedAndPixelated) {
@@ -79,12 +79,20 @@ TEST(HtmlReport, ShowsTheImagesEnlargedAndPixelated) {
     EXPECT_NE(html.find("src=\"lighting.spot.cutoff/vk%20lavapipe%231.png\""), std::string::npos);
     EXPECT_NE(html.find("src=\"lighting.spot.cutoff/vk-lavapipe.heatmap.png\""), std::string::npos);
     EXPECT_NE(html.find("src=\"lighting.spot.cutoff/vk-lavapipe.mask.png\""), std::string::npos);
-    // Five compared results, four images each, each a link to the full image.
-    EXPECT_EQ(occurrences(html, "<img class=\"px\""), 5u * 4u);
-    // A legend per heatmap and one in "how to read", each with its own gradient id.
-    EXPECT_EQ(occurrences(html, "<svg "), 5u + 1u);
+    // Five compared results, six images each (reference, driver, analytic truth, heatmap,
+    // mask, band width), each a link to the full image, and the two of the blink toggle.
+    EXPECT_EQ(occurrences(html, "<img class=\"px\""), 5u * 6u);
+    EXPECT_EQ(occurrences(html, "<img class=\"px flip-"), 5u * 2u);
+    EXPECT_NE(html.find("src=\"lighting.spot.cutoff/analytic.png\""), std::string::npos);
+    EXPECT_NE(html.find("src=\"lighting.spot.cutoff/vk-lavapipe.band.png\""), std::string::npos);
+    // The magnified worst region, three images per compared result, and the EXR link.
+    EXPECT_EQ(occurrences(html, "<img class=\"zoom\""), 5u * 3u);
+    EXPECT_NE(html.find("href=\"lighting.spot.cutoff/vk-lavapipe.error.exr\""), std::string::npos);
+    // A legend per heatmap and band width image and two in "how to read", each with its own
+    // gradient id.
+    EXPECT_EQ(occurrences(html, "<svg "), 5u * 2u + 2u);
     std::set<std::string> gradients = captures(html, R"re(<linearGradient id="([^"]*)")re");
-    EXPECT_EQ(gradients.size(), 6u);
+    EXPECT_EQ(gradients.size(), 12u);
 }
 
 TEST(HtmlReport, ShowsSummaryMatrixBackendsAndCaseErrors) {
@@ -123,6 +131,77 @@ TEST(HtmlReport, AnEmptyRunIsAPage) {
     std::string html = htmlReport(RunReport{});
     EXPECT_NE(html.find("Nothing unexpected."), std::string::npos);
     EXPECT_NE(html.find("</html>"), std::string::npos);
+}
+
+TEST(HtmlReport, TheBlinkToggleIsACheckboxWithItsOwnLabelAndNoScript) {
+    std::string html = htmlReport(sampleReport());
+    std::set<std::string> boxes = captures(html, R"re(<input type="checkbox" id="([^"]*)")re");
+    std::set<std::string> labels = captures(html, R"re(<label for="([^"]*)")re");
+    EXPECT_EQ(boxes.size(), 5u);
+    EXPECT_EQ(boxes, labels);
+    EXPECT_NE(html.find("input:checked ~ .stack img.flip-driver { visibility: visible; }"),
+              std::string::npos);
+    EXPECT_EQ(html.find("<script"), std::string::npos);
+}
+
+TEST(HtmlReport, EachRowShowsItsPathAndTheMatrixHasAColumnPerBackendAndPath) {
+    RunReport report = sampleReport();
+    // The same backend on a second path: a column and a row of its own.
+    CaseResult glsl = report.results[0];
+    glsl.path = "glsl";
+    glsl.status = Status::fail;
+    report.results.push_back(glsl);
+    std::string html = htmlReport(report);
+    EXPECT_NE(html.find("<th>gl-llvmpipe<br><span class=\"path\">fixed-function</span></th>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<th>gl-llvmpipe<br><span class=\"path\">glsl</span></th>"),
+              std::string::npos);
+    std::set<std::string> ids = captures(html, R"re( id="([^"]*)")re");
+    EXPECT_TRUE(ids.count("case-lighting.spot.cutoff/gl-llvmpipe/fixed-function"));
+    EXPECT_TRUE(ids.count("case-lighting.spot.cutoff/gl-llvmpipe/glsl"));
+}
+
+TEST(HtmlReport, CountsExactConformantAndFailingPerDriver) {
+    std::string html = htmlReport(sampleReport());
+    std::size_t at = html.find("<table id=\"driver-counts\">");
+    ASSERT_NE(at, std::string::npos);
+    std::string table = html.substr(at, html.find("</table>", at) - at);
+    // gl-llvmpipe fixed-function: one exact pass (0.49 LSB), the hostile case's failure and
+    // the timeout fail; the skip and the expected fail are neither.
+    EXPECT_NE(table.find("<tr><th>gl-llvmpipe</th><td class=\"path\">fixed-function</td>"
+                         "<td class=\"n\">1</td><td class=\"n zero\">0</td><td class=\"n\">2</td>"
+                         "<td class=\"n\">2</td></tr>"),
+              std::string::npos)
+        << table;
+    // vk-lavapipe glsl: the failure, the crash and the unexpected pass fail; the flake is other.
+    EXPECT_NE(table.find("<tr><th>vk-lavapipe</th><td class=\"path\">glsl</td>"
+                         "<td class=\"n zero\">0</td><td class=\"n zero\">0</td>"
+                         "<td class=\"n\">3</td><td class=\"n\">1</td></tr>"),
+              std::string::npos)
+        << table;
+}
+
+TEST(HtmlReport, ShowsArtefactsAndDriverDifferencesWithTheirNumbersEscaped) {
+    std::string html = htmlReport(sampleReport());
+    std::size_t torus = html.find("id=\"case-lighting.torus\"");
+    ASSERT_NE(torus, std::string::npos);
+    std::string section = html.substr(torus, html.find("</section>", torus) - torus);
+    EXPECT_NE(section.find("Interpolation artefacts"), std::string::npos);
+    EXPECT_NE(section.find("<td class=\"n\">12.50</td><td class=\"n\">1.25</td><td "
+                           "class=\"n\">9.00</td>"),
+              std::string::npos);
+    EXPECT_NE(section.find("src=\"lighting.torus/gouraud-vs-phong.png\""), std::string::npos);
+    EXPECT_NE(section.find("4.25%"), std::string::npos);
+    EXPECT_NE(section.find("not expressible: Phong: skip, &amp;&quot;&#39;"), std::string::npos)
+        << section;
+
+    std::size_t spot = html.find("id=\"case-lighting.spot.cutoff\"");
+    std::string spotSection = html.substr(spot, html.find("</section>", spot) - spot);
+    EXPECT_NE(spotSection.find("Driver against driver"), std::string::npos);
+    EXPECT_NE(spotSection.find("<td>&lt;script&gt;alert(1)&lt;/script&gt;</td><td "
+                               "class=\"n\">17</td>"),
+              std::string::npos);
+    EXPECT_EQ(html.find(kHostileId), std::string::npos);
 }
 
 }  // namespace

@@ -80,8 +80,8 @@ TEST(Junit, OneSuitePerBackendInOrderThenTheCaseFiles) {
 
 TEST(Junit, ATestcaseNamesItsBackendCaseAndTimeInSeconds) {
     std::string xml = junitXml(sampleReport());
-    EXPECT_NE(xml.find("<testcase classname=\"gl-llvmpipe\" name=\"lighting.spot.cutoff\" "
-                       "time=\"0.0125\"/>"),
+    EXPECT_NE(xml.find("<testcase classname=\"gl-llvmpipe\" name=\"lighting.spot.cutoff "
+                       "[fixed-function]\" time=\"0.0125\"/>"),
               std::string::npos)
         << xml;
     EXPECT_NE(xml.find("<failure message=\"3 pixels outside the band\" type=\"fail\">"),
@@ -103,7 +103,8 @@ TEST(Junit, EscapesEveryStringFromACaseOrADriver) {
     EXPECT_EQ(xml.find("<script"), std::string::npos);
     EXPECT_EQ(xml.find(kHostileReason), std::string::npos);
     EXPECT_EQ(xml.find("<b>"), std::string::npos);
-    EXPECT_NE(xml.find("name=\"&lt;script&gt;alert(1)&lt;/script&gt;\""), std::string::npos);
+    EXPECT_NE(xml.find("name=\"&lt;script&gt;alert(1)&lt;/script&gt; [fixed-function]\""),
+              std::string::npos);
     EXPECT_NE(xml.find("message=\"&amp;&quot;&#39;\""), std::string::npos);
     EXPECT_NE(xml.find("name=\"cases/bad/&lt;b&gt;.toml\""), std::string::npos);
     // No raw ampersand: every '&' starts a reference.
@@ -114,6 +115,38 @@ TEST(Junit, EscapesEveryStringFromACaseOrADriver) {
                     rest.rfind("&#", 0) == 0)
             << rest;
     }
+}
+
+TEST(Junit, AFailureCarriesItsImagesAsJenkinsAttachments) {
+    RunReport report = sampleReport();
+    std::string xml = junitXml(report);
+    // The vk-lavapipe failure of lighting.spot.cutoff: after its <failure>, the images.
+    std::size_t at = xml.find("name=\"lighting.spot.cutoff [glsl]\"");
+    ASSERT_NE(at, std::string::npos);
+    std::string testcase = xml.substr(at, xml.find("</testcase>", at) - at);
+    std::size_t failure = testcase.find("</failure>");
+    ASSERT_NE(failure, std::string::npos);
+    std::string out = testcase.substr(failure);
+    for (const char* path :
+         {"lighting.spot.cutoff/reference.png", "lighting.spot.cutoff/vk-lavapipe.png",
+          "lighting.spot.cutoff/vk-lavapipe.heatmap.png",
+          "lighting.spot.cutoff/vk-lavapipe.mask.png",
+          "lighting.spot.cutoff/vk-lavapipe.zoom-heatmap.png",
+          "lighting.spot.cutoff/vk-lavapipe.error.exr"})
+        // One a line (the text escapes the newline as a character reference).
+        EXPECT_NE(out.find("[[ATTACHMENT|" + std::string(path) + "]]&#10;"), std::string::npos)
+            << path << "\n"
+            << testcase;
+    EXPECT_NE(out.find("<system-out>[[ATTACHMENT|"), std::string::npos);
+    // A pass has none.
+    std::size_t pass = xml.find("name=\"lighting.spot.cutoff [fixed-function]\"");
+    ASSERT_NE(pass, std::string::npos);
+    EXPECT_EQ(xml.substr(pass, xml.find('\n', pass) - pass).find("ATTACHMENT"), std::string::npos);
+    // A crash without images has a failure and no empty system-out.
+    std::size_t crash = xml.find("name=\"texture.bilinear [glsl]\"");
+    ASSERT_NE(crash, std::string::npos);
+    std::string crashCase = xml.substr(crash, xml.find("</testcase>", crash) - crash);
+    EXPECT_EQ(crashCase.find("<system-out>"), std::string::npos) << crashCase;
 }
 
 TEST(Junit, AnEmptyRunIsAnEmptyTestsuites) {

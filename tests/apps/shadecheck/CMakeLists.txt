@@ -1,4 +1,4 @@
-add_executable(test_harness test_run.cpp test_worker.cpp)
+add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp)
 target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main)
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(test_harness PROPERTIES LABELS unit)
