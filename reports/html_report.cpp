@@ -55,6 +55,7 @@ section.case { border-top: 2px solid var(--line); padding-top: 12px; margin-top:
 .result .head { display: flex; gap: 10px; align-items: baseline; flex-wrap: wrap; }
 .images { display: flex; gap: 12px; flex-wrap: wrap; margin-top: 8px; }
 figure { margin: 0; }
+.images > figure { max-width: 258px; }
 figcaption { font-size: 12px; color: var(--muted); }
 img.px { width: 256px; height: auto; image-rendering: crisp-edges; image-rendering: pixelated;
          border: 1px solid var(--line);

@@ -26,7 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kHeatmapScaleLsb = 16.0;
-constexpr double kBandWidthScaleLsb = 16.0;
+// Most bands are under 2 LSB wide; a coverage-ambiguous one spans 0..255 and saturates.
+constexpr double kBandWidthScaleLsb = 4.0;
 constexpr double kStartTimeoutSeconds = 60.0;
 
 // The verdict on one rendered image, from the case's expectation.
