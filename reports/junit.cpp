@@ -63,13 +63,15 @@ std::string details(const CaseResult& r) {
 }
 
 // The Jenkins attachments convention: one [[ATTACHMENT|path]] line per image of a failure,
-// the path relative to the run folder (where junit.xml lies).
-std::string attachments(const CaseResult& r) {
+// the path absolute below the run folder where the report knows it, else relative to it
+// (where junit.xml lies).
+std::string attachments(const CaseResult& r, const std::string& runFolder) {
     std::string text;
     for (const std::string* path :
          {&r.referenceImage, &r.driverImage, &r.heatmapImage, &r.maskImage, &r.zoomDriverImage,
           &r.zoomHeatmapImage, &r.errorExr}) {
-        if (!path->empty()) text += "[[ATTACHMENT|" + *path + "]]\n";
+        if (!path->empty())
+            text += "[[ATTACHMENT|" + (runFolder.empty() ? "" : runFolder + "/") + *path + "]]\n";
     }
     return text;
 }
@@ -79,18 +81,19 @@ std::string testName(const CaseResult& r) {
     return r.path.empty() ? r.caseId : r.caseId + " [" + r.path + "]";
 }
 
-std::string testcase(const CaseResult& r, Counts& counts) {
+std::string testcase(const CaseResult& r, const std::string& runFolder, Counts& counts) {
     ++counts.tests;
     counts.seconds += seconds(r);
     std::string xml = "    <testcase" + attribute("classname", r.backend) +
-                      attribute("name", testName(r)) + attribute("time", formatShort(seconds(r), 6));
+                      attribute("name", testName(r)) +
+                      attribute("time", formatShort(seconds(r), 6));
     std::string message = r.reason.empty() ? statusName(r.status) : r.reason;
     if (isUnexpected(r.status)) {
         ++counts.failures;
         xml += ">\n      <failure" + attribute("message", message) +
                attribute("type", statusName(r.status)) + ">" + escapeXml(details(r)) +
                "</failure>\n";
-        std::string files = attachments(r);
+        std::string files = attachments(r, runFolder);
         if (!files.empty()) xml += "      <system-out>" + escapeXml(files) + "</system-out>\n";
         xml += "    </testcase>\n";
     } else if (r.status == Status::skip) {
@@ -117,7 +120,7 @@ std::string junitXml(const RunReport& report) {
         Counts counts;
         std::string cases;
         for (const CaseResult& r : report.results) {
-            if (r.backend == name) cases += testcase(r, counts);
+            if (r.backend == name) cases += testcase(r, report.runFolder, counts);
         }
         std::string properties;
         for (const BackendInfo& b : report.backends) {

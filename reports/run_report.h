@@ -113,6 +113,9 @@ struct RunReport {
     double bandWidthScaleLsb = 0.0;  // the band width image's full scale
     std::vector<InterpolationArtefacts> artefacts;
     std::vector<DriverDifference> driverDifferences;
+    // The run folder as an absolute path (junit.xml's attachments name their files by it,
+    // as the Jenkins plugin asks); empty: the paths stay relative to the run folder.
+    std::string runFolder;
 };
 
 }  // namespace shadecheck

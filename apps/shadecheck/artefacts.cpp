@@ -308,6 +308,9 @@ void ReportExtras::finish(RunReport& report) {
     for (const std::string& id : variantBases_) addArtefacts(report, id, variantRows);
     report.driverDifferences = std::move(differences_);
     report.bandWidthScaleLsb = bandWidthScaleLsb_;
+    std::error_code ec;
+    fs::path absolute = fs::absolute(outDir_, ec);
+    if (!ec) report.runFolder = absolute.lexically_normal().generic_string();
 }
 
 }  // namespace shadecheck

@@ -56,7 +56,7 @@ class ReportExtras {
     void afterCase(const PreparedCase& pc, std::vector<CaseResult>& results);
 
     // Before the report is written: takes the variant rows out of report.results, fills
-    // report.artefacts and report.driverDifferences.
+    // report.artefacts and report.driverDifferences, and sets report.runFolder.
     void finish(RunReport& report);
 
   private:

@@ -48,10 +48,21 @@ std::optional<std::string> findChromium() {
 // Headless Chromium on a DevTools pipe, one page attached (flat session mode).
 class Browser {
   public:
+    // Asks the browser to close, waits up to 5 s for it, then ends its process group (its
+    // renderer and utility processes with it), so that nothing writes to its profile after.
     ~Browser() {
         if (pid_ > 0) {
-            kill(pid_, SIGKILL);
-            waitpid(pid_, nullptr, 0);
+            json message = {{"id", ++lastId_}, {"method", "Browser.close"}};
+            std::string text = message.dump();
+            text.push_back('\0');
+            bool sent = write(in_, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+            bool exited = false;
+            for (int i = 0; sent && i < 50 && !exited; ++i) {
+                exited = waitpid(pid_, nullptr, WNOHANG) == pid_;
+                if (!exited) usleep(100 * 1000);
+            }
+            kill(-pid_, SIGKILL);
+            if (!exited) waitpid(pid_, nullptr, 0);
         }
         if (in_ >= 0) close(in_);
         if (out_ >= 0) close(out_);
@@ -64,7 +75,9 @@ class Browser {
         pid_ = fork();
         if (pid_ < 0) return "fork failed";
         if (pid_ == 0) {
-            // The child: its fd 3 reads our commands, its fd 4 writes its messages.
+            // The child, in a process group of its own: its fd 3 reads our commands, its
+            // fd 4 writes its messages.
+            setpgid(0, 0);
             dup2(toBrowser[0], 3);
             dup2(fromBrowser[1], 4);
             for (int fd : {toBrowser[0], toBrowser[1], fromBrowser[0], fromBrowser[1]})
@@ -236,7 +249,10 @@ class BrowserReport : public ::testing::Test {
         fs::create_directories(dir_ / "cases" / "lit");
         std::ofstream(dir_ / "cases" / "lit" / "sphere.toml") << kSphereCase;
     }
-    void TearDown() override { fs::remove_all(dir_); }
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
 
     fs::path dir_;
 };
@@ -312,6 +328,15 @@ TEST_F(BrowserReport, AWrongDriverShowsHeatmapMaskAndWorstPixelWithNoErrorsOrNet
     EXPECT_EQ(browser.evaluate(driverOver), "visible");
     browser.evaluate(row + ".querySelector('.flip label').click()");
     EXPECT_EQ(browser.evaluate(driverOver), "hidden");
+
+    // The case's driver comparison names the pair, and its interpolation artefacts say that
+    // fixed-function GL cannot draw Phong.
+    EXPECT_EQ(browser.evaluate("document.querySelector('details.driver-diffs').textContent"
+                               ".includes('wrong-driver')"),
+              true);
+    EXPECT_EQ(browser.evaluate("document.querySelector('details.artefacts').textContent"
+                               ".includes('not expressible')"),
+              true);
 
     // The case file's summary is text, not markup: no script ran.
     EXPECT_EQ(browser.evaluate("document.title"), "shadecheck run");

@@ -138,6 +138,11 @@ TEST(Junit, AFailureCarriesItsImagesAsJenkinsAttachments) {
             << path << "\n"
             << testcase;
     EXPECT_NE(out.find("<system-out>[[ATTACHMENT|"), std::string::npos);
+    // With the run folder known, the paths are absolute below it (the plugin's form).
+    report.runFolder = "/ci/work/run";
+    EXPECT_NE(junitXml(report).find(
+                  "[[ATTACHMENT|/ci/work/run/lighting.spot.cutoff/vk-lavapipe.heatmap.png]]"),
+              std::string::npos);
     // A pass has none.
     std::size_t pass = xml.find("name=\"lighting.spot.cutoff [fixed-function]\"");
     ASSERT_NE(pass, std::string::npos);
