@@ -1,5 +1,6 @@
 #include "html_report.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "error_images.h"
@@ -188,6 +189,49 @@ std::string driverCounts(const RunReport& report, const std::vector<Column>& col
     return html + "</tbody></table>";
 }
 
+// Each pair of drivers over the cases both drew: how many they drew alike, the largest
+// difference and the case where it is (a link to that case).
+std::string driverPairs(const RunReport& report, const std::vector<CaseRow>& rows) {
+    struct Pair {
+        std::string a, b;
+        std::size_t cases = 0, identical = 0;
+        double maxLsb = -1.0;
+        std::string worstCase;
+    };
+    std::vector<Pair> pairs;
+    for (const DriverDifference& d : report.driverDifferences) {
+        auto it = std::find_if(pairs.begin(), pairs.end(),
+                               [&](const Pair& p) { return p.a == d.a && p.b == d.b; });
+        if (it == pairs.end()) {
+            it = pairs.insert(pairs.end(), Pair{});
+            it->a = d.a;
+            it->b = d.b;
+        }
+        ++it->cases;
+        it->identical += d.pixelsDiffering == 0 ? 1 : 0;
+        if (d.stats.maxLsb > it->maxLsb) {
+            it->maxLsb = d.stats.maxLsb;
+            it->worstCase = d.caseId;
+        }
+    }
+    if (pairs.empty()) return "";
+    std::string html =
+        "<h3>Driver against driver</h3><table id=\"driver-pairs\"><thead><tr><th>a</th><th>b</th>"
+        "<th>cases both drew</th><th>identical</th><th>largest |a &minus; b|</th><th>in case</th>"
+        "</tr></thead><tbody>";
+    for (const Pair& p : pairs) {
+        std::string link = esc(p.worstCase);
+        for (std::size_t i = 0; i < rows.size(); ++i)
+            if (rows[i].caseId == p.worstCase)
+                link = "<a href=\"#" + esc(anchor("case-", p.worstCase, i)) + "\">" + link + "</a>";
+        html += "<tr><td>" + esc(p.a) + "</td><td>" + esc(p.b) + "</td><td class=\"n\">" +
+                std::to_string(p.cases) + "</td><td class=\"n\">" + std::to_string(p.identical) +
+                "</td><td class=\"n\">" + lsb(p.maxLsb) + " LSB</td><td>" +
+                (p.maxLsb > 0.0 ? link : "") + "</td></tr>";
+    }
+    return html + "</tbody></table>";
+}
+
 std::string summary(const RunReport& report, const std::vector<std::string>& backends) {
     std::string html = "<section id=\"summary\"><h2>Summary</h2><table><thead><tr><th>backend</th>";
     for (Status s : kStatuses) html += "<th>" + badge(s) + "</th>";
@@ -243,7 +287,8 @@ std::string matrix(const RunReport& report, const std::vector<CaseRow>& rows,
         }
         html += "</tr>";
     }
-    return html + "</tbody></table>" + driverCounts(report, columns) + "</section>\n";
+    return html + "</tbody></table>" + driverCounts(report, columns) + driverPairs(report, rows) +
+           "</section>\n";
 }
 
 std::string backendsSection(const RunReport& report) {

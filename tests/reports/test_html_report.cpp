@@ -181,6 +181,28 @@ TEST(HtmlReport, CountsExactConformantAndFailingPerDriver) {
         << table;
 }
 
+TEST(HtmlReport, SumsUpEachPairOfDriversAndLinksTheCaseWhereTheyDifferMost) {
+    RunReport report = sampleReport();
+    DriverDifference same = report.driverDifferences[0];
+    same.caseId = "lighting.torus";
+    same.pixelsDiffering = 0;
+    same.stats = {};
+    DriverDifference worse = report.driverDifferences[0];
+    worse.caseId = "texture.bilinear";
+    worse.stats.maxLsb = 9.5;
+    report.driverDifferences = {report.driverDifferences[0], same, worse};
+    std::string html = htmlReport(report);
+    std::size_t at = html.find("<table id=\"driver-pairs\">");
+    ASSERT_NE(at, std::string::npos);
+    std::string table = html.substr(at, html.find("</table>", at) - at);
+    EXPECT_NE(table.find("<tr><td>gl-llvmpipe fixed-function</td><td>&lt;script&gt;alert(1)&lt;/"
+                         "script&gt;</td><td class=\"n\">3</td><td class=\"n\">1</td><td "
+                         "class=\"n\">9.50 LSB</td><td><a "
+                         "href=\"#case-texture.bilinear\">texture.bilinear</a></td></tr>"),
+              std::string::npos)
+        << table;
+}
+
 TEST(HtmlReport, ShowsArtefactsAndDriverDifferencesWithTheirNumbersEscaped) {
     std::string html = htmlReport(sampleReport());
     std::size_t torus = html.find("id=\"case-lighting.torus\"");
