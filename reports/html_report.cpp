@@ -484,9 +484,13 @@ std::string artefacts(const RunReport& report, const std::string& caseId) {
                     "</td></tr>";
             continue;
         }
-        body += thumb(a.gouraudImage) + thumb(a.phongImage) + statsCells(a.gouraudPhong) +
-                statsCells(a.gouraudTruth) + statsCells(a.phongTruth) + "<td class=\"n\">" +
-                formatFixed(100.0 * a.highlightEnergyLost, 2) + "%</td></tr>";
+        // Without an analytic truth (a texture or a normal map), its columns say so.
+        std::string truth = a.truthImage.empty()
+                                ? "<td colspan=\"8\" class=\"muted\">no analytic truth (the ray "
+                                  "caster applies no texture or normal map)</td>"
+                                : statsCells(a.gouraudTruth) + statsCells(a.phongTruth);
+        body += thumb(a.gouraudImage) + thumb(a.phongImage) + statsCells(a.gouraudPhong) + truth +
+                "<td class=\"n\">" + formatFixed(100.0 * a.highlightEnergyLost, 2) + "%</td></tr>";
     }
     if (body.empty()) return "";
     return "<details class=\"artefacts\" open><summary>Interpolation artefacts: Gouraud, Phong, "

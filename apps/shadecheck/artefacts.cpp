@@ -100,6 +100,12 @@ bool hasInterpolationVariants(const Case& c) {
     return mesh;
 }
 
+bool hasAnalyticTruth(const Case& c) {
+    for (const Object& o : c.objects)
+        if (o.texture || o.normalMap) return false;
+    return true;
+}
+
 bool isVariantId(const std::string& id) {
     return endsWith(id, kGouraudSuffix) || endsWith(id, kPhongSuffix);
 }
@@ -210,13 +216,15 @@ void ReportExtras::afterCase(const PreparedCase& pc, std::vector<CaseResult>& re
                 id, renderReference(pc.c, pc.geometry, PrecisionProfile{}).nominalImage());
         return;
     }
-    // The analytic truth, once per case, for every row of the case.
-    Image truth = renderAnalytic(pc.c);
-    std::string truthPath = writePng(id, "analytic", truth);
-    for (auto it = results.rbegin(); it != results.rend() && it->caseId == id; ++it)
-        it->analyticImage = truthPath;
-    if (std::find(variantBases_.begin(), variantBases_.end(), id) != variantBases_.end())
-        truth_.emplace(id, std::move(truth));
+    // The analytic truth, once per case, for every row of the case (where it models it).
+    if (hasAnalyticTruth(pc.c)) {
+        Image truth = renderAnalytic(pc.c);
+        std::string truthPath = writePng(id, "analytic", truth);
+        for (auto it = results.rbegin(); it != results.rend() && it->caseId == id; ++it)
+            it->analyticImage = truthPath;
+        if (std::find(variantBases_.begin(), variantBases_.end(), id) != variantBases_.end())
+            truth_.emplace(id, std::move(truth));
+    }
 
     // Every pair of drivers that both drew the case.
     auto found = drivers_.find(id);

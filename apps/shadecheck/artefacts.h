@@ -34,6 +34,11 @@ double highlightEnergyLost(const Image& gouraud, const Image& phong);
 // express) and a positive case (a negative case's reference is perturbed on purpose).
 bool hasInterpolationVariants(const Case& c);
 
+// Whether the analytic renderer draws the case as the drivers must: it lights the exact
+// surfaces but applies no texture and no normal map (reference/analytic.h), so a case with
+// either has no analytic truth.
+bool hasAnalyticTruth(const Case& c);
+
 // The id of a case's variant: "<id>~gouraud" or "<id>~phong" ('~' never occurs in a case id
 // made from a file path, so the two cannot collide).
 bool isVariantId(const std::string& id);

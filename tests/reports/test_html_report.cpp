@@ -214,6 +214,11 @@ TEST(HtmlReport, ShowsArtefactsAndDriverDifferencesWithTheirNumbersEscaped) {
               std::string::npos);
     EXPECT_NE(section.find("src=\"lighting.torus/gouraud-vs-phong.png\""), std::string::npos);
     EXPECT_NE(section.find("4.25%"), std::string::npos);
+    EXPECT_EQ(section.find("no analytic truth"), std::string::npos);
+    // Without a truth image, its columns say why instead of showing zeros.
+    RunReport withoutTruth = sampleReport();
+    withoutTruth.artefacts[0].truthImage.clear();
+    EXPECT_NE(htmlReport(withoutTruth).find("no analytic truth"), std::string::npos);
     EXPECT_NE(section.find("not expressible: Phong: skip, &amp;&quot;&#39;"), std::string::npos)
         << section;
 

@@ -92,6 +92,12 @@ TEST(InterpolationVariants, OnlyForPositiveCasesWithALitMesh) {
     Case quad = parsed(kLitSphere);
     quad.objects[0].shape = Quad{};
     EXPECT_FALSE(hasInterpolationVariants(quad));
+    // A textured mesh has variants, but no analytic truth (the ray caster applies none).
+    Case textured = parsed(kLitSphere);
+    textured.objects[0].texture = Texture{};
+    EXPECT_TRUE(hasInterpolationVariants(textured));
+    EXPECT_FALSE(hasAnalyticTruth(textured));
+    EXPECT_TRUE(hasAnalyticTruth(parsed(kLitSphere)));
     EXPECT_TRUE(isVariantId("lit.sphere~gouraud"));
     EXPECT_TRUE(isVariantId("lit.sphere~phong"));
     EXPECT_FALSE(isVariantId("lit.sphere"));
