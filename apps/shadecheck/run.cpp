@@ -11,6 +11,7 @@
 #include <thread>
 #include <tuple>
 
+#include "artefacts.h"
 #include "atomic_file.h"
 #include "baseline.h"
 #include "case_parser.h"
@@ -33,6 +34,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kHeatmapScaleLsb = 16.0;
+// Most bands are under 2 LSB wide; a coverage-ambiguous one spans 0..255 and saturates.
+constexpr double kBandWidthScaleLsb = 4.0;
 constexpr double kStartTimeoutSeconds = 60.0;
 
 // The verdict on one rendered image, from the case's expectation.
@@ -91,6 +94,8 @@ class Run {
         report_.toolVersion = SHADECHECK_VERSION;
         report_.heatmapScaleLsb = kHeatmapScaleLsb;
         if (!loadBaseline() || !loadCases()) return 2;
+        const std::size_t caseCount = cases_.size();
+        extras_.addVariants(cases_);  // Gouraud/Phong variants, drawn but never reported
         std::error_code ec;
         fs::create_directories(o_.outDir, ec);
         if (ec) {
@@ -98,24 +103,30 @@ class Run {
             return 2;
         }
         startBackends();
-        Progress progress(out_, o_.progressLine, cases_.size());
+        Progress progress(out_, o_.progressLine, caseCount);
         std::vector<std::size_t> everyWorker;
         for (std::size_t w = 0; w < workers_.size(); ++w) everyWorker.push_back(w);
         std::vector<Rerun> reruns;
-        for (std::size_t i = 0; i < cases_.size(); ++i) {
+        for (std::size_t i = 0; i < caseCount; ++i) {
             progress.caseStarted(i + 1, cases_[i].c.id);
             for (CaseResult& r : runCase(i, everyWorker)) settle(std::move(r), i, progress, reruns);
+            extras_.afterCase(cases_[i], report_.results);  // analytic truth, driver pairs
         }
+        // The variants' rows are no conformance rows: no baseline, no rerun, no progress.
+        for (std::size_t i = caseCount; i < cases_.size(); ++i)
+            for (CaseResult& r : runCase(i, everyWorker)) report_.results.push_back(std::move(r));
         rerunFailures(reruns, progress);
         progress.finish();
         for (const SkippedBackend& s : report_.skippedBackends)
-            for (const PreparedCase& pc : cases_) {
+            for (std::size_t i = 0; i < caseCount; ++i) {
+                const PreparedCase& pc = cases_[i];
                 CaseResult r = resultFor(pc.c, s.name);
                 r.status = Status::skip;
                 r.reason = "the backend could not start: " + s.reason;
                 report_.results.push_back(r);
             }
         workers_.clear();
+        extras_.finish(report_);  // variant rows out; artefacts and driver differences in
         if (!writeOutputs()) return 2;
         return exitCode();
     }
@@ -244,7 +255,9 @@ class Run {
         {
             const BackendInfo& info = worker.info();
             CaseResult r = resultFor(pc.c, info.name);
-            r.path = info.api == "opengl" ? "fixed-function" : info.api == "vulkan" ? "glsl" : "cpu";
+            r.path = info.api == "opengl"   ? "fixed-function"
+                     : info.api == "vulkan" ? "glsl"
+                                            : "cpu";
             if (const BaselineEntry* skip = baseline_.skip(r)) {
                 r.status = Status::skip;
                 r.reason = "skipped by the baseline";
@@ -367,10 +380,16 @@ class Run {
             r.reason = std::to_string(j->pixelsOutsideBand) + " of " + std::to_string(j->pixels) +
                        " pixels outside the band; worst at (" + std::to_string(j->worst.x) + ", " +
                        std::to_string(j->worst.y) + "), cause " + causeName(j->worst.cause);
-        std::string base = r.backend;
+        // A backend may draw a case on several paths: each row names its images by both.
+        std::string base = r.backend + (r.path.empty() ? "" : "-" + r.path);
         r.driverImage = image(r.caseId, base, driver);
-        r.heatmapImage = image(r.caseId, base + "-heatmap", errorHeatmap(*j, kHeatmapScaleLsb));
-        r.maskImage = image(r.caseId, base + "-mask", causeMask(*j, driver));
+        if (!isVariantId(r.caseId)) {  // an interpolation variant: the image is all it needs
+            r.heatmapImage = image(r.caseId, base + "-heatmap", errorHeatmap(*j, kHeatmapScaleLsb));
+            r.maskImage = image(r.caseId, base + "-mask", causeMask(*j, driver));
+        }
+        if (!imageSuffix_.empty()) return;  // a rerun: only its verdict counts
+        std::lock_guard<std::mutex> lock(extrasMutex_);
+        extras_.judged(band, driver, *j, r);
     }
 
     bool writeOutputs() {
@@ -411,8 +430,10 @@ class Run {
     std::ostream& err_;
     RunReport report_;
     Baseline baseline_;
-    std::string imageSuffix_;
-    std::mutex errMutex_;  // "-rerun" while failures run a second time
+    std::string imageSuffix_;  // "-rerun" while failures run a second time
+    std::mutex errMutex_;
+    ReportExtras extras_{o_.outDir, err_, kHeatmapScaleLsb, kBandWidthScaleLsb};
+    std::mutex extrasMutex_;  // judgeImage runs on several threads with --jobs
     std::vector<PreparedCase> cases_;
     std::vector<std::unique_ptr<BackendWorker>> workers_;
 };
