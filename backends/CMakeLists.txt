@@ -1,3 +1,4 @@
+add_subdirectory(shaders)
 add_subdirectory(gl)
 add_subdirectory(vulkan)
 

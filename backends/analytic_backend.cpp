@@ -14,17 +14,23 @@ class AnalyticBackend final : public Backend {
         info_.driver = "shadecheck";
         info_.renderer = "shadecheck analytic ray caster (exact surfaces)";
         info_.version = SHADECHECK_VERSION;
+        info_.paths = {kCpuPath};
         info_.precision.reason =
             "exact surface: each pixel's ray meets the true torus, sphere or plane and is lit "
             "with its analytic normal, not a tessellation; it shows how far the tessellated "
             "pipelines are from the surface they approximate";
     }
     const BackendInfo& describe() const override { return info_; }
-    std::optional<std::string> unsupportedReason(const Case&) const override {
+    std::optional<std::string> unsupportedReason(const Case&,
+                                                 const std::string& path) const override {
+        if (path != kCpuPath) return unknownPathReason(info_, path);
         return std::nullopt;
     }
     // The shared tessellation is not used: the surfaces are intersected exactly.
-    Result<Image> render(const Case& c, const SceneGeometry&) override { return renderAnalytic(c); }
+    Result<Image> render(const Case& c, const SceneGeometry&, const std::string& path) override {
+        if (path != kCpuPath) return Error{unknownPathReason(info_, path)};
+        return renderAnalytic(c);
+    }
 
   private:
     BackendInfo info_;

@@ -22,16 +22,57 @@ struct BackendInfo {
     std::string renderer;  // GL_RENDERER or the device name
     std::string version;   // GL_VERSION or the driver version
     PrecisionProfile precision;
+    // The ways it can draw a case, each a row of the results: "fixed-function" and "glsl"
+    // for OpenGL, "glsl" for Vulkan, "cpu" for the reference and the analytic caster. The
+    // first is the backend's own choice where a caller names none.
+    std::vector<std::string> paths;
 };
+
+// The path names backends use (BackendInfo::paths).
+inline constexpr const char* kFixedFunctionPath = "fixed-function";
+inline constexpr const char* kGlslPath = "glsl";
+inline constexpr const char* kCpuPath = "cpu";
 
 class Backend {
   public:
     virtual ~Backend() = default;
     virtual const BackendInfo& describe() const = 0;
-    // A backend vetoes a case it cannot express: a skip, with the reason, not a failure.
-    virtual std::optional<std::string> unsupportedReason(const Case& c) const = 0;
-    virtual Result<Image> render(const Case& c, const SceneGeometry& geometry) = 0;
+    // A backend vetoes a case it cannot express on `path` (one of describe().paths): a
+    // skip, with the reason, not a failure. A path the backend lacks is a reason too.
+    virtual std::optional<std::string> unsupportedReason(const Case& c,
+                                                         const std::string& path) const = 0;
+    // Draws `c` on `path`; a path the backend lacks is an Error.
+    virtual Result<Image> render(const Case& c, const SceneGeometry& geometry,
+                                 const std::string& path) = 0;
+
+    // The same on the backend's first path.
+    std::optional<std::string> unsupportedReason(const Case& c) const {
+        return unsupportedReason(c, firstPath());
+    }
+    Result<Image> render(const Case& c, const SceneGeometry& geometry) {
+        return render(c, geometry, firstPath());
+    }
+
+  private:
+    std::string firstPath() const {
+        const std::vector<std::string>& paths = describe().paths;
+        return paths.empty() ? std::string() : paths.front();
+    }
 };
+
+// The reason unsupportedReason gives, and the Error render gives, for a path `info` lacks.
+inline std::string unknownPathReason(const BackendInfo& info, const std::string& path) {
+    std::string known;
+    for (const std::string& p : info.paths) known += (known.empty() ? "" : ", ") + p;
+    return info.name + " has no path \"" + path + "\" (its paths: " + known + ")";
+}
+
+// Whether `info` lists `path`.
+inline bool hasPath(const BackendInfo& info, const std::string& path) {
+    for (const std::string& p : info.paths)
+        if (p == path) return true;
+    return false;
+}
 
 // Every backend name this build knows, whether or not it can start on this machine.
 std::vector<std::string> knownBackendNames();

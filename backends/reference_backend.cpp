@@ -14,11 +14,18 @@ class ReferenceBackend final : public Backend {
         info_.driver = "shadecheck";
         info_.renderer = "shadecheck exact reference (double precision)";
         info_.version = SHADECHECK_VERSION;
+        info_.paths = {kCpuPath};
         info_.precision.reason = "exact: the nominal value, correctly rounded";
     }
     const BackendInfo& describe() const override { return info_; }
-    std::optional<std::string> unsupportedReason(const Case&) const override { return {}; }
-    Result<Image> render(const Case& c, const SceneGeometry& geometry) override {
+    std::optional<std::string> unsupportedReason(const Case&,
+                                                 const std::string& path) const override {
+        if (path != kCpuPath) return unknownPathReason(info_, path);
+        return std::nullopt;
+    }
+    Result<Image> render(const Case& c, const SceneGeometry& geometry,
+                         const std::string& path) override {
+        if (path != kCpuPath) return Error{unknownPathReason(info_, path)};
         return renderReference(c, geometry, info_.precision).nominalImage();
     }
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 namespace shadecheck {
 namespace {
@@ -58,6 +59,7 @@ Json backendJson(const BackendInfo& b) {
                       {"color_bits", b.precision.colorBits},
                       {"relative_error", number(b.precision.relativeError)}};
     j["precision_reason"] = b.precision.reason;
+    j["paths"] = b.paths;
     return j;
 }
 
@@ -179,6 +181,7 @@ BackendInfo readBackend(const Json& j) {
         }
     }
     b.precision.reason = j.value("precision_reason", "");
+    b.paths = j.value("paths", std::vector<std::string>{});
     return b;
 }
 

@@ -14,7 +14,9 @@ namespace shadecheck {
 //   schema, tool_version, heatmap_scale_lsb,
 //   backends[]          name, api, driver, renderer, version,
 //                       precision {subpixel_bits, subtexel_bits, color_bits, relative_error},
-//                       precision_reason
+//                       precision_reason,
+//                       paths[]: the ways the backend draws ("fixed-function", "glsl",
+//                         "cpu"), each a row of results[] with that "path" (BackendInfo)
 //   skipped_backends[]  name, reason
 //   case_errors[]       path, message
 //   results[]           case, backend, path, status (statusName), reason, pixels,

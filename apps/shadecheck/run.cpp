@@ -152,11 +152,18 @@ class Run {
         const PreparedCase& pc = cases_[index];
         std::map<ProfileKey, BandImage> bands;
         std::string referencePath;
-        for (auto& worker : workers_) {
+        // One row per (backend, path); the progress counts rows, not workers.
+        std::vector<std::pair<BackendWorker*, std::string>> rows;
+        for (auto& worker : workers_)
+            for (const std::string& path : worker->info().paths)
+                rows.emplace_back(worker.get(), path);
+        total = 0;
+        for (const auto& w : workers_) total += w->info().paths.size() * cases_.size();
+        for (auto& [worker, path] : rows) {
             const BackendInfo& info = worker->info();
             CaseResult r = resultFor(pc.c, info.name);
-            r.path = info.api == "opengl" ? "fixed-function" : info.api == "vulkan" ? "glsl" : "cpu";
-            RenderReply reply = worker->render(index, o_.timeoutSeconds);
+            r.path = path;
+            RenderReply reply = worker->render(index, path, o_.timeoutSeconds);
             r.timeMs = reply.timeMs;
             switch (reply.kind) {
                 case RenderReply::Kind::unsupported:
@@ -190,7 +197,7 @@ class Run {
             }
             ++done;
             out_ << "[" << done << "/" << total << "] " << statusName(r.status) << " " << info.name
-                 << " " << pc.c.id;
+                 << " " << path << " " << pc.c.id;
             if (!r.reason.empty()) out_ << ": " << r.reason;
             out_ << std::endl;
             report_.results.push_back(std::move(r));
@@ -215,7 +222,7 @@ class Run {
             r.reason = std::to_string(j->pixelsOutsideBand) + " of " + std::to_string(j->pixels) +
                        " pixels outside the band; worst at (" + std::to_string(j->worst.x) + ", " +
                        std::to_string(j->worst.y) + "), cause " + causeName(j->worst.cause);
-        std::string base = r.backend;
+        std::string base = r.backend + "." + r.path;  // one image per (backend, path)
         r.driverImage = image(r.caseId, base, driver);
         r.heatmapImage = image(r.caseId, base + "-heatmap", errorHeatmap(*j, kHeatmapScaleLsb));
         r.maskImage = image(r.caseId, base + "-mask", causeMask(*j, driver));

@@ -14,8 +14,13 @@ namespace shadecheck {
 
 namespace {
 
-// One message each way: a fixed header, then `textLength` bytes of text, then
-// width * height * 4 bytes of pixels.
+// A request: the case's index and the path's length, then the path's bytes. A reply: a fixed
+// header, then `textLength` bytes of text, then width * height * 4 bytes of pixels.
+struct Request {
+    std::uint32_t index = 0;
+    std::uint32_t pathLength = 0;
+};
+
 enum class MessageKind : std::uint32_t { ready, startFailed, image, unsupported, error };
 struct Header {
     MessageKind kind;
@@ -80,7 +85,8 @@ nlohmann::json infoJson(const BackendInfo& i) {
             {"subtexel_bits", i.precision.subtexelBits},
             {"color_bits", i.precision.colorBits},
             {"relative_error", i.precision.relativeError},
-            {"reason", i.precision.reason}};
+            {"reason", i.precision.reason},
+            {"paths", i.paths}};
 }
 
 BackendInfo infoFromJson(const nlohmann::json& j) {
@@ -95,6 +101,7 @@ BackendInfo infoFromJson(const nlohmann::json& j) {
     i.precision.colorBits = j.at("color_bits");
     i.precision.relativeError = j.at("relative_error");
     i.precision.reason = j.at("reason");
+    i.paths = j.at("paths").get<std::vector<std::string>>();
     return i;
 }
 
@@ -108,19 +115,21 @@ BackendInfo infoFromJson(const nlohmann::json& j) {
     }
     if (!sendMessage(fd, MessageKind::ready, infoJson((*backend)->describe()).dump())) _exit(0);
     for (;;) {
-        std::uint32_t index = 0;
+        Request request;
         bool timedOut = false;
-        if (!readAll(fd, &index, sizeof index, std::chrono::steady_clock::time_point::max(),
-                     timedOut) ||
-            index >= cases.size())
+        const auto never = std::chrono::steady_clock::time_point::max();
+        if (!readAll(fd, &request, sizeof request, never, timedOut) ||
+            request.index >= cases.size())
             _exit(0);
-        const PreparedCase& pc = cases[index];
-        if (auto why = (*backend)->unsupportedReason(pc.c)) {
+        std::string path(request.pathLength, '\0');
+        if (!readAll(fd, path.data(), path.size(), never, timedOut)) _exit(0);
+        const PreparedCase& pc = cases[request.index];
+        if (auto why = (*backend)->unsupportedReason(pc.c, path)) {
             sendMessage(fd, MessageKind::unsupported, *why);
             continue;
         }
         auto t0 = std::chrono::steady_clock::now();
-        Result<Image> image = (*backend)->render(pc.c, pc.geometry);
+        Result<Image> image = (*backend)->render(pc.c, pc.geometry, path);
         double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                         .count();
         bool sent = image ? sendMessage(fd, MessageKind::image, "", &*image, ms)
@@ -219,6 +228,11 @@ std::string BackendWorker::reapReason() {
 }
 
 RenderReply BackendWorker::render(std::size_t index, double timeoutSeconds) {
+    return render(index, info_.paths.empty() ? std::string() : info_.paths.front(), timeoutSeconds);
+}
+
+RenderReply BackendWorker::render(std::size_t index, const std::string& path,
+                                  double timeoutSeconds) {
     RenderReply reply;
     if (fd_ < 0) {
         Result<bool> restarted = spawn(timeoutSeconds);
@@ -231,11 +245,12 @@ RenderReply BackendWorker::render(std::size_t index, double timeoutSeconds) {
     auto t0 = std::chrono::steady_clock::now();
     auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(timeoutSeconds));
-    std::uint32_t request = static_cast<std::uint32_t>(index);
+    const Request request{static_cast<std::uint32_t>(index),
+                          static_cast<std::uint32_t>(path.size())};
     Header h{};
     bool timedOut = false;
-    bool got =
-        writeAll(fd_, &request, sizeof request) && readAll(fd_, &h, sizeof h, deadline, timedOut);
+    bool got = writeAll(fd_, &request, sizeof request) && writeAll(fd_, path.data(), path.size()) &&
+               readAll(fd_, &h, sizeof h, deadline, timedOut);
     std::string text;
     if (got) {
         text.resize(h.textLength);

@@ -43,8 +43,10 @@ class BackendWorker {
 
     const BackendInfo& info() const { return info_; }
 
-    // Renders case `index` within the time limit. After a crash or a timeout the child is
-    // gone; the next call starts a fresh one.
+    // Renders case `index` on `path` (one of info().paths) within the time limit. After a
+    // crash or a timeout the child is gone; the next call starts a fresh one.
+    RenderReply render(std::size_t index, const std::string& path, double timeoutSeconds);
+    // The same on the backend's first path.
     RenderReply render(std::size_t index, double timeoutSeconds);
 
   private:

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "fixed_function.h"
+#include "glsl_path.h"
 
 namespace shadecheck {
 namespace {
@@ -89,10 +90,15 @@ class EglBackend final : public Backend {
     std::optional<Error> start();
 
     const BackendInfo& describe() const override { return info_; }
-    std::optional<std::string> unsupportedReason(const Case& c) const override {
-        return fixedFunctionUnsupported(c);
+    // Fixed function vetoes what it cannot express; the GLSL path draws every case.
+    std::optional<std::string> unsupportedReason(const Case& c,
+                                                 const std::string& path) const override {
+        if (path == kFixedFunctionPath) return fixedFunctionUnsupported(c);
+        if (path == kGlslPath) return std::nullopt;
+        return unknownPathReason(info_, path);
     }
-    Result<Image> render(const Case& c, const SceneGeometry& geometry) override;
+    Result<Image> render(const Case& c, const SceneGeometry& geometry,
+                         const std::string& path) override;
 
   private:
     std::optional<Error> resize(int width, int height);
@@ -107,6 +113,7 @@ class EglBackend final : public Backend {
     int height_ = 0;
     BackendInfo info_;
     GlLimits limits_;
+    GlslPath glsl_;  // its program lives as long as the context
 };
 
 EglBackend::~EglBackend() {
@@ -151,6 +158,7 @@ std::optional<Error> EglBackend::resize(int width, int height) {
 std::optional<Error> EglBackend::start() {
     info_.name = "gl-zink";
     info_.api = "opengl";
+    info_.paths = {kFixedFunctionPath, kGlslPath};
     info_.driver = "zink";
 
     display_ = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
@@ -227,7 +235,10 @@ std::optional<Error> EglBackend::start() {
     return std::nullopt;
 }
 
-Result<Image> EglBackend::render(const Case& c, const SceneGeometry& geometry) {
+Result<Image> EglBackend::render(const Case& c, const SceneGeometry& geometry,
+                                 const std::string& path) {
+    if (path != kFixedFunctionPath && path != kGlslPath)
+        return fail(unknownPathReason(info_, path));
     if (auto reason = fixedFunctionInvalid(c, geometry, limits_))
         return fail("case " + c.id + ": " + *reason);
     // Released first: an OSMesa context made current since (it shares libglapi's current
@@ -237,8 +248,8 @@ Result<Image> EglBackend::render(const Case& c, const SceneGeometry& geometry) {
         return fail("eglMakeCurrent failed: " + eglErrorHex());
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     if (auto error = resize(c.width, c.height)) return *error;
-    if (auto drawn = drawFixedFunction(c, geometry); !drawn)
-        return fail("case " + c.id + ": " + drawn.error().message);
+    auto drawn = path == kGlslPath ? glsl_.draw(c, geometry) : drawFixedFunction(c, geometry);
+    if (!drawn) return fail("case " + c.id + ": " + drawn.error().message);
 
     // Tightly packed rows from the bottom (GL 4.3.2); the Image's row 0 is the top.
     glPixelStorei(GL_PACK_ALIGNMENT, 1);

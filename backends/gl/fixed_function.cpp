@@ -276,17 +276,21 @@ std::optional<std::string> fixedFunctionInvalid(const Case& c, const SceneGeomet
             draw.vertexCount > geometry.vertices.size() - draw.firstVertex)
             return which + "vertices past the end of the vertex list";
     }
-    for (std::size_t i = 0; i < c.objects.size(); ++i)
+    for (std::size_t i = 0; i < c.objects.size(); ++i) {
         if (const auto& tex = c.objects[i].texture)
             if (auto reason = invalidTexture(*tex, maxTextureSize))
                 return "object " + std::to_string(i) + ": " + *reason;
+        if (const auto& map = c.objects[i].normalMap)
+            if (auto reason = invalidTexture(*map, maxTextureSize))
+                return "object " + std::to_string(i) + ": normal map: " + *reason;
+    }
     return std::nullopt;
 }
 
 // Fixed function draws GL's own lighting with at most one texture: the lecture's variants,
 // per-pixel lighting, normal maps and affine texture coordinates need the GLSL path.
 std::optional<std::string> fixedFunctionUnsupported(const Case& c) {
-    const std::string glsl = " needs the GLSL path, which this backend does not have yet";
+    const std::string glsl = " needs the GLSL path";
     if (c.render.shadeModel == ShadeModel::phong) return "phong shading" + glsl;
     if (c.render.texcoordInterpolation == TexcoordInterpolation::affine)
         return "affine texture coordinate interpolation" + glsl;

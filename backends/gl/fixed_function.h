@@ -25,8 +25,8 @@ struct GlLimits {
 // Why fixed function cannot express `c` (it needs the GLSL path), if it cannot.
 std::optional<std::string> fixedFunctionUnsupported(const Case& c);
 
-// Why `c` with `geometry` cannot be drawn under `limits` as given, if it cannot: checked before
-// any GL call.
+// Why `c` with `geometry` cannot be drawn under `limits` as given, on either path (fixed
+// function or GLSL), if it cannot: checked before any GL call.
 std::optional<std::string> fixedFunctionInvalid(const Case& c, const SceneGeometry& geometry,
                                                 const GlLimits& limits);
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fixed_function.h"
+#include "glsl_path.h"
 
 namespace shadecheck {
 namespace {
@@ -61,10 +62,15 @@ class OsmesaBackend final : public Backend {
     std::optional<Error> start(const std::string& driver);
 
     const BackendInfo& describe() const override { return info_; }
-    std::optional<std::string> unsupportedReason(const Case& c) const override {
-        return fixedFunctionUnsupported(c);
+    // Fixed function vetoes what it cannot express; the GLSL path draws every case.
+    std::optional<std::string> unsupportedReason(const Case& c,
+                                                 const std::string& path) const override {
+        if (path == kFixedFunctionPath) return fixedFunctionUnsupported(c);
+        if (path == kGlslPath) return std::nullopt;
+        return unknownPathReason(info_, path);
     }
-    Result<Image> render(const Case& c, const SceneGeometry& geometry) override;
+    Result<Image> render(const Case& c, const SceneGeometry& geometry,
+                         const std::string& path) override;
 
   private:
     std::optional<Error> bind(int width, int height);
@@ -72,7 +78,9 @@ class OsmesaBackend final : public Backend {
 
     OSMesaContext context_;
     BackendInfo info_;
-    GlLimits limits_;                        // GL 2.1's minimums until start() queries them
+    GlLimits limits_;
+    GlslPath glsl_;  // its program lives as long as the context                        // GL 2.1's
+                     // minimums until start() queries them
     std::vector<std::uint8_t> framebuffer_;  // OSMesa's color buffer, row 0 at the bottom
 };
 
@@ -88,6 +96,7 @@ std::optional<Error> OsmesaBackend::bind(int width, int height) {
 std::optional<Error> OsmesaBackend::start(const std::string& driver) {
     info_.name = "gl-" + driver;
     info_.api = "opengl";
+    info_.paths = {kFixedFunctionPath, kGlslPath};
     info_.driver = driver;
     if (auto error = bind(1, 1)) return error;
 
@@ -117,12 +126,15 @@ std::optional<Error> OsmesaBackend::start(const std::string& driver) {
     return std::nullopt;
 }
 
-Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry) {
+Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry,
+                                    const std::string& path) {
+    if (path != kFixedFunctionPath && path != kGlslPath)
+        return fail(unknownPathReason(info_, path));
     if (auto reason = fixedFunctionInvalid(c, geometry, limits_))
         return fail("case " + c.id + ": " + *reason);
     if (auto error = bind(c.width, c.height)) return *error;
-    if (auto drawn = drawFixedFunction(c, geometry); !drawn)
-        return fail("case " + c.id + ": " + drawn.error().message);
+    auto drawn = path == kGlslPath ? glsl_.draw(c, geometry) : drawFixedFunction(c, geometry);
+    if (!drawn) return fail("case " + c.id + ": " + drawn.error().message);
 
     // OSMesa's row 0 is the bottom row (OSMESA_Y_UP); the Image's row 0 is the top.
     Image image(c.width, c.height);

@@ -13,11 +13,11 @@
 #include <optional>
 #include <utility>
 
+#include "scene_block.h"
 #include "texture.h"
 #include "vulkan_context.h"
 #include "vulkan_pipeline.h"
 #include "vulkan_resources.h"
-#include "vulkan_uniforms.h"
 
 namespace shadecheck {
 namespace {
@@ -123,10 +123,13 @@ class VulkanBackend final : public Backend {
 
     std::optional<Error> start(const std::string& name);
     const BackendInfo& describe() const override { return info_; }
-    std::optional<std::string> unsupportedReason(const Case&) const override {
+    std::optional<std::string> unsupportedReason(const Case&,
+                                                 const std::string& path) const override {
+        if (path != kGlslPath) return unknownPathReason(info_, path);
         return std::nullopt;
     }
-    Result<Image> render(const Case& c, const SceneGeometry& geometry) override;
+    Result<Image> render(const Case& c, const SceneGeometry& geometry,
+                         const std::string& path) override;
 
   private:
     Error fail(const std::string& message) const { return Error{info_.name + ": " + message}; }
@@ -172,6 +175,7 @@ std::optional<Error> VulkanBackend::start(const std::string& name) {
     const VkPhysicalDeviceProperties& p = context_->properties();
     info_.name = name;
     info_.api = "vulkan";
+    info_.paths = {kGlslPath};
     info_.driver = name == kLavapipeName ? "lavapipe" : context_->driverProperties().driverName;
     if (info_.driver.empty()) info_.driver = p.deviceName;
     info_.renderer = p.deviceName;
@@ -372,7 +376,9 @@ Result<CaseTexture> VulkanBackend::uploadTexture(const Texture& tex, VkCommandBu
     return out;
 }
 
-Result<Image> VulkanBackend::render(const Case& c, const SceneGeometry& geometry) {
+Result<Image> VulkanBackend::render(const Case& c, const SceneGeometry& geometry,
+                                    const std::string& path) {
+    if (path != kGlslPath) return Error{unknownPathReason(info_, path)};
     if (auto reason = invalid(c, geometry)) return fail("case " + c.id + ": " + *reason);
     context_->takeValidationMessages();  // an earlier case's are reported with it
     Result<Image> image = draw(c, geometry);

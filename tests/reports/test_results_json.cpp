@@ -43,7 +43,7 @@ TEST(ResultsJson, BackendsCarryTheirPrecisionProfileAndItsReason) {
     ASSERT_EQ(doc["backends"].size(), 2u);
     const Json& gl = doc["backends"][0];
     EXPECT_EQ(keys(gl), (std::set<std::string>{"name", "api", "driver", "renderer", "version",
-                                               "precision", "precision_reason"}));
+                                               "precision", "precision_reason", "paths"}));
     EXPECT_EQ(gl["name"], "gl-llvmpipe");
     EXPECT_EQ(gl["api"], "opengl");
     EXPECT_EQ(gl["driver"], "llvmpipe");
@@ -177,6 +177,25 @@ TEST(ResultsJson, ReadsBackWhatItWrote) {
     EXPECT_EQ(read->results[1].worst.lo[0], 0.49f);
     EXPECT_EQ(read->backends[1].precision.subtexelBits, 6);
     EXPECT_EQ(read->skippedBackends[0].reason, report.skippedBackends[0].reason);
+}
+
+// Each backend lists its paths in order, and they read back; a document without them (an
+// older run) reads as a backend with none.
+TEST(ResultsJson, BackendsListTheirPaths) {
+    RunReport report = sampleReport();
+    report.backends[0].paths = {"fixed-function", "glsl"};
+    report.backends[1].paths = {"glsl"};
+    Json doc = parsed(report);
+    EXPECT_EQ(doc["backends"][0]["paths"], Json::array({"fixed-function", "glsl"}));
+    EXPECT_EQ(doc["backends"][1]["paths"], Json::array({"glsl"}));
+    Result<RunReport> read = parseResultsJson(resultsJson(report));
+    ASSERT_TRUE(read.ok()) << read.error().message;
+    EXPECT_EQ(read->backends[0].paths, report.backends[0].paths);
+    EXPECT_EQ(read->backends[1].paths, report.backends[1].paths);
+    Result<RunReport> old =
+        parseResultsJson(R"({"schema": 1, "backends": [{"name": "gl-x"}], "results": []})");
+    ASSERT_TRUE(old.ok()) << old.error().message;
+    EXPECT_TRUE(old->backends[0].paths.empty());
 }
 
 TEST(ResultsJson, ReadingNamesWhatIsWrong) {

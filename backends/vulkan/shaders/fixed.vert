@@ -1,50 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Fixed-function GL's vertex stage: transform, GL_NORMALIZE, per-vertex lighting of both
-// faces, and GL's clip-space depth [-w, w] mapped to Vulkan's [0, w].
+// The vertex stage: the shared one (backends/shaders/fixed_vertex.glsl) under Vulkan's macros.
+#include "vulkan_prologue.glsl"
 #include "scene.glsl"
-
-layout(location = 0) in vec3 inPosition;  // world space
-layout(location = 1) in vec3 inNormal;
-layout(location = 2) in vec2 inTexcoord;
-layout(location = 3) in vec4 inColor;
-
-layout(location = 0) out vec4 frontPrimary;
-layout(location = 1) out vec4 frontSecondary;
-layout(location = 2) out vec4 backPrimary;
-layout(location = 3) out vec4 backSecondary;
-layout(location = 4) flat out vec4 flatFrontPrimary;
-layout(location = 5) flat out vec4 flatFrontSecondary;
-layout(location = 6) flat out vec4 flatBackPrimary;
-layout(location = 7) flat out vec4 flatBackSecondary;
-layout(location = 8) out vec2 texcoord;
-layout(location = 9) noperspective out vec2 affineTexcoord;
-layout(location = 10) out vec3 eyePosition;
-layout(location = 11) out vec3 eyeNormal;
-
-void main() {
-    vec4 eye = scene.eyeFromWorld * vec4(inPosition, 1.0);
-    vec3 n = unitOrZero(mat3(scene.normalFromWorld) * inNormal);
-    vec4 clip = scene.clipFromEye * vec4(eye.xyz, 1.0);
-    clip.z = (clip.z + clip.w) * 0.5;
-    gl_Position = clip;
-
-    LitColor front = LitColor(clamp(inColor, 0.0, 1.0), vec4(0.0, 0.0, 0.0, 1.0));
-    LitColor back = front;
-    if (scene.mode0.y != 0 && scene.mode0.z != 2) {
-        front = lightColor(0, eye.xyz, n);
-        back = scene.mode0.w != 0 ? lightColor(1, eye.xyz, -n) : front;
-    }
-    frontPrimary = front.primary;
-    frontSecondary = front.secondary;
-    backPrimary = back.primary;
-    backSecondary = back.secondary;
-    flatFrontPrimary = front.primary;
-    flatFrontSecondary = front.secondary;
-    flatBackPrimary = back.primary;
-    flatBackSecondary = back.secondary;
-    texcoord = inTexcoord;
-    affineTexcoord = inTexcoord;
-    eyePosition = eye.xyz;
-    eyeNormal = n;
-}
+#include "fixed_vertex.glsl"

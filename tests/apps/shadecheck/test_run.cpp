@@ -65,16 +65,22 @@ TEST_F(RunTest, AGoodCasePassesAndTheThreeFilesAreWritten) {
     for (const char* f : {"results.json", "junit.xml", "index.html"})
         EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
     RunReport r = results();
-    ASSERT_EQ(r.results.size(), 1u);
-    EXPECT_EQ(r.results[0].caseId, "quad");
-    EXPECT_EQ(r.results[0].backend, "gl-llvmpipe");
-    EXPECT_EQ(r.results[0].status, Status::pass);
-    EXPECT_EQ(r.results[0].pixels, 256u);
-    EXPECT_TRUE(r.results[0].exact);
+    ASSERT_EQ(r.results.size(), 2u);  // one row per path of gl-llvmpipe
+    const std::vector<std::string> paths = {"fixed-function", "glsl"};
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(r.results[i].caseId, "quad");
+        EXPECT_EQ(r.results[i].backend, "gl-llvmpipe");
+        EXPECT_EQ(r.results[i].path, paths[i]);
+        EXPECT_EQ(r.results[i].status, Status::pass) << paths[i];
+        EXPECT_EQ(r.results[i].pixels, 256u);
+        EXPECT_TRUE(r.results[i].exact);
+        EXPECT_TRUE(fs::exists(dir_ / "out" / r.results[i].driverImage));
+        EXPECT_TRUE(fs::exists(dir_ / "out" / r.results[i].heatmapImage));
+    }
+    EXPECT_NE(r.results[0].driverImage, r.results[1].driverImage);  // one image per path
     ASSERT_EQ(r.backends.size(), 1u);
+    EXPECT_EQ(r.backends[0].paths, paths);
     EXPECT_NE(r.backends[0].renderer.find("llvmpipe"), std::string::npos);
-    EXPECT_TRUE(fs::exists(dir_ / "out" / r.results[0].driverImage));
-    EXPECT_TRUE(fs::exists(dir_ / "out" / r.results[0].heatmapImage));
     EXPECT_NE(out_.str().find("report: "), std::string::npos);
 }
 
@@ -96,8 +102,9 @@ TEST_F(RunTest, BadCaseFilesAreNamedAndTheGoodOnesStillRun) {
         << e;
     RunReport r = results();
     EXPECT_EQ(r.caseErrors.size(), 3u);
-    ASSERT_EQ(r.results.size(), 1u);
+    ASSERT_EQ(r.results.size(), 2u);  // fixed function and GLSL
     EXPECT_EQ(r.results[0].status, Status::pass);
+    EXPECT_EQ(r.results[1].status, Status::pass);
 }
 
 TEST_F(RunTest, ABackendThatCannotStartIsSkippedWithItsReason) {

@@ -24,13 +24,16 @@ class MisbehavingBackend final : public Backend {
         info_.name = "misbehaving";
         info_.api = "test";
         info_.renderer = "a backend that crashes and hangs on demand";
+        info_.paths = {"cpu"};
     }
     const BackendInfo& describe() const override { return info_; }
-    std::optional<std::string> unsupportedReason(const Case& c) const override {
+    std::optional<std::string> unsupportedReason(const Case& c,
+                                                 const std::string& path) const override {
         if (c.summary == "skip") return "this backend cannot draw it";
+        if (path != "cpu") return unknownPathReason(info_, path);
         return std::nullopt;
     }
-    Result<Image> render(const Case& c, const SceneGeometry& g) override {
+    Result<Image> render(const Case& c, const SceneGeometry& g, const std::string&) override {
         if (c.summary == "crash") raise(SIGSEGV);
         if (c.summary == "hang")
             for (;;) pause();
@@ -80,6 +83,19 @@ TEST(Worker, CrashAndTimeoutCostOneCaseAndTheWorkerRestarts) {
     EXPECT_EQ(skip.kind, RenderReply::Kind::unsupported);
     EXPECT_EQ(skip.message, "this backend cannot draw it");
     EXPECT_EQ(worker.render(0, 10.0).kind, RenderReply::Kind::image);  // restarted after both
+}
+
+// The request carries the path to the child: the backend answers for the path it was given.
+TEST(Worker, CarriesThePathInEachRequest) {
+    std::vector<PreparedCase> cases = {prepared("fine")};
+    auto w = BackendWorker::start("misbehaving", makeBackend, cases, 10.0);
+    ASSERT_TRUE(w.ok()) << w.error().message;
+    EXPECT_EQ((*w)->info().paths, std::vector<std::string>{"cpu"});
+    EXPECT_EQ((*w)->render(0, "cpu", 10.0).kind, RenderReply::Kind::image);
+    RenderReply other = (*w)->render(0, "no-such-path", 10.0);
+    EXPECT_EQ(other.kind, RenderReply::Kind::unsupported);
+    EXPECT_NE(other.message.find("\"no-such-path\""), std::string::npos) << other.message;
+    EXPECT_EQ((*w)->render(0, "cpu", 10.0).kind, RenderReply::Kind::image);  // still in step
 }
 
 TEST(Worker, ABackendThatCannotStartSaysWhy) {

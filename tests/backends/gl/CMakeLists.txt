@@ -7,3 +7,10 @@ target_link_libraries(test_gl_osmesa PRIVATE shadecheck_gl GTest::gtest_main)
 # builds without sanitizers).
 shadecheck_discover_tests(test_gl_osmesa LABELS unit gl
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+
+# The GLSL path on the same three drivers, judged against the suite's own cases.
+add_executable(test_gl_glsl test_glsl_path.cpp)
+target_link_libraries(test_gl_glsl PRIVATE shadecheck_gl shadecheck_image_io GTest::gtest_main)
+target_compile_definitions(test_gl_glsl PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
+shadecheck_discover_tests(test_gl_glsl LABELS unit gl
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")

@@ -1,5 +1,6 @@
-// The state of one draw (vulkan_uniforms.h writes it; keep the two in step) and the OpenGL
-// 2.1 lighting equation of section 2.14.1, term by term as reference/lighting.h has it.
+// The state of one draw (scene_block.h writes it; keep the two in step) and the OpenGL 2.1
+// lighting equation of section 2.14.1, term by term as reference/lighting.h has it. Shared by
+// the Vulkan and the OpenGL GLSL paths: the API's prologue (README.md) defines the macros.
 
 struct LightParams {
     vec4 position;       // eye space (eyeLight on the CPU)
@@ -19,7 +20,7 @@ struct MaterialParams {
     vec4 shininess;  // x
 };
 
-layout(std140, set = 0, binding = 0) uniform Scene {
+SHADECHECK_SCENE_LAYOUT uniform Scene {
     mat4 eyeFromWorld;
     mat4 clipFromEye;
     mat4 normalFromWorld;  // inverse transpose of eyeFromWorld's upper 3x3

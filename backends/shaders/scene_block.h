@@ -1,6 +1,7 @@
-// The uniform block of one draw, std140, as shaders/scene.glsl declares it: the camera's
-// matrices, the object's materials, the lights in eye space (camera.h's eyeLight: the
-// modelview current at glLightfv(GL_POSITION)) and the switches of the case's state.
+// The uniform block of one draw, std140, as scene.glsl declares it for both GLSL paths (Vulkan
+// and OpenGL): the camera's matrices, the object's materials, the lights in eye space
+// (camera.h's eyeLight: the modelview current at glLightfv(GL_POSITION)) and the switches of
+// the case's state.
 #pragma once
 
 #include <cstdint>

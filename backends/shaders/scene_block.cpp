@@ -1,4 +1,5 @@
-#include "vulkan_uniforms.h"
+// The uniform block the shared GLSL reads (scene_block.h).
+#include "scene_block.h"
 
 #include <cmath>
 #include <numbers>
