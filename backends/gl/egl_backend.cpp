@@ -177,7 +177,8 @@ std::optional<Error> EglBackend::start() {
             return fail(std::string("the EGL display lacks ") + needed);
     if (!eglBindAPI(EGL_OPENGL_API)) return fail("eglBindAPI(EGL_OPENGL_API) failed");
 
-    // GL 2.1 or later, compatibility profile, for fixed function; no config, no surface.
+    // GL 2.1 or later, compatibility profile, for fixed function (zink gives 4.6, enough for
+    // the GLSL path's 3.30); no config, no surface.
     // clang-format off
     const EGLint attributes[] = {
         EGL_CONTEXT_MAJOR_VERSION,       2,

@@ -1,7 +1,7 @@
-// OpenGL fixed function through EGL on Mesa's surfaceless platform, drawn into a framebuffer
-// object: the gl-zink backend, GL on zink over lavapipe (Vulkan). It draws each case with the
-// same calls as the OSMesa backends (fixed_function.h), so a difference between gl-zink and
-// gl-llvmpipe is a difference of the drivers.
+// OpenGL through EGL on Mesa's surfaceless platform, drawn into a framebuffer object: the
+// gl-zink backend, GL on zink over lavapipe (Vulkan). It draws each case with the same calls
+// as the OSMesa backends on the same two paths (fixed_function.h, glsl_path.h), so a
+// difference between gl-zink and gl-llvmpipe is a difference of the drivers.
 #pragma once
 
 #include <memory>

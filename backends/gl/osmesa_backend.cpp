@@ -155,7 +155,9 @@ Result<std::unique_ptr<Backend>> createOsmesaBackend(const std::string& driver) 
     if (setenv("GALLIUM_DRIVER", driver.c_str(), 1) != 0)
         return Error{"gl-" + driver + ": setenv(GALLIUM_DRIVER) failed"};
 
-    // One RGBA context with a 24-bit depth buffer, compatibility profile for fixed function.
+    // One RGBA context with a 24-bit depth buffer, compatibility profile for fixed function;
+    // Mesa gives its highest compatibility version (llvmpipe 4.5, softpipe 3.3), which the
+    // GLSL path's GLSL 3.30 needs.
     // clang-format off
     const int attributes[] = {
         OSMESA_FORMAT,                OSMESA_RGBA,

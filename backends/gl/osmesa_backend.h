@@ -1,6 +1,7 @@
-// OpenGL 2.1 fixed function through OSMesa, in client memory: the gl-llvmpipe and gl-softpipe
-// backends. They draw each case with the lecture's own calls (glLightfv, glMaterialfv,
-// glShadeModel), so a difference from the reference is a difference of the driver.
+// OpenGL through OSMesa, in client memory: the gl-llvmpipe and gl-softpipe backends. They
+// draw each case on two paths: fixed function, with the lecture's own calls (glLightfv,
+// glMaterialfv, glShadeModel), and GLSL (glsl_path.h) for what fixed function cannot
+// express, so a difference from the reference is a difference of the driver.
 #pragma once
 
 #include <memory>
