@@ -94,10 +94,10 @@ TEST_P(GlslDriver, PhongShadingWithinTheBand) {
 }
 
 // A tangent-space normal map under Phong shading: the suite's case with the map sampled
-// NEAREST, so that each pixel's normal is one texel's exactly on every driver. With the case's
-// LINEAR filter llvmpipe (and zink and lavapipe over it) weigh the texels with 8 fraction bits
-// and a few highlight pixels leave the band (a driver finding, docs/design.md); softpipe
-// filters in float32 and passes the case as it is.
+// NEAREST, so that each pixel's normal is one texel's exactly on every driver. Under the
+// case's LINEAR filter llvmpipe's (and so zink's and lavapipe's) filtered texels are not
+// c/255 to float precision, and a few highlight pixels leave the band (a driver finding,
+// docs/design.md); softpipe passes the case as it is.
 TEST_P(GlslDriver, NormalMapWithinTheBand) {
     Case c = suiteCase("shading/phong_normal_map");
     ASSERT_TRUE(c.objects.at(0).normalMap.has_value());
