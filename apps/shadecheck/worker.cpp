@@ -203,6 +203,11 @@ Result<bool> BackendWorker::spawn(double startTimeoutSeconds) {
         return Error{text};
     }
     info_ = infoFromJson(nlohmann::json::parse(text));
+    // Each path is a row of the results: a backend without one would vanish from them.
+    if (info_.paths.empty()) {
+        stop(false);
+        return Error{name_ + " lists no paths to draw on (BackendInfo::paths)"};
+    }
     return true;
 }
 

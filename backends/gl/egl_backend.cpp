@@ -239,7 +239,7 @@ std::optional<Error> EglBackend::start() {
 Result<Image> EglBackend::render(const Case& c, const SceneGeometry& geometry,
                                  const std::string& path) {
     if (path != kFixedFunctionPath && path != kGlslPath)
-        return fail(unknownPathReason(info_, path));
+        return Error{unknownPathReason(info_, path)};
     if (auto reason = fixedFunctionInvalid(c, geometry, limits_))
         return fail("case " + c.id + ": " + *reason);
     // Released first: an OSMesa context made current since (it shares libglapi's current

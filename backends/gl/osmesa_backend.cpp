@@ -129,7 +129,7 @@ std::optional<Error> OsmesaBackend::start(const std::string& driver) {
 Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry,
                                     const std::string& path) {
     if (path != kFixedFunctionPath && path != kGlslPath)
-        return fail(unknownPathReason(info_, path));
+        return Error{unknownPathReason(info_, path)};
     if (auto reason = fixedFunctionInvalid(c, geometry, limits_))
         return fail("case " + c.id + ": " + *reason);
     if (auto error = bind(c.width, c.height)) return *error;

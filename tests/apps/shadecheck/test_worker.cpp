@@ -20,11 +20,11 @@ namespace {
 // one that says "hang": a driver's worst behaviour, on demand.
 class MisbehavingBackend final : public Backend {
   public:
-    MisbehavingBackend() {
+    explicit MisbehavingBackend(bool withPath = true) {
         info_.name = "misbehaving";
         info_.api = "test";
         info_.renderer = "a backend that crashes and hangs on demand";
-        info_.paths = {"cpu"};
+        if (withPath) info_.paths = {"cpu"};
     }
     const BackendInfo& describe() const override { return info_; }
     std::optional<std::string> unsupportedReason(const Case& c,
@@ -47,6 +47,7 @@ class MisbehavingBackend final : public Backend {
 
 Result<std::unique_ptr<Backend>> makeBackend(const std::string& name) {
     if (name == "misbehaving") return std::unique_ptr<Backend>(new MisbehavingBackend);
+    if (name == "pathless") return std::unique_ptr<Backend>(new MisbehavingBackend(false));
     return createBackend(name);
 }
 
@@ -96,6 +97,14 @@ TEST(Worker, CarriesThePathInEachRequest) {
     EXPECT_EQ(other.kind, RenderReply::Kind::unsupported);
     EXPECT_NE(other.message.find("\"no-such-path\""), std::string::npos) << other.message;
     EXPECT_EQ((*w)->render(0, "cpu", 10.0).kind, RenderReply::Kind::image);  // still in step
+}
+
+// A backend without a path would give no rows at all: it cannot start, and says why.
+TEST(Worker, ABackendWithoutPathsDoesNotStart) {
+    std::vector<PreparedCase> cases = {prepared("fine")};
+    auto w = BackendWorker::start("pathless", makeBackend, cases, 10.0);
+    ASSERT_FALSE(w.ok());
+    EXPECT_NE(w.error().message.find("lists no paths"), std::string::npos) << w.error().message;
 }
 
 TEST(Worker, ABackendThatCannotStartSaysWhy) {
