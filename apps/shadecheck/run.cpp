@@ -252,20 +252,18 @@ class Run {
                                         CaseReference& reference) {
         const PreparedCase& pc = cases_[index];
         std::vector<CaseResult> rows;
-        {
-            const BackendInfo& info = worker.info();
+        const BackendInfo& info = worker.info();
+        for (const std::string& path : info.paths) {  // one row per (backend, path)
             CaseResult r = resultFor(pc.c, info.name);
-            r.path = info.api == "opengl"   ? "fixed-function"
-                     : info.api == "vulkan" ? "glsl"
-                                            : "cpu";
+            r.path = path;
             if (const BaselineEntry* skip = baseline_.skip(r)) {
                 r.status = Status::skip;
                 r.reason = "skipped by the baseline";
                 r.baseline = skip->citation();
                 rows.push_back(std::move(r));
-                return rows;
+                continue;
             }
-            RenderReply reply = worker.render(index, o_.timeoutSeconds);
+            RenderReply reply = worker.render(index, path, o_.timeoutSeconds);
             r.timeMs = reply.timeMs;
             switch (reply.kind) {
                 case RenderReply::Kind::unsupported:
