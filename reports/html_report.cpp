@@ -5,6 +5,7 @@
 
 #include "error_images.h"
 #include "markup_escape.h"
+#include "negative_cases.h"
 #include "number_format.h"
 #include "report_layout.h"
 
@@ -64,6 +65,7 @@ img.px { width: 256px; height: auto; image-rendering: crisp-edges; image-renderi
 .swatch { display: inline-block; width: 12px; height: 12px; vertical-align: -1px;
           border: 1px solid #888; margin: 0 4px 0 10px; }
 table.worst td.out { background: #fbd2ce; font-weight: 600; }
+.known { color: #6a4c00; background: #fff4d6; padding: 0 4px; border-radius: 3px; }
 .path { font-family: ui-monospace, monospace; font-size: 12px; color: var(--muted); }
 img.zoom { image-rendering: crisp-edges; image-rendering: pixelated; border: 1px solid var(--line); }
 .zoomrow { display: flex; gap: 12px; flex-wrap: wrap; align-items: flex-start; margin-top: 8px; }
@@ -282,6 +284,7 @@ std::string matrix(const RunReport& report, const std::vector<CaseRow>& rows,
             html += (r->reason.empty() ? "<td>" : "<td title=\"" + esc(r->reason) + "\">") +
                     "<a href=\"#" + esc(rowAnchor(caseAnchor, columns[b], b)) + "\">" +
                     badge(r->status);
+            if (!r->baseline.empty()) html += "<small class=\"known\">known</small>";
             if (r->pixels > 0) html += "<small>" + lsb(r->maxErrorLsb) + "</small>";
             html += "</a></td>";
         }
@@ -403,6 +406,10 @@ std::string resultRow(const CaseResult& r, const std::string& id, std::size_t le
                        esc(id) + "\"><div class=\"head\">" + badge(r.status) + "<b>" +
                        esc(r.backend) + "</b><span class=\"path\">" + esc(r.path) + "</span>";
     if (!r.reason.empty()) html += "<span class=\"pre\">" + esc(r.reason) + "</span>";
+    if (!r.baseline.empty())
+        html += "<span class=\"known\">known, in the baseline: " + esc(r.baseline) + "</span>";
+    if (!r.perturbation.empty())
+        html += "<span class=\"pre\">reference drawn with " + esc(r.perturbation) + "</span>";
     html += "</div>";
     if (r.pixels > 0) {
         double outsidePercent =
@@ -540,8 +547,9 @@ std::string htmlReport(const RunReport& report) {
                "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
                "<title>shadecheck run</title><style>") +
            kStyle + "</style></head><body>\n" + header(report, rows.size()) + caseErrors(report) +
-           summary(report, backends) + matrix(report, rows, columns) + backendsSection(report) +
-           reading(report) + cases(report, rows, columns) + "</body></html>\n";
+           summary(report, backends) + matrix(report, rows, columns) +
+           negativeCasesSection(report) + backendsSection(report) + reading(report) +
+           cases(report, rows, columns) + "</body></html>\n";
 }
 
 }  // namespace shadecheck

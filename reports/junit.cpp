@@ -37,6 +37,8 @@ double seconds(const CaseResult& r) {
 std::string details(const CaseResult& r) {
     std::string text = std::string("status: ") + statusName(r.status) + "\n";
     if (!r.reason.empty()) text += "reason: " + r.reason + "\n";
+    if (!r.baseline.empty()) text += "known, in the baseline: " + r.baseline + "\n";
+    if (!r.perturbation.empty()) text += "reference drawn with: " + r.perturbation + "\n";
     if (!r.casePath.empty()) text += "case file: " + r.casePath + "\n";
     if (r.pixels > 0) {
         text += "pixels: " + std::to_string(r.pixels) + "\n";

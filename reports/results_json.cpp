@@ -16,6 +16,18 @@ constexpr int kSchema = 1;
 constexpr Status kStatuses[] = {Status::pass,           Status::fail,    Status::skip,
                                 Status::crash,          Status::timeout, Status::expectedFail,
                                 Status::unexpectedPass, Status::flake};
+// A row's images, by their key in "images".
+constexpr std::pair<const char*, std::string CaseResult::*> kImages[] = {
+    {"reference", &CaseResult::referenceImage},
+    {"driver", &CaseResult::driverImage},
+    {"heatmap", &CaseResult::heatmapImage},
+    {"mask", &CaseResult::maskImage},
+    {"analytic", &CaseResult::analyticImage},
+    {"band_width", &CaseResult::bandWidthImage},
+    {"zoom_reference", &CaseResult::zoomReferenceImage},
+    {"zoom_driver", &CaseResult::zoomDriverImage},
+    {"zoom_heatmap", &CaseResult::zoomHeatmapImage},
+    {"error_exr", &CaseResult::errorExr}};
 constexpr Cause kCauses[] = {Cause::none, Cause::color, Cause::coverage, Cause::depth,
                              Cause::texture};
 
@@ -79,11 +91,12 @@ Json resultJson(const CaseResult& r) {
     j["case_path"] = r.casePath;
     j["summary"] = r.summary;
 
+    if (!r.baseline.empty()) j["baseline"] = r.baseline;
+    if (!r.perturbation.empty()) j["perturbation"] = r.perturbation;
+
     Json images = Json::object();
-    if (!r.referenceImage.empty()) images["reference"] = r.referenceImage;
-    if (!r.driverImage.empty()) images["driver"] = r.driverImage;
-    if (!r.heatmapImage.empty()) images["heatmap"] = r.heatmapImage;
-    if (!r.maskImage.empty()) images["mask"] = r.maskImage;
+    for (const auto& [key, member] : kImages)
+        if (!(r.*member).empty()) images[key] = r.*member;
     if (!images.empty()) j["images"] = std::move(images);
 
     const WorstPixel& w = r.worst;
@@ -98,6 +111,33 @@ Json resultJson(const CaseResult& r) {
                             {"cause", causeName(w.cause)}};
     }
     return j;
+}
+
+Json statsJson(const DifferenceStats& d) {
+    Json j{{"max_lsb", number(d.maxLsb)},
+           {"mean_lsb", number(d.meanLsb)},
+           {"p99_lsb", number(d.p99Lsb)}};
+    if (!d.image.empty()) j["image"] = d.image;
+    return j;
+}
+
+Json artefactsJson(const InterpolationArtefacts& a) {
+    Json j{{"case", a.caseId}, {"source", a.source}};
+    if (!a.notExpressible.empty()) j["not_expressible"] = a.notExpressible;
+    j["images"] = {{"gouraud", a.gouraudImage}, {"phong", a.phongImage}, {"truth", a.truthImage}};
+    j["gouraud_phong"] = statsJson(a.gouraudPhong);
+    j["gouraud_truth"] = statsJson(a.gouraudTruth);
+    j["phong_truth"] = statsJson(a.phongTruth);
+    j["highlight_energy_lost"] = number(a.highlightEnergyLost);
+    return j;
+}
+
+Json differenceJson(const DriverDifference& d) {
+    return {{"case", d.caseId},
+            {"a", d.a},
+            {"b", d.b},
+            {"pixels_differing", d.pixelsDiffering},
+            {"stats", statsJson(d.stats)}};
 }
 
 // Reading back. nlohmann reports a missing key or a wrong type by throwing; that stays in
@@ -141,12 +181,10 @@ CaseResult readResult(const Json& j) {
     r.timeMs = readNumber(j, "time_ms");
     r.casePath = j.value("case_path", "");
     r.summary = j.value("summary", "");
-    if (auto images = j.find("images"); images != j.end()) {
-        r.referenceImage = images->value("reference", "");
-        r.driverImage = images->value("driver", "");
-        r.heatmapImage = images->value("heatmap", "");
-        r.maskImage = images->value("mask", "");
-    }
+    r.baseline = j.value("baseline", "");
+    r.perturbation = j.value("perturbation", "");
+    if (auto images = j.find("images"); images != j.end())
+        for (const auto& [key, member] : kImages) r.*member = images->value(key, "");
     if (auto w = j.find("worst_pixel"); w != j.end()) {
         r.worst.x = w->at("x").get<int>();
         r.worst.y = w->at("y").get<int>();
@@ -163,6 +201,42 @@ CaseResult readResult(const Json& j) {
         if (!known) throw std::runtime_error("unknown cause \"" + cause + "\"");
     }
     return r;
+}
+
+DifferenceStats readStats(const Json& j) {
+    DifferenceStats d;
+    d.maxLsb = readNumber(j, "max_lsb");
+    d.meanLsb = readNumber(j, "mean_lsb");
+    d.p99Lsb = readNumber(j, "p99_lsb");
+    d.image = j.value("image", "");
+    return d;
+}
+
+InterpolationArtefacts readArtefacts(const Json& j) {
+    InterpolationArtefacts a;
+    a.caseId = j.at("case").get<std::string>();
+    a.source = j.at("source").get<std::string>();
+    a.notExpressible = j.value("not_expressible", "");
+    if (auto images = j.find("images"); images != j.end()) {
+        a.gouraudImage = images->value("gouraud", "");
+        a.phongImage = images->value("phong", "");
+        a.truthImage = images->value("truth", "");
+    }
+    a.gouraudPhong = readStats(j.value("gouraud_phong", Json::object()));
+    a.gouraudTruth = readStats(j.value("gouraud_truth", Json::object()));
+    a.phongTruth = readStats(j.value("phong_truth", Json::object()));
+    a.highlightEnergyLost = readNumber(j, "highlight_energy_lost");
+    return a;
+}
+
+DriverDifference readDifference(const Json& j) {
+    DriverDifference d;
+    d.caseId = j.at("case").get<std::string>();
+    d.a = j.at("a").get<std::string>();
+    d.b = j.at("b").get<std::string>();
+    d.pixelsDiffering = j.value("pixels_differing", std::size_t{0});
+    d.stats = readStats(j.value("stats", Json::object()));
+    return d;
 }
 
 BackendInfo readBackend(const Json& j) {
@@ -192,6 +266,7 @@ std::string resultsJson(const RunReport& report) {
     doc["schema"] = kSchema;
     doc["tool_version"] = report.toolVersion;
     doc["heatmap_scale_lsb"] = number(report.heatmapScaleLsb);
+    doc["band_width_scale_lsb"] = number(report.bandWidthScaleLsb);
     doc["backends"] = Json::array();
     for (const BackendInfo& b : report.backends) doc["backends"].push_back(backendJson(b));
     doc["skipped_backends"] = Json::array();
@@ -204,6 +279,12 @@ std::string resultsJson(const RunReport& report) {
     }
     doc["results"] = Json::array();
     for (const CaseResult& r : report.results) doc["results"].push_back(resultJson(r));
+    doc["artefacts"] = Json::array();
+    for (const InterpolationArtefacts& a : report.artefacts)
+        doc["artefacts"].push_back(artefactsJson(a));
+    doc["driver_differences"] = Json::array();
+    for (const DriverDifference& d : report.driverDifferences)
+        doc["driver_differences"].push_back(differenceJson(d));
     // replace: a driver string that is not UTF-8 must not make dump() throw.
     return doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
@@ -218,6 +299,7 @@ Result<RunReport> parseResultsJson(std::string_view text) {
         RunReport report;
         report.toolVersion = doc.value("tool_version", "");
         report.heatmapScaleLsb = readNumber(doc, "heatmap_scale_lsb");
+        report.bandWidthScaleLsb = readNumber(doc, "band_width_scale_lsb");
         for (const Json& b : doc.at("backends")) report.backends.push_back(readBackend(b));
         for (const Json& s : doc.value("skipped_backends", Json::array())) {
             report.skippedBackends.push_back(
@@ -235,6 +317,10 @@ Result<RunReport> parseResultsJson(std::string_view text) {
             }
             ++index;
         }
+        for (const Json& a : doc.value("artefacts", Json::array()))
+            report.artefacts.push_back(readArtefacts(a));
+        for (const Json& d : doc.value("driver_differences", Json::array()))
+            report.driverDifferences.push_back(readDifference(d));
         return report;
     } catch (const std::exception& e) {
         return Error{std::string("results.json: ") + e.what()};

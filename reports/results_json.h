@@ -11,7 +11,7 @@
 namespace shadecheck {
 
 // The schema-1 document, pretty-printed (two-space indent), in this key order:
-//   schema, tool_version, heatmap_scale_lsb,
+//   schema, tool_version, heatmap_scale_lsb, band_width_scale_lsb,
 //   backends[]          name, api, driver, renderer, version,
 //                       precision {subpixel_bits, subtexel_bits, color_bits, relative_error},
 //                       precision_reason,
@@ -22,10 +22,18 @@ namespace shadecheck {
 //   results[]           case, backend, path, status (statusName), reason, pixels,
 //                       pixels_outside_band, max_error_lsb, mean_error_lsb, exact, time_ms,
 //                       case_path, summary,
-//                       images {reference, driver, heatmap, mask}: only the images that
-//                         exist, and only when one does,
+//                       baseline: the baseline's "FILE:LINE: reason", only for a row it names,
+//                       perturbation: a negative case's change, e.g. "... 32 -> 33", only then,
+//                       images {reference, driver, heatmap, mask, analytic, band_width,
+//                         zoom_reference, zoom_driver, zoom_heatmap, error_exr}: only the
+//                         images that exist, and only when one does,
 //                       worst_pixel {x, y, nominal[4], lo[4], hi[4], driver[4], error_lsb,
 //                         cause (causeName)}: only when the case was compared (worst.x >= 0).
+//   artefacts[]         case, source ("reference" or "backend path"), not_expressible (only
+//                       when set), images {gouraud, phong, truth}, gouraud_phong,
+//                       gouraud_truth, phong_truth {max_lsb, mean_lsb, p99_lsb, image (only
+//                       when written)}, highlight_energy_lost
+//   driver_differences[] case, a, b, pixels_differing, stats {as above}
 // nominal, lo and hi are in [0, 1]; driver is 0..255. A number that is not finite is null;
 // text that is not valid UTF-8 has its bad bytes replaced by U+FFFD.
 std::string resultsJson(const RunReport& report);

@@ -229,7 +229,16 @@ void ReportExtras::afterCase(const PreparedCase& pc, std::vector<CaseResult>& re
     // Every pair of drivers that both drew the case.
     auto found = drivers_.find(id);
     if (found == drivers_.end()) return;
-    const auto& images = found->second;
+    // In the order of the case's rows: with --jobs, backends are judged in any order.
+    std::vector<std::string> rowOrder;
+    for (auto it = results.rbegin(); it != results.rend() && it->caseId == id; ++it)
+        rowOrder.insert(rowOrder.begin(), sourceOf(*it));
+    auto rank = [&](const std::string& source) {
+        return std::find(rowOrder.begin(), rowOrder.end(), source) - rowOrder.begin();
+    };
+    auto& images = found->second;
+    std::stable_sort(images.begin(), images.end(),
+                     [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
     for (std::size_t a = 0; a < images.size(); ++a)
         for (std::size_t b = a + 1; b < images.size(); ++b) {
             DriverDifference d;

@@ -17,6 +17,7 @@ Result<RunReport> mergeReports(const std::vector<RunReport>& shards) {
     if (shards.empty()) return Error{"merge needs at least one shard"};
     merged.toolVersion = shards[0].toolVersion;
     merged.heatmapScaleLsb = shards[0].heatmapScaleLsb;
+    merged.bandWidthScaleLsb = shards[0].bandWidthScaleLsb;
     std::set<std::string> started, skipped, keys;
     for (const RunReport& s : shards) {
         for (const BackendInfo& b : s.backends)
@@ -30,6 +31,9 @@ Result<RunReport> mergeReports(const std::vector<RunReport>& shards) {
                              "' is in two shards (shards of one run cover disjoint cases)"};
             merged.results.push_back(r);
         }
+        merged.artefacts.insert(merged.artefacts.end(), s.artefacts.begin(), s.artefacts.end());
+        merged.driverDifferences.insert(merged.driverDifferences.end(), s.driverDifferences.begin(),
+                                        s.driverDifferences.end());
     }
     // A run writes its rows case by case, the started backends in order within a case,
     // then the skipped backends' rows, backend by backend; a stable sort keeps each
@@ -54,6 +58,10 @@ Result<RunReport> mergeReports(const std::vector<RunReport>& shards) {
                      });
     std::stable_sort(merged.caseErrors.begin(), merged.caseErrors.end(),
                      [](const CaseError& a, const CaseError& b) { return a.path < b.path; });
+    // The artefacts and driver differences, case by case as a run writes them.
+    auto byCase = [](const auto& a, const auto& b) { return a.caseId < b.caseId; };
+    std::stable_sort(merged.artefacts.begin(), merged.artefacts.end(), byCase);
+    std::stable_sort(merged.driverDifferences.begin(), merged.driverDifferences.end(), byCase);
     return merged;
 }
 

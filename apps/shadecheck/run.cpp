@@ -113,8 +113,10 @@ class Run {
             extras_.afterCase(cases_[i], report_.results);  // analytic truth, driver pairs
         }
         // The variants' rows are no conformance rows: no baseline, no rerun, no progress.
-        for (std::size_t i = caseCount; i < cases_.size(); ++i)
+        for (std::size_t i = caseCount; i < cases_.size(); ++i) {
             for (CaseResult& r : runCase(i, everyWorker)) report_.results.push_back(std::move(r));
+            extras_.afterCase(cases_[i], report_.results);
+        }
         rerunFailures(reruns, progress);
         progress.finish();
         for (const SkippedBackend& s : report_.skippedBackends)
@@ -252,7 +254,8 @@ class Run {
                                         CaseReference& reference) {
         const PreparedCase& pc = cases_[index];
         std::vector<CaseResult> rows;
-        const BackendInfo& info = worker.info();
+        // A copy: a worker that restarts (after a crash) replaces its info.
+        const BackendInfo info = worker.info();
         for (const std::string& path : info.paths) {  // one row per (backend, path)
             CaseResult r = resultFor(pc.c, info.name);
             r.path = path;

@@ -197,11 +197,12 @@ class WrongBackend : public Backend {
         info_.name = "wrong-driver";
     }
     const BackendInfo& describe() const override { return info_; }
-    std::optional<std::string> unsupportedReason(const Case& c) const override {
-        return inner_->unsupportedReason(c);
+    std::optional<std::string> unsupportedReason(const Case& c,
+                                                 const std::string& path) const override {
+        return inner_->unsupportedReason(c, path);
     }
-    Result<Image> render(const Case& c, const SceneGeometry& g) override {
-        Result<Image> image = inner_->render(c, g);
+    Result<Image> render(const Case& c, const SceneGeometry& g, const std::string& path) override {
+        Result<Image> image = inner_->render(c, g, path);
         if (!image) return image;
         for (int y = image->height / 2 - 2; y < image->height / 2 + 2; ++y)
             for (int x = image->width / 2 - 2; x < image->width / 2 + 2; ++x) {

@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "negative_cases.h"
 #include "sample_report.h"
 
 namespace shadecheck {
@@ -125,6 +126,35 @@ TEST(HtmlReport, ShowsTheNumbersAndTheWorstPixel) {
     EXPECT_NE(html.find("127.50"), std::string::npos);  // nominal 0.5, in 8-bit units
     EXPECT_NE(html.find("124.95 &ndash; 130.05"), std::string::npos);        // its band
     EXPECT_NE(html.find("<td class=\"n out\">40</td>"), std::string::npos);  // outside the band
+}
+
+TEST(HtmlReport, AKnownFailureShowsItsBaselineReasonInItsRowAndInTheMatrix) {
+    RunReport report = sampleReport();
+    std::string without = htmlReport(report);
+    EXPECT_EQ(without.find("in the baseline"), std::string::npos);
+    CaseResult& known =
+        *std::find_if(report.results.begin(), report.results.end(),
+                      [](const CaseResult& r) { return r.status == Status::expectedFail; });
+    known.baseline = "baseline.txt:7: the sampler <rounds> texels";
+    std::string html = htmlReport(report);
+    EXPECT_NE(
+        html.find("known, in the baseline: baseline.txt:7: the sampler &lt;rounds&gt; texels"),
+        std::string::npos);
+    EXPECT_NE(html.find("<small class=\"known\">known</small>"), std::string::npos);
+}
+
+TEST(HtmlReport, ANegativeCaseShowsThePerturbedReferenceAndTheNegativeSection) {
+    RunReport report = sampleReport();
+    EXPECT_EQ(htmlReport(report).find("reference drawn with"), std::string::npos);
+    CaseResult& negative =
+        *std::find_if(report.results.begin(), report.results.end(),
+                      [](const CaseResult& r) { return r.status == Status::expectedFail; });
+    negative.perturbation = "objects.0.material.shininess 32 -> 33";
+    std::string html = htmlReport(report);
+    EXPECT_NE(html.find("reference drawn with objects.0.material.shininess 32 -&gt; 33"),
+              std::string::npos);
+    EXPECT_NE(html.find(negativeCasesSection(report)), std::string::npos);
+    EXPECT_FALSE(negativeCasesSection(report).empty());
 }
 
 TEST(HtmlReport, AnEmptyRunIsAPage) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <map>
 #include <regex>
 #include <string>
@@ -152,6 +154,17 @@ TEST(Junit, AFailureCarriesItsImagesAsJenkinsAttachments) {
     ASSERT_NE(crash, std::string::npos);
     std::string crashCase = xml.substr(crash, xml.find("</testcase>", crash) - crash);
     EXPECT_EQ(crashCase.find("<system-out>"), std::string::npos) << crashCase;
+}
+
+TEST(Junit, AKnownFailureSaysItIsKnownAndWhy) {
+    RunReport report = sampleReport();
+    EXPECT_EQ(junitXml(report).find("known, in the baseline"), std::string::npos);
+    CaseResult& known =
+        *std::find_if(report.results.begin(), report.results.end(),
+                      [](const CaseResult& r) { return r.status == Status::expectedFail; });
+    known.baseline = "baseline.txt:7: the sampler rounds texels";
+    EXPECT_NE(junitXml(report).find("known, in the baseline: baseline.txt:7: the sampler rounds"),
+              std::string::npos);
 }
 
 TEST(Junit, AnEmptyRunIsAnEmptyTestsuites) {

@@ -31,8 +31,9 @@ Json parsed(const RunReport& report) {
 TEST(ResultsJson, HasEverySchemaOneTopLevelField) {
     Json doc = parsed(sampleReport());
     EXPECT_EQ(keys(doc),
-              (std::set<std::string>{"schema", "tool_version", "heatmap_scale_lsb", "backends",
-                                     "skipped_backends", "case_errors", "results"}));
+              (std::set<std::string>{"schema", "tool_version", "heatmap_scale_lsb",
+                                     "band_width_scale_lsb", "backends", "skipped_backends",
+                                     "case_errors", "results", "artefacts", "driver_differences"}));
     EXPECT_EQ(doc["schema"], 1);
     EXPECT_EQ(doc["tool_version"], "0.1.0-test");
     EXPECT_EQ(doc["heatmap_scale_lsb"], 4.0);
@@ -78,8 +79,8 @@ TEST(ResultsJson, AComparedResultHasNumbersImagesAndTheWorstPixel) {
     Json doc = parsed(report);
     ASSERT_EQ(doc["results"].size(), report.results.size());
     const Json& r = doc["results"][1];
-    EXPECT_EQ(keys(r), (std::set<std::string>{"case", "backend", "path", "status", "reason", "pixels",
-                                              "pixels_outside_band", "max_error_lsb",
+    EXPECT_EQ(keys(r), (std::set<std::string>{"case", "backend", "path", "status", "reason",
+                                              "pixels", "pixels_outside_band", "max_error_lsb",
                                               "mean_error_lsb", "exact", "time_ms", "case_path",
                                               "summary", "images", "worst_pixel"}));
     EXPECT_EQ(r["case"], "lighting.spot.cutoff");
@@ -95,10 +96,17 @@ TEST(ResultsJson, AComparedResultHasNumbersImagesAndTheWorstPixel) {
     EXPECT_EQ(r["time_ms"], 12.5);
     EXPECT_EQ(r["case_path"], "cases/lighting.spot.cutoff.toml");
     EXPECT_EQ(r["summary"], "summary of lighting.spot.cutoff");
-    EXPECT_EQ(r["images"], (Json{{"reference", "lighting.spot.cutoff/reference.png"},
-                                 {"driver", "lighting.spot.cutoff/vk-lavapipe.png"},
-                                 {"heatmap", "lighting.spot.cutoff/vk-lavapipe.heatmap.png"},
-                                 {"mask", "lighting.spot.cutoff/vk-lavapipe.mask.png"}}));
+    EXPECT_EQ(r["images"],
+              (Json{{"reference", "lighting.spot.cutoff/reference.png"},
+                    {"driver", "lighting.spot.cutoff/vk-lavapipe.png"},
+                    {"heatmap", "lighting.spot.cutoff/vk-lavapipe.heatmap.png"},
+                    {"mask", "lighting.spot.cutoff/vk-lavapipe.mask.png"},
+                    {"analytic", "lighting.spot.cutoff/analytic.png"},
+                    {"band_width", "lighting.spot.cutoff/vk-lavapipe.band.png"},
+                    {"zoom_reference", "lighting.spot.cutoff/vk-lavapipe.zoom-reference.png"},
+                    {"zoom_driver", "lighting.spot.cutoff/vk-lavapipe.zoom-driver.png"},
+                    {"zoom_heatmap", "lighting.spot.cutoff/vk-lavapipe.zoom-heatmap.png"},
+                    {"error_exr", "lighting.spot.cutoff/vk-lavapipe.error.exr"}}));
     const Json& w = r["worst_pixel"];
     EXPECT_EQ(keys(w), (std::set<std::string>{"x", "y", "nominal", "lo", "hi", "driver",
                                               "error_lsb", "cause"}));
@@ -135,10 +143,13 @@ TEST(ResultsJson, AResultThatWasNotComparedHasNoImagesAndNoWorstPixel) {
 
 TEST(ResultsJson, OnlyTheImagesThatExistAreNamed) {
     RunReport report = sampleReport();
-    report.results[0].heatmapImage.clear();
-    report.results[0].maskImage.clear();
+    CaseResult& r = report.results[0];
+    for (std::string* image : {&r.heatmapImage, &r.maskImage, &r.analyticImage, &r.bandWidthImage,
+                               &r.zoomReferenceImage, &r.zoomDriverImage, &r.zoomHeatmapImage})
+        image->clear();
     Json doc = parsed(report);
-    EXPECT_EQ(keys(doc["results"][0]["images"]), (std::set<std::string>{"reference", "driver"}));
+    EXPECT_EQ(keys(doc["results"][0]["images"]),
+              (std::set<std::string>{"reference", "driver", "error_exr"}));
 }
 
 TEST(ResultsJson, NumbersThatAreNotFiniteAreNull) {
@@ -177,6 +188,27 @@ TEST(ResultsJson, ReadsBackWhatItWrote) {
     EXPECT_EQ(read->results[1].worst.lo[0], 0.49f);
     EXPECT_EQ(read->backends[1].precision.subtexelBits, 6);
     EXPECT_EQ(read->skippedBackends[0].reason, report.skippedBackends[0].reason);
+    ASSERT_EQ(read->artefacts.size(), report.artefacts.size());
+    EXPECT_EQ(read->artefacts[1].notExpressible, report.artefacts[1].notExpressible);
+    EXPECT_EQ(read->artefacts[0].gouraudPhong.p99Lsb, report.artefacts[0].gouraudPhong.p99Lsb);
+    ASSERT_EQ(read->driverDifferences.size(), report.driverDifferences.size());
+    EXPECT_EQ(read->driverDifferences[0].pixelsDiffering,
+              report.driverDifferences[0].pixelsDiffering);
+}
+
+TEST(ResultsJson, ABaselineReasonAndAPerturbationAreWrittenOnlyWhereSetAndReadBack) {
+    RunReport report = sampleReport();
+    report.results[0].baseline = "baseline.txt:7: the driver rounds the filtered texel";
+    report.results[1].perturbation = "objects.0.material.shininess 32 -> 33";
+    Json doc = parsed(report);
+    EXPECT_EQ(doc["results"][0]["baseline"], report.results[0].baseline);
+    EXPECT_FALSE(doc["results"][0].contains("perturbation"));
+    EXPECT_EQ(doc["results"][1]["perturbation"], report.results[1].perturbation);
+    EXPECT_FALSE(doc["results"][1].contains("baseline"));
+    Result<RunReport> read = parseResultsJson(resultsJson(report));
+    ASSERT_TRUE(read.ok()) << read.error().message;
+    EXPECT_EQ(read->results[0].baseline, report.results[0].baseline);
+    EXPECT_EQ(read->results[1].perturbation, report.results[1].perturbation);
 }
 
 // Each backend lists its paths in order, and they read back; a document without them (an

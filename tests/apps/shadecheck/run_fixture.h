@@ -26,12 +26,13 @@ class ProvokingBackend final : public Backend {
         info_.name = "provoking";
         info_.api = "test";
         info_.renderer = "a backend that fails on demand";
+        info_.paths = {"cpu"};
     }
     const BackendInfo& describe() const override { return info_; }
-    std::optional<std::string> unsupportedReason(const Case&) const override {
+    std::optional<std::string> unsupportedReason(const Case&, const std::string&) const override {
         return std::nullopt;
     }
-    Result<Image> render(const Case& c, const SceneGeometry& g) override {
+    Result<Image> render(const Case& c, const SceneGeometry& g, const std::string&) override {
         if (c.summary == "crash") raise(SIGSEGV);
         if (c.summary == "flaky" && !fs::exists(marker_)) {
             std::ofstream(marker_) << "crashed once\n";

@@ -122,10 +122,10 @@ TEST(Artefacts, ARunDrawsTheVariantsButReportsOnlyTheCases) {
     std::ostringstream out, err;
     EXPECT_EQ(runCases(o, out, err), 0) << out.str() << err.str();
 
-    // The conformance rows: the case on both backends, no variant.
+    // The conformance rows: the case on the reference and on both of GL's paths, no variant.
     Result<RunReport> r = parseResultsJson(readFile(dir / "out" / "results.json"));
     ASSERT_TRUE(r.ok());
-    ASSERT_EQ(r->results.size(), 2u);
+    ASSERT_EQ(r->results.size(), 3u);
     for (const CaseResult& c : r->results) EXPECT_EQ(c.caseId, "lit.sphere");
     std::string junit = readFile(dir / "out" / "junit.xml");
     EXPECT_EQ(junit.find("~gouraud"), std::string::npos);
@@ -143,6 +143,12 @@ TEST(Artefacts, ARunDrawsTheVariantsButReportsOnlyTheCases) {
     ASSERT_NE(gl, std::string::npos);
     EXPECT_NE(html.substr(gl, 600).find("not expressible: Phong: skip"), std::string::npos)
         << html.substr(gl, 600);
+    // GLSL draws Phong: its artefacts have numbers, and they are in results.json too.
+    std::size_t glsl = html.find("<tr><th>gl-llvmpipe glsl</th>");
+    ASSERT_NE(glsl, std::string::npos);
+    EXPECT_EQ(html.substr(glsl, html.find("</tr>", glsl) - glsl).find("not expressible"),
+              std::string::npos);
+    EXPECT_EQ(r->artefacts.size(), 4u);  // reference, reference cpu, and GL's two paths
     EXPECT_TRUE(
         fs::exists(dir / "out" / "images" / "lit.sphere" / "reference-gouraud-vs-phong.png"));
     EXPECT_NE(html.find("Driver against driver"), std::string::npos);

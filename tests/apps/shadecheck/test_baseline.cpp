@@ -160,8 +160,8 @@ TEST_F(BaselineRun, AFailureThatPassesOnTheRerunIsAFlake) {
         << out_.str();
     EXPECT_NE(out_.str().find("rerun fail provoking (cpu) b"), std::string::npos) << out_.str();
     // The first failure's images stay; the rerun's have their own names.
-    EXPECT_TRUE(fs::exists(dir_ / "out" / "images" / "b" / "provoking.png"));
-    EXPECT_TRUE(fs::exists(dir_ / "out" / "images" / "b" / "provoking-rerun.png"));
+    EXPECT_TRUE(fs::exists(dir_ / "out" / "images" / "b" / "provoking-cpu.png"));
+    EXPECT_TRUE(fs::exists(dir_ / "out" / "images" / "b" / "provoking-cpu-rerun.png"));
 }
 
 TEST_F(BaselineRun, AMalformedBaselineIsBadInput) {

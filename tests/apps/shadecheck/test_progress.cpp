@@ -75,7 +75,7 @@ TEST_F(RunOutput, AFailurePrintsMeasurementTagsForItsImages) {
     std::string s = out_.str();
     for (const char* what : {"driver", "heatmap", "mask"}) {
         std::string file =
-            what == std::string("driver") ? "provoking" : std::string("provoking-") + what;
+            what == std::string("driver") ? "provoking-cpu" : std::string("provoking-cpu-") + what;
         fs::path png = fs::absolute(dir_ / "out" / "images" / "bad" / (file + ".png"));
         std::string tag = "<DartMeasurementFile name=\"provoking cpu " + std::string(what) +
                           "\" type=\"image/png\">" + png.string() + "</DartMeasurementFile>\n";
@@ -99,8 +99,9 @@ TEST_F(RunOutput, JobsDoNotChangeTheResults) {
         o.jobs = jobs;
         EXPECT_EQ(run(o), 1) << err_.str();
         RunReport r = results("jobs" + std::to_string(jobs));
-        ASSERT_EQ(r.results.size(), 12u);
-        EXPECT_EQ(r.results[9].status, Status::crash);  // e on provoking, in --backends order
+        // 4 cases, each on provoking, gl-llvmpipe's two paths and the reference.
+        ASSERT_EQ(r.results.size(), 16u);
+        EXPECT_EQ(r.results[12].status, Status::crash);  // e on provoking, in --backends order
         for (CaseResult& c : r.results) c.timeMs = 0.0;
         documents.push_back(resultsJson(r));
     }

@@ -141,7 +141,7 @@ TEST(Worker, ARunWithACrashingCaseStillWritesEveryResult) {
     EXPECT_EQ(r->results[0].status, Status::pass);
     EXPECT_EQ(r->results[1].status, Status::crash);
     EXPECT_NE(r->results[1].reason.find("signal 11"), std::string::npos);
-    EXPECT_EQ(r->results[2].status, Status::pass);  // the worker came back
+    EXPECT_EQ(r->results[2].status, Status::pass) << r->results[2].reason;  // the worker came back
     fs::remove_all(dir);
 }
 
