@@ -36,16 +36,17 @@ Result<Image> readPng(const std::string& path) {
     return image;
 }
 
-Result<bool> writePng(const std::string& path, const Image& image) {
+namespace {
+
+// Writes `pixels` (laid out as `spec` says) to `path` whole or not at all: to a temporary
+// file first, renamed when complete. The format is chosen by the final name.
+Result<bool> writeWhole(const std::string& path, const OIIO::ImageSpec& spec, const void* pixels) {
     std::string tmp = path + ".tmp";
     {
         auto out = OIIO::ImageOutput::create(path);
         if (!out) return Error{path + ": " + OIIO::geterror()};
-        OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
-        // The format is chosen by the final name; the data goes to the temporary file.
-        spec.attribute("oiio:UnassociatedAlpha", 1);
         if (!out->open(tmp, spec)) return Error{path + ": " + out->geterror()};
-        if (!out->write_image(OIIO::TypeDesc::UINT8, image.rgba.data()) || !out->close()) {
+        if (!out->write_image(spec.format, pixels) || !out->close()) {
             std::filesystem::remove(tmp);
             return Error{path + ": " + out->geterror()};
         }
@@ -54,6 +55,14 @@ Result<bool> writePng(const std::string& path, const Image& image) {
     std::filesystem::rename(tmp, path, ec);
     if (ec) return Error{path + ": " + ec.message()};
     return true;
+}
+
+}  // namespace
+
+Result<bool> writePng(const std::string& path, const Image& image) {
+    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    return writeWhole(path, spec, image.rgba.data());
 }
 
 Result<bool> writeExr(const std::string& path, int width, int height,
@@ -65,24 +74,11 @@ Result<bool> writeExr(const std::string& path, int width, int height,
         return Error{path + ": " + std::to_string(values.size()) + " values for a " +
                      std::to_string(width) + "x" + std::to_string(height) + "x" +
                      std::to_string(n) + " image"};
-    std::string tmp = path + ".tmp";
-    {
-        auto out = OIIO::ImageOutput::create(path);
-        if (!out) return Error{path + ": " + OIIO::geterror()};
-        OIIO::ImageSpec spec(width, height, n, OIIO::TypeDesc::FLOAT);
-        spec.channelnames = channels;
-        spec.alpha_channel = -1;  // no channel is alpha, whatever its name
-        spec.attribute("compression", "zip");
-        if (!out->open(tmp, spec)) return Error{path + ": " + out->geterror()};
-        if (!out->write_image(OIIO::TypeDesc::FLOAT, values.data()) || !out->close()) {
-            std::filesystem::remove(tmp);
-            return Error{path + ": " + out->geterror()};
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) return Error{path + ": " + ec.message()};
-    return true;
+    OIIO::ImageSpec spec(width, height, n, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = channels;
+    spec.alpha_channel = -1;  // no channel is alpha, whatever its name
+    spec.attribute("compression", "zip");
+    return writeWhole(path, spec, values.data());
 }
 
 Result<FloatImage> readExr(const std::string& path) {

@@ -13,6 +13,7 @@
 #include "error_images.h"
 #include "image_io.h"
 #include "raster.h"
+#include "run_folder.h"
 
 namespace shadecheck {
 namespace {
@@ -32,15 +33,6 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 // The case a variant id came from.
 std::string baseOf(const std::string& variantId) {
     return variantId.substr(0, variantId.rfind('~'));
-}
-
-// File names: every character but [A-Za-z0-9._-] becomes '_' (as run.cpp names images).
-std::string safeName(const std::string& s) {
-    std::string r = s;
-    for (char& ch : r)
-        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-' && ch != '_')
-            ch = '_';
-    return r;
 }
 
 // "backend path": the source of an image in the comparisons.

@@ -24,6 +24,7 @@
 #include "progress.h"
 #include "raster.h"
 #include "results_json.h"
+#include "run_folder.h"
 #include "run_report.h"
 #include "worker.h"
 
@@ -43,16 +44,6 @@ Status verdict(const Case& c, bool inBand) {
     if (c.expect == Expectation::fail)
         return inBand ? Status::unexpectedPass : Status::expectedFail;
     return inBand ? Status::pass : Status::fail;
-}
-
-// Case ids and backend names become file and folder names: every character but
-// [A-Za-z0-9._-] (a space, a quote, a slash in a device name) becomes '_'.
-std::string safeName(const std::string& s) {
-    std::string r = s;
-    for (char& ch : r)
-        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-' && ch != '_')
-            ch = '_';
-    return r;
 }
 
 // The band depends on the profile that judges it; backends that share one share the band.

@@ -1,5 +1,6 @@
 #include "run_folder.h"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,14 @@
 #include "results_json.h"
 
 namespace shadecheck {
+
+std::string safeName(const std::string& s) {
+    std::string r = s;
+    for (char& ch : r)
+        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-' && ch != '_')
+            ch = '_';
+    return r;
+}
 
 namespace fs = std::filesystem;
 

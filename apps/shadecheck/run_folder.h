@@ -9,6 +9,10 @@
 
 namespace shadecheck {
 
+// A case id or backend name as a file or folder name below the run folder: every character
+// but [A-Za-z0-9._-] (a space, a quote, a slash in a device name) becomes '_'.
+std::string safeName(const std::string& s);
+
 // DIR/results.json, parsed; an error names the file.
 Result<RunReport> readRunFolder(const std::string& dir);
 

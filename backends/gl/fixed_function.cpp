@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "camera.h"
+#include "gl_texture.h"
 #include "texture.h"
 
 namespace shadecheck {
@@ -140,26 +141,6 @@ void setEnabled(GLenum capability, bool enabled) {
         glDisable(capability);
 }
 
-GLint toGl(TextureWrap wrap) {
-    switch (wrap) {
-        case TextureWrap::repeat:
-            return GL_REPEAT;
-        case TextureWrap::clampToEdge:
-            return GL_CLAMP_TO_EDGE;
-        case TextureWrap::mirroredRepeat:
-            return GL_MIRRORED_REPEAT;
-    }
-    return GL_REPEAT;
-}
-
-GLint toGl(TextureFilter filter) {
-    return filter == TextureFilter::nearest ? GL_NEAREST : GL_LINEAR;
-}
-
-GLenum toGl(TexelFormat format) {
-    return format == TexelFormat::rgb ? GL_RGB : GL_RGBA;
-}
-
 // Why `tex` cannot be given to glTexImage2D as it is, if it cannot.
 std::optional<std::string> invalidTexture(const Texture& tex, int maxTextureSize) {
     const TexelImage& image = tex.image;
@@ -186,35 +167,12 @@ std::optional<std::string> invalidTexture(const Texture& tex, int maxTextureSize
 // (enable). The caller deletes it after the draw. An Error when the driver keeps fewer than
 // 8 bits a channel: the reference assumes the texels exactly.
 std::optional<std::string> bindTexture(const Texture& tex, GLuint& name) {
-    const TexelImage& image = tex.image;
-    const std::vector<std::uint8_t> rows = paddedRows(image, tex.unpackAlignment);
-    glGenTextures(1, &name);
-    glBindTexture(GL_TEXTURE_2D, name);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, tex.unpackAlignment);
-    const GLenum format = toGl(tex.format);
-    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), image.width, image.height, 0, format,
-                 GL_UNSIGNED_BYTE, rows.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, toGl(tex.wrapS));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, toGl(tex.wrapT));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, toGl(tex.minFilter));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, toGl(tex.magFilter));
+    std::optional<std::string> why = createTexture2D(tex, TextureStorage::unsized, name);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE,
               tex.envMode == TextureEnvMode::modulate ? GL_MODULATE : GL_REPLACE);
     glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
     glEnable(GL_TEXTURE_2D);
-
-    // GL_RGB and GL_RGBA let the driver choose the storage (3.8.1): check it kept 8 bits.
-    GLint bits[4] = {0, 0, 0, 0};
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_RED_SIZE, &bits[0]);
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_GREEN_SIZE, &bits[1]);
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_BLUE_SIZE, &bits[2]);
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_ALPHA_SIZE, &bits[3]);
-    const int channels = image.channels();
-    for (int ch = 0; ch < channels; ++ch)
-        if (bits[ch] < 8)
-            return "the driver stored the texture with " + std::to_string(bits[ch]) +
-                   " bits in channel " + std::to_string(ch) + ", fewer than 8";
-    return std::nullopt;
+    return why;
 }
 
 void unbindTexture(GLuint& name) {

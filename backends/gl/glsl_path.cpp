@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fixed_function.h"
+#include "gl_texture.h"
 #include "glsl_sources.h"
 #include "scene_block.h"
 #include "texture.h"
@@ -98,53 +99,16 @@ std::optional<std::string> bindInterface(GLuint program) {
     return std::nullopt;
 }
 
-GLint toGl(TextureWrap wrap) {
-    switch (wrap) {
-        case TextureWrap::repeat:
-            return GL_REPEAT;
-        case TextureWrap::clampToEdge:
-            return GL_CLAMP_TO_EDGE;
-        case TextureWrap::mirroredRepeat:
-            return GL_MIRRORED_REPEAT;
-    }
-    return GL_REPEAT;
-}
-
-GLint toGl(TextureFilter filter) {
-    return filter == TextureFilter::nearest ? GL_NEAREST : GL_LINEAR;
-}
-
 // A texture object on texture unit `unit` holding `tex` with its wrap modes and filters, one
 // level (GL 3.3 sections 3.8.3, 3.8.7, 3.8.10: a non-mipmap minification filter keeps it
 // complete); the caller deletes it after the draw. An Error when the driver keeps fewer than
 // 8 bits a channel: the reference assumes the texels exactly.
 std::optional<std::string> makeTexture(const Texture& tex, GLenum unit, GLuint& name) {
-    const TexelImage& image = tex.image;
-    const std::vector<std::uint8_t> rows = paddedRows(image, tex.unpackAlignment);
     glActiveTexture(unit);
-    glGenTextures(1, &name);
-    glBindTexture(GL_TEXTURE_2D, name);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, tex.unpackAlignment);
-    const bool rgb = tex.format == TexelFormat::rgb;
-    glTexImage2D(GL_TEXTURE_2D, 0, rgb ? GL_RGB8 : GL_RGBA8, image.width, image.height, 0,
-                 rgb ? GL_RGB : GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, toGl(tex.wrapS));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, toGl(tex.wrapT));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, toGl(tex.minFilter));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, toGl(tex.magFilter));
+    std::optional<std::string> why = createTexture2D(tex, TextureStorage::sized, name);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-
-    GLint bits[4] = {0, 0, 0, 0};
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_RED_SIZE, &bits[0]);
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_GREEN_SIZE, &bits[1]);
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_BLUE_SIZE, &bits[2]);
-    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_ALPHA_SIZE, &bits[3]);
-    for (int ch = 0; ch < image.channels(); ++ch)
-        if (bits[ch] < 8)
-            return "the driver stored the texture with " + std::to_string(bits[ch]) +
-                   " bits in channel " + std::to_string(ch) + ", fewer than 8";
-    return std::nullopt;
+    return why;
 }
 
 void deleteTexture(GLenum unit, GLuint& name) {
@@ -216,6 +180,13 @@ void vertexAttribute(GLuint location, GLint size, std::size_t offset) {
 }
 
 }  // namespace
+
+std::optional<std::string> glPathUnsupported(const BackendInfo& info, const Case& c,
+                                             const std::string& path) {
+    if (path == kFixedFunctionPath) return fixedFunctionUnsupported(c);
+    if (path == kGlslPath) return std::nullopt;
+    return unknownPathReason(info, path);
+}
 
 std::vector<std::string> glslVertexSources() {
     return {kGlPrologue, kSceneGlsl, kFixedVertexGlsl};

@@ -10,11 +10,17 @@
 #include <string>
 #include <vector>
 
+#include "../backend.h"
 #include "case.h"
 #include "geometry.h"
 #include "result.h"
 
 namespace shadecheck {
+
+// Why a GL backend (`info`) cannot draw `c` on `path`: fixed function vetoes what it cannot
+// express, the GLSL path draws every case, any other path is unknown.
+std::optional<std::string> glPathUnsupported(const BackendInfo& info, const Case& c,
+                                             const std::string& path);
 
 // One linked program on the current context, deleted with the context.
 struct GlslProgram {

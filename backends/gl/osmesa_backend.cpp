@@ -62,12 +62,9 @@ class OsmesaBackend final : public Backend {
     std::optional<Error> start(const std::string& driver);
 
     const BackendInfo& describe() const override { return info_; }
-    // Fixed function vetoes what it cannot express; the GLSL path draws every case.
     std::optional<std::string> unsupportedReason(const Case& c,
                                                  const std::string& path) const override {
-        if (path == kFixedFunctionPath) return fixedFunctionUnsupported(c);
-        if (path == kGlslPath) return std::nullopt;
-        return unknownPathReason(info_, path);
+        return glPathUnsupported(info_, c, path);
     }
     Result<Image> render(const Case& c, const SceneGeometry& geometry,
                          const std::string& path) override;
