@@ -11,8 +11,9 @@ cmake --build --preset default --parallel "$jobs"
 # script: the report is complete either way. Bad input or usage (exit 2) is a failure.
 status=0
 # The project's baseline: known failures count as expected-fail, shown with their reason.
+# One job per core: the backends' workers render side by side (same results, any --jobs).
 ./build/apps/shadecheck/shadecheck run --backends all --baseline tests/conformance/baseline.txt \
-    --out build/report || status=$?
+    --jobs "$(nproc)" --out build/report || status=$?
 if [ "$status" -eq 1 ]; then
     echo "run-default: some results were unexpected; the report shows which and why"
     exit 0
