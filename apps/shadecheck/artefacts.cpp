@@ -1,7 +1,6 @@
 #include "artefacts.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <ostream>
