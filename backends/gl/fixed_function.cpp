@@ -48,16 +48,11 @@ void clearErrors() {
     for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) continue;
 }
 
-// State the suite never varies, set each case to GL's initial values (GL 2.1 chapter 6)
-// with two exceptions: dithering is off, since an enabled dither may choose either
-// neighbouring value (section 4.1.9) and the suite compares exact images, and GL_NORMALIZE
-// is on, so that normals stay unit length whatever eyeFromWorld does to them (2.11.3).
+// The fixed-function state the suite never varies, beyond what both paths fix
+// (setSharedFixedState), at GL's initial values (GL 2.1 chapter 6) except GL_NORMALIZE,
+// which is on so that normals stay unit length whatever eyeFromWorld does to them (2.11.3).
 void setFixedState() {
-    glDisable(GL_DITHER);
-    glDisable(GL_BLEND);
-    glDisable(GL_ALPHA_TEST);
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_SCISSOR_TEST);
+    setSharedFixedState();
     glDisable(GL_FOG);
     glDisable(GL_TEXTURE_2D);
     glActiveTexture(GL_TEXTURE0);
@@ -66,22 +61,8 @@ void setFixedState() {
     glLoadIdentity();
     glDisable(GL_TEXTURE_GEN_S);
     glDisable(GL_TEXTURE_GEN_T);
-    // Client memory is read as paddedRows() lays it out: only the alignment varies (3.6.4).
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
-    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-    glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
-    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
     glDisable(GL_COLOR_MATERIAL);  // the material comes from glMaterial, not the color array
-    glDisable(GL_CULL_FACE);
     glEnable(GL_NORMALIZE);
-    glFrontFace(GL_CCW);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    glDepthRange(0.0, 1.0);
-    glClearDepth(1.0);
-    glDepthFunc(GL_LESS);
 }
 
 // Light i's position and spot direction go through the modelview current now (GL 2.1
@@ -183,6 +164,30 @@ void unbindTexture(GLuint& name) {
 }
 
 }  // namespace
+
+void setSharedFixedState() {
+    glDisable(GL_DITHER);
+    glDisable(GL_BLEND);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_COLOR_LOGIC_OP);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glFrontFace(GL_CCW);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glDepthRange(0.0, 1.0);
+    glClearDepth(1.0);
+    glDepthFunc(GL_LESS);
+    // Client memory is read as paddedRows() lays it out: only the alignment varies (3.6.4).
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+}
 
 std::string glErrorName(unsigned int error) {
     switch (error) {

@@ -35,6 +35,12 @@ std::optional<std::string> fixedFunctionInvalid(const Case& c, const SceneGeomet
 // Error names the first GL error or a texture the driver would not store in 8 bits.
 Result<bool> drawFixedFunction(const Case& c, const SceneGeometry& geometry);
 
+// The state both GL paths fix each case, at GL's initial values (GL 2.1 chapter 6) except
+// dithering, which is off: an enabled dither may choose either neighbouring value (4.1.9)
+// and the suite compares exact images. Per-fragment tests off, filled polygons, every mask
+// open, depth range [0, 1] and GL_LESS, and the unpack layout paddedRows() writes.
+void setSharedFixedState();
+
 // glGetString(name) of the current context, "" where it returns NULL.
 std::string glString(unsigned int name);
 

@@ -118,32 +118,11 @@ void deleteTexture(GLenum unit, GLuint& name) {
     name = 0;
 }
 
-// The per-fragment state the suite never varies, at GL's initial values except dithering,
-// which is off (the suite compares exact images; GL 3.3 section 4.1.10); state the fixed-
-// function path may have set (alpha test, fog) does not reach a program's fragments except
-// the alpha test, so it is off too. Client memory is read as paddedRows() lays it out.
+// What fixed function may have set that reaches a program's fragments is reset by
+// setSharedFixedState (alpha test, dither, ...); flat shading takes the last vertex of a
+// triangle, GL's convention (GL 3.3 section 2.19).
 void setFixedState() {
-    glDisable(GL_DITHER);
-    glDisable(GL_BLEND);
-    glDisable(GL_ALPHA_TEST);
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_COLOR_LOGIC_OP);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glFrontFace(GL_CCW);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    glDepthRange(0.0, 1.0);
-    glClearDepth(1.0);
-    glDepthFunc(GL_LESS);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
-    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-    glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
-    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
-    // Flat shading takes the last vertex of a triangle, GL's convention (GL 3.3 section 2.19).
+    setSharedFixedState();
     glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
 }
 
