@@ -17,6 +17,9 @@ struct PrecisionProfile {
     enum class ProvokingVertex { last, first };
     ProvokingVertex provokingVertex = ProvokingVertex::last;
     std::string reason;  // where these numbers come from
+
+    // Every field: a map keyed by the profile, or a codec's round trip, cannot miss one.
+    bool operator==(const PrecisionProfile&) const = default;
 };
 
 }  // namespace shadecheck

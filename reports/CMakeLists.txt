@@ -13,5 +13,5 @@ add_library(shadecheck_reports STATIC
 )
 target_include_directories(shadecheck_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shadecheck_reports
-    PUBLIC shadecheck_backends shadecheck_reference
+    PUBLIC shadecheck_backend_info shadecheck_reference
     PRIVATE nlohmann_json::nlohmann_json)

@@ -7,6 +7,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "backend_info_json.h"
+
 namespace shadecheck {
 namespace {
 
@@ -57,22 +59,6 @@ Json floats(const std::array<T, N>& values) {
         }
     }
     return array;
-}
-
-Json backendJson(const BackendInfo& b) {
-    Json j;
-    j["name"] = b.name;
-    j["api"] = b.api;
-    j["driver"] = b.driver;
-    j["renderer"] = b.renderer;
-    j["version"] = b.version;
-    j["precision"] = {{"subpixel_bits", b.precision.subpixelBits},
-                      {"subtexel_bits", b.precision.subtexelBits},
-                      {"color_bits", b.precision.colorBits},
-                      {"relative_error", number(b.precision.relativeError)}};
-    j["precision_reason"] = b.precision.reason;
-    j["paths"] = b.paths;
-    return j;
 }
 
 Json resultJson(const CaseResult& r) {
@@ -239,26 +225,6 @@ DriverDifference readDifference(const Json& j) {
     return d;
 }
 
-BackendInfo readBackend(const Json& j) {
-    BackendInfo b;
-    b.name = j.at("name").get<std::string>();
-    b.api = j.value("api", "");
-    b.driver = j.value("driver", "");
-    b.renderer = j.value("renderer", "");
-    b.version = j.value("version", "");
-    if (auto p = j.find("precision"); p != j.end()) {
-        b.precision.subpixelBits = p->value("subpixel_bits", b.precision.subpixelBits);
-        b.precision.subtexelBits = p->value("subtexel_bits", b.precision.subtexelBits);
-        b.precision.colorBits = p->value("color_bits", b.precision.colorBits);
-        if (p->contains("relative_error")) {
-            b.precision.relativeError = readNumber(*p, "relative_error");
-        }
-    }
-    b.precision.reason = j.value("precision_reason", "");
-    b.paths = j.value("paths", std::vector<std::string>{});
-    return b;
-}
-
 }  // namespace
 
 std::string resultsJson(const RunReport& report) {
@@ -268,7 +234,7 @@ std::string resultsJson(const RunReport& report) {
     doc["heatmap_scale_lsb"] = number(report.heatmapScaleLsb);
     doc["band_width_scale_lsb"] = number(report.bandWidthScaleLsb);
     doc["backends"] = Json::array();
-    for (const BackendInfo& b : report.backends) doc["backends"].push_back(backendJson(b));
+    for (const BackendInfo& b : report.backends) doc["backends"].push_back(backendInfoToJson(b));
     doc["skipped_backends"] = Json::array();
     for (const SkippedBackend& s : report.skippedBackends) {
         doc["skipped_backends"].push_back({{"name", s.name}, {"reason", s.reason}});
@@ -300,7 +266,11 @@ Result<RunReport> parseResultsJson(std::string_view text) {
         report.toolVersion = doc.value("tool_version", "");
         report.heatmapScaleLsb = readNumber(doc, "heatmap_scale_lsb");
         report.bandWidthScaleLsb = readNumber(doc, "band_width_scale_lsb");
-        for (const Json& b : doc.at("backends")) report.backends.push_back(readBackend(b));
+        for (const Json& b : doc.at("backends")) {
+            Result<BackendInfo> info = backendInfoFromJson(b);
+            if (!info) return Error{"results.json: backends: " + info.error().message};
+            report.backends.push_back(std::move(*info));
+        }
         for (const Json& s : doc.value("skipped_backends", Json::array())) {
             report.skippedBackends.push_back(
                 {s.at("name").get<std::string>(), s.value("reason", "")});

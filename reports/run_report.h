@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "backend.h"
+#include "backend_info.h"
 #include "judge.h"
 
 namespace shadecheck {

@@ -21,6 +21,7 @@ endfunction()
 
 add_subdirectory(reference)
 add_subdirectory(cases)
+add_subdirectory(backends)
 add_subdirectory(backends/gl)
 add_subdirectory(backends/vulkan)
 add_subdirectory(reports)

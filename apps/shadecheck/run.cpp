@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <list>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <ostream>
 #include <regex>
 #include <thread>
-#include <tuple>
 
 #include "artefacts.h"
 #include "atomic_file.h"
@@ -46,17 +46,19 @@ Status verdict(const Case& c, bool inBand) {
     return inBand ? Status::pass : Status::fail;
 }
 
-// The band depends on the profile that judges it; backends that share one share the band.
-using ProfileKey = std::tuple<int, int, int, double>;
-ProfileKey keyOf(const PrecisionProfile& p) {
-    return {p.subpixelBits, p.subtexelBits, p.colorBits, p.relativeError};
+// The band depends on the whole profile that judges it, but for its reason (text only):
+// backends whose profiles differ in nothing else share one band.
+PrecisionProfile bandKey(PrecisionProfile p) {
+    p.reason.clear();
+    return p;
 }
 
 // What the backends of one case share: the reference's bands, one per precision profile,
 // and the path of its image. Backends that render at the same time (--jobs) take turns.
 struct CaseReference {
     std::mutex mutex;
-    std::map<ProfileKey, BandImage> bands;
+    // By bandKey; a list, since a band is read unlocked while another is added.
+    std::list<std::pair<PrecisionProfile, BandImage>> bands;
     std::string referencePath;
 };
 
@@ -277,14 +279,15 @@ class Run {
                     r.reason = reply.message;
                     break;
                 case RenderReply::Kind::image: {
-                    ProfileKey key = keyOf(info.precision);
+                    const PrecisionProfile key = bandKey(info.precision);
                     std::unique_lock<std::mutex> lock(reference.mutex);
-                    auto it = reference.bands.find(key);
-                    if (it == reference.bands.end())
-                        it = reference.bands
-                                 .emplace(key, renderPerturbedReference(pc.c, pc.geometry,
-                                                                        info.precision))
-                                 .first;
+                    auto it = std::find_if(reference.bands.begin(), reference.bands.end(),
+                                           [&](const auto& b) { return b.first == key; });
+                    if (it == reference.bands.end()) {
+                        reference.bands.emplace_back(
+                            key, renderPerturbedReference(pc.c, pc.geometry, info.precision));
+                        it = std::prev(reference.bands.end());
+                    }
                     if (reference.referencePath.empty())
                         reference.referencePath =
                             image(pc.c.id, "reference", it->second.nominalImage());

@@ -10,6 +10,8 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "backend_info_json.h"
+
 namespace shadecheck {
 
 namespace {
@@ -75,34 +77,11 @@ bool readAll(int fd, void* data, std::size_t size, std::chrono::steady_clock::ti
     return true;
 }
 
-nlohmann::json infoJson(const BackendInfo& i) {
-    return {{"name", i.name},
-            {"api", i.api},
-            {"driver", i.driver},
-            {"renderer", i.renderer},
-            {"version", i.version},
-            {"subpixel_bits", i.precision.subpixelBits},
-            {"subtexel_bits", i.precision.subtexelBits},
-            {"color_bits", i.precision.colorBits},
-            {"relative_error", i.precision.relativeError},
-            {"reason", i.precision.reason},
-            {"paths", i.paths}};
-}
-
-BackendInfo infoFromJson(const nlohmann::json& j) {
-    BackendInfo i;
-    i.name = j.at("name");
-    i.api = j.at("api");
-    i.driver = j.at("driver");
-    i.renderer = j.at("renderer");
-    i.version = j.at("version");
-    i.precision.subpixelBits = j.at("subpixel_bits");
-    i.precision.subtexelBits = j.at("subtexel_bits");
-    i.precision.colorBits = j.at("color_bits");
-    i.precision.relativeError = j.at("relative_error");
-    i.precision.reason = j.at("reason");
-    i.paths = j.at("paths").get<std::vector<std::string>>();
-    return i;
+// The backend's BackendInfo as the parent reads it; a renderer string that is not UTF-8
+// has its bad bytes replaced rather than making dump() throw.
+std::string describeAsJson(const Backend& backend) {
+    return backendInfoToJson(backend.describe())
+        .dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 // The child: start the backend, then answer requests until the parent hangs up.
@@ -113,7 +92,7 @@ BackendInfo infoFromJson(const nlohmann::json& j) {
         sendMessage(fd, MessageKind::startFailed, backend.error().message);
         _exit(0);
     }
-    if (!sendMessage(fd, MessageKind::ready, infoJson((*backend)->describe()).dump())) _exit(0);
+    if (!sendMessage(fd, MessageKind::ready, describeAsJson(**backend))) _exit(0);
     for (;;) {
         Request request;
         bool timedOut = false;
@@ -202,7 +181,14 @@ Result<bool> BackendWorker::spawn(double startTimeoutSeconds) {
         stop(false);
         return Error{text};
     }
-    info_ = infoFromJson(nlohmann::json::parse(text));
+    Result<BackendInfo> info = backendInfoFromJson(
+        nlohmann::ordered_json::parse(text, nullptr, /*allow_exceptions=*/false));
+    if (!info) {
+        stop(false);
+        return Error{name_ +
+                     " described itself in a form the parent cannot read: " + info.error().message};
+    }
+    info_ = std::move(*info);
     // Each path is a row of the results: a backend without one would vanish from them.
     if (info_.paths.empty()) {
         stop(false);

@@ -73,6 +73,7 @@ RunReport sampleReport() {
     vk.precision.subtexelBits = 6;
     vk.precision.colorBits = 8;
     vk.precision.relativeError = 2e-5;
+    vk.precision.provokingVertex = PrecisionProfile::ProvokingVertex::first;
     vk.precision.reason = "VkPhysicalDeviceLimits";
     report.backends = {gl, vk};
     report.skippedBackends = {{"gl-zink", "EGL: no device with \"zink\" <here>"}};

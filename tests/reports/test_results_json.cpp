@@ -52,8 +52,10 @@ TEST(ResultsJson, BackendsCarryTheirPrecisionProfileAndItsReason) {
     EXPECT_EQ(gl["version"], "4.5 (Compatibility Profile) Mesa 22.3.6");
     EXPECT_EQ(gl["precision_reason"],
               "Mesa llvmpipe: 8 subpixel bits, 8 subtexel bits (documented)");
-    EXPECT_EQ(keys(gl["precision"]), (std::set<std::string>{"subpixel_bits", "subtexel_bits",
-                                                            "color_bits", "relative_error"}));
+    EXPECT_EQ(keys(gl["precision"]),
+              (std::set<std::string>{"subpixel_bits", "subtexel_bits", "color_bits",
+                                     "relative_error", "provoking_vertex"}));
+    EXPECT_EQ(gl["precision"]["provoking_vertex"], "last");
     const Json& vk = doc["backends"][1];
     EXPECT_EQ(vk["name"], "vk-lavapipe");
     EXPECT_EQ(vk["renderer"], "llvmpipe <LLVM> & co");  // JSON needs no markup escaping
@@ -61,6 +63,7 @@ TEST(ResultsJson, BackendsCarryTheirPrecisionProfileAndItsReason) {
     EXPECT_EQ(vk["precision"]["subtexel_bits"], 6);
     EXPECT_EQ(vk["precision"]["color_bits"], 8);
     EXPECT_EQ(vk["precision"]["relative_error"], 2e-5);
+    EXPECT_EQ(vk["precision"]["provoking_vertex"], "first");
 }
 
 TEST(ResultsJson, SkippedBackendsAndCaseErrorsAreListed) {
@@ -186,7 +189,7 @@ TEST(ResultsJson, ReadsBackWhatItWrote) {
     EXPECT_EQ(read->results[1].status, Status::fail);
     EXPECT_EQ(read->results[1].worst.cause, Cause::color);
     EXPECT_EQ(read->results[1].worst.lo[0], 0.49f);
-    EXPECT_EQ(read->backends[1].precision.subtexelBits, 6);
+    EXPECT_EQ(read->backends, report.backends);  // every field, by BackendInfo's ==
     EXPECT_EQ(read->skippedBackends[0].reason, report.skippedBackends[0].reason);
     ASSERT_EQ(read->artefacts.size(), report.artefacts.size());
     EXPECT_EQ(read->artefacts[1].notExpressible, report.artefacts[1].notExpressible);
