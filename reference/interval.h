@@ -42,8 +42,18 @@ struct Interval {
 };
 
 namespace interval_detail {
+// Below float32's smallest normal number, 2^-126, a result may be flushed to zero (GLSL 4.60
+// section 4.7.1: "any denormalized value ... can be flushed to 0"), so a nonzero value there
+// is allowed 2^-126 either way; 0 itself stays exact, as float arithmetic keeps it.
+inline constexpr double kSmallestNormalFloat = 0x1p-126;
 inline Interval widen(double lo, double hi, double eps) {
-    auto d = [eps](double v) { return std::isfinite(v) ? std::abs(v) * eps : 0.0; };
+    auto d = [eps](double v) {
+        if (!std::isfinite(v) || eps == 0.0) return 0.0;
+        const double relative = std::abs(v) * eps;
+        return v != 0.0 && std::abs(v) < kSmallestNormalFloat
+                   ? std::max(relative, kSmallestNormalFloat)
+                   : relative;
+    };
     return {lo - d(lo), hi + d(hi), eps};
 }
 }  // namespace interval_detail

@@ -30,6 +30,22 @@ TEST(Interval, EachOperationAddsItsRoundingAllowance) {
     EXPECT_NEAR(s.hi, (2.0 + 2e-5) * (1.0 + 1e-5), 1e-15);
 }
 
+TEST(Interval, AResultBelowFloatsNormalRangeMayBeFlushedToZero) {
+    // 1e-20 squared is 1e-40, below float32's smallest normal number 2^-126 (1.2e-38): a
+    // float implementation may give 0 (or a denormal), so the band holds 0 as well.
+    const Interval tiny = Interval::rounded(1e-20, 1e-5);
+    const Interval square = tiny * tiny;
+    EXPECT_LE(square.lo, 0.0);
+    EXPECT_GE(square.hi, 1e-40 + 0x1p-126);
+    // An exact 0 stays exact, as in float arithmetic; so does a normal-range product.
+    const Interval zero = Interval(0.0, 0.0, 1e-5) * Interval::rounded(0.5, 1e-5);
+    EXPECT_EQ(zero.lo, 0.0);
+    EXPECT_EQ(zero.hi, 0.0);
+    const Interval normal = Interval::rounded(1e-10, 1e-5) * Interval::rounded(1e-10, 1e-5);
+    EXPECT_GT(normal.lo, 0.99e-20);
+    EXPECT_LT(normal.hi, 1.01e-20);
+}
+
 TEST(Interval, PowFollowsGLsZeroToTheZero) {
     EXPECT_DOUBLE_EQ(pow(Interval(0.0), 0.0).lo, 1.0);
     EXPECT_DOUBLE_EQ(pow(Interval(0.0), 3.0).hi, 0.0);
