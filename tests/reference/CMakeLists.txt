@@ -13,8 +13,9 @@ add_executable(test_reference
     test_texture.cpp
     test_vertex_stage.cpp
     test_analytic.cpp
+    test_differential.cpp
 )
-target_link_libraries(test_reference PRIVATE shadecheck_reference GTest::gtest_main)
+target_link_libraries(test_reference PRIVATE shadecheck_reference glm::glm GTest::gtest_main)
 gtest_discover_tests(test_reference PROPERTIES LABELS unit)
 
 # PNG files through OpenImageIO: a binary of its own, since OpenImageIO slows every process
