@@ -1,6 +1,7 @@
 # The report writers: results.json, junit.xml, index.html and the error images.
 add_library(shadecheck_reports STATIC
     atomic_file.cpp
+    driver_pairs_html.cpp
     error_images.cpp
     html_report.cpp
     junit.cpp

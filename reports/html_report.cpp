@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "driver_pairs_html.h"
 #include "error_images.h"
 #include "markup_escape.h"
 #include "negative_cases.h"
@@ -191,47 +192,12 @@ std::string driverCounts(const RunReport& report, const std::vector<Column>& col
     return html + "</tbody></table>";
 }
 
-// Each pair of drivers over the cases both drew: how many they drew alike, the largest
-// difference and the case where it is (a link to that case).
-std::string driverPairs(const RunReport& report, const std::vector<CaseRow>& rows) {
-    struct Pair {
-        std::string a, b;
-        std::size_t cases = 0, identical = 0;
-        double maxLsb = -1.0;
-        std::string worstCase;
-    };
-    std::vector<Pair> pairs;
-    for (const DriverDifference& d : report.driverDifferences) {
-        auto it = std::find_if(pairs.begin(), pairs.end(),
-                               [&](const Pair& p) { return p.a == d.a && p.b == d.b; });
-        if (it == pairs.end()) {
-            it = pairs.insert(pairs.end(), Pair{});
-            it->a = d.a;
-            it->b = d.b;
-        }
-        ++it->cases;
-        it->identical += d.pixelsDiffering == 0 ? 1 : 0;
-        if (d.stats.maxLsb > it->maxLsb) {
-            it->maxLsb = d.stats.maxLsb;
-            it->worstCase = d.caseId;
-        }
-    }
-    if (pairs.empty()) return "";
-    std::string html =
-        "<h3>Driver against driver</h3><table id=\"driver-pairs\"><thead><tr><th>a</th><th>b</th>"
-        "<th>cases both drew</th><th>identical</th><th>largest |a &minus; b|</th><th>in case</th>"
-        "</tr></thead><tbody>";
-    for (const Pair& p : pairs) {
-        std::string link = esc(p.worstCase);
-        for (std::size_t i = 0; i < rows.size(); ++i)
-            if (rows[i].caseId == p.worstCase)
-                link = "<a href=\"#" + esc(anchor("case-", p.worstCase, i)) + "\">" + link + "</a>";
-        html += "<tr><td>" + esc(p.a) + "</td><td>" + esc(p.b) + "</td><td class=\"n\">" +
-                std::to_string(p.cases) + "</td><td class=\"n\">" + std::to_string(p.identical) +
-                "</td><td class=\"n\">" + lsb(p.maxLsb) + " LSB</td><td>" +
-                (p.maxLsb > 0.0 ? link : "") + "</td></tr>";
-    }
-    return html + "</tbody></table>";
+// A case's id, linked to its section.
+std::string caseLink(const std::string& caseId, const std::vector<CaseRow>& rows) {
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        if (rows[i].caseId == caseId)
+            return "<a href=\"#" + esc(anchor("case-", caseId, i)) + "\">" + esc(caseId) + "</a>";
+    return esc(caseId);
 }
 
 std::string summary(const RunReport& report, const std::vector<std::string>& backends) {
@@ -290,7 +256,8 @@ std::string matrix(const RunReport& report, const std::vector<CaseRow>& rows,
         }
         html += "</tr>";
     }
-    return html + "</tbody></table>" + driverCounts(report, columns) + driverPairs(report, rows) +
+    return html + "</tbody></table>" + driverCounts(report, columns) +
+           driverPairsTable(report, [&](const std::string& id) { return caseLink(id, rows); }) +
            "</section>\n";
 }
 
@@ -460,21 +427,6 @@ std::string statsCells(const DifferenceStats& s) {
            "</td>";
 }
 
-// Each pair of drivers that both drew the case, against each other.
-std::string driverDifferences(const RunReport& report, const std::string& caseId) {
-    std::string body;
-    for (const DriverDifference& d : report.driverDifferences) {
-        if (d.caseId != caseId) continue;
-        body += "<tr><td>" + esc(d.a) + "</td><td>" + esc(d.b) + "</td><td class=\"n\">" +
-                std::to_string(d.pixelsDiffering) + "</td>" + statsCells(d.stats) + "</tr>";
-    }
-    if (body.empty()) return "";
-    return "<details class=\"driver-diffs\"><summary>Driver against driver</summary><table "
-           "class=\"diffs\"><thead><tr><th>a</th><th>b</th><th>pixels differing</th><th>max "
-           "LSB</th><th>mean LSB</th><th>p99 LSB</th><th>|a &minus; b|</th></tr></thead><tbody>" +
-           body + "</tbody></table></details>";
-}
-
 // Gouraud against Phong against the analytic truth, per source.
 std::string artefacts(const RunReport& report, const std::string& caseId) {
     std::string body;
@@ -527,7 +479,7 @@ std::string cases(const RunReport& report, const std::vector<CaseRow>& rows,
             if (!r) continue;
             html += resultRow(*r, rowAnchor(caseAnchor, columns[b], b), legendIndex++, report);
         }
-        html += driverDifferences(report, row.caseId) + artefacts(report, row.caseId);
+        html += caseDriverDifferences(report, row.caseId) + artefacts(report, row.caseId);
         html += "</section>\n";
     }
     return html + "</section>\n";

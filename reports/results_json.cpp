@@ -119,11 +119,21 @@ Json artefactsJson(const InterpolationArtefacts& a) {
 }
 
 Json differenceJson(const DriverDifference& d) {
+    Json within = Json::array();
+    for (const AllowedDifference& w : d.withinBands)
+        within.push_back(
+            {{"cause", causeName(w.cause)}, {"pixels", w.pixels}, {"max_lsb", number(w.maxLsb)}});
+    Json outside = statsJson(d.outsideBand);
+    outside["pixels"] = d.pixelsOutsideBand;
+    if (d.worstX >= 0 && d.worstY >= 0)
+        outside["worst"] = {{"x", d.worstX}, {"y", d.worstY}, {"outside", d.worstOutside}};
     return {{"case", d.caseId},
             {"a", d.a},
             {"b", d.b},
             {"pixels_differing", d.pixelsDiffering},
-            {"stats", statsJson(d.stats)}};
+            {"stats", statsJson(d.stats)},
+            {"within_bands", std::move(within)},
+            {"outside_band", std::move(outside)}};
 }
 
 // Reading back. nlohmann reports a missing key or a wrong type by throwing; that stays in
@@ -145,6 +155,12 @@ void readArray(const Json& j, std::array<T, N>& out) {
             out[i] = j[i].get<T>();
         }
     }
+}
+
+Cause readCause(const std::string& name) {
+    for (Cause c : kCauses)
+        if (name == causeName(c)) return c;
+    throw std::runtime_error("unknown cause \"" + name + "\"");
 }
 
 CaseResult readResult(const Json& j) {
@@ -179,12 +195,7 @@ CaseResult readResult(const Json& j) {
         readArray(w->at("hi"), r.worst.hi);
         readArray(w->at("driver"), r.worst.driver);
         r.worst.errorLsb = static_cast<float>(readNumber(*w, "error_lsb"));
-        std::string cause = w->value("cause", causeName(Cause::none));
-        known = false;
-        for (Cause c : kCauses) {
-            if (cause == causeName(c)) r.worst.cause = c, known = true;
-        }
-        if (!known) throw std::runtime_error("unknown cause \"" + cause + "\"");
+        r.worst.cause = readCause(w->value("cause", causeName(Cause::none)));
     }
     return r;
 }
@@ -222,6 +233,17 @@ DriverDifference readDifference(const Json& j) {
     d.b = j.at("b").get<std::string>();
     d.pixelsDiffering = j.value("pixels_differing", std::size_t{0});
     d.stats = readStats(j.value("stats", Json::object()));
+    for (const Json& w : j.value("within_bands", Json::array()))
+        d.withinBands.push_back({readCause(w.value("cause", causeName(Cause::none))),
+                                 w.value("pixels", std::size_t{0}), readNumber(w, "max_lsb")});
+    const Json outside = j.value("outside_band", Json::object());
+    d.pixelsOutsideBand = outside.value("pixels", std::size_t{0});
+    d.outsideBand = readStats(outside);
+    if (auto w = outside.find("worst"); w != outside.end()) {
+        d.worstX = w->at("x").get<int>();
+        d.worstY = w->at("y").get<int>();
+        d.worstOutside = w->value("outside", "");
+    }
     return d;
 }
 

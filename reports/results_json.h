@@ -34,7 +34,13 @@ namespace shadecheck {
 //                       when set), images {gouraud, phong, truth}, gouraud_phong,
 //                       gouraud_truth, phong_truth {max_lsb, mean_lsb, p99_lsb, image (only
 //                       when written)}, highlight_energy_lost
-//   driver_differences[] case, a, b, pixels_differing, stats {as above}
+//   driver_differences[] case, a, b, pixels_differing, stats {as above: every pixel},
+//                       within_bands[] {cause (causeName), pixels, max_lsb}: differing pixels
+//                         both drivers' bands allow, by the cause of the wider band ("none":
+//                         both bands are the nominal value, either integer next to it),
+//                       outside_band {pixels, max_lsb, mean_lsb, p99_lsb, worst {x, y,
+//                         outside ("a", "b" or "both")} only when pixels > 0}: differing
+//                         pixels where one or both drivers are outside their own bands
 // nominal, lo and hi are in [0, 1]; driver is 0..255. A number that is not finite is null;
 // text that is not valid UTF-8 has its bad bytes replaced by U+FFFD.
 std::string resultsJson(const RunReport& report);

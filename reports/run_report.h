@@ -95,12 +95,32 @@ struct InterpolationArtefacts {
     double highlightEnergyLost = 0.0;
 };
 
+// Differing pixels where both drivers are inside their bands, by what lets them differ:
+// the cause that widened the wider of the two bands there (coverage: an edge either may draw;
+// depth; texture; color), or none: both bands are the nominal value, and either integer next
+// to it is conformant.
+struct AllowedDifference {
+    Cause cause = Cause::none;
+    std::size_t pixels = 0;
+    double maxLsb = 0.0;
+};
+
 // Two drivers' images of the same case, against each other.
 struct DriverDifference {
     std::string caseId;
     std::string a, b;  // "backend path"
     std::size_t pixelsDiffering = 0;
-    DifferenceStats stats;
+    DifferenceStats stats;  // over every pixel, with the heatmap of |a - b|
+    // The differing pixels where both are inside their bands, one entry per cause that has
+    // any, in the order of Cause.
+    std::vector<AllowedDifference> withinBands;
+    // The differing pixels where one or both are outside their own bands: the differences a
+    // band does not explain, and so the pair's largest difference that means something.
+    std::size_t pixelsOutsideBand = 0;
+    DifferenceStats outsideBand;  // over those pixels only (no image)
+    // The largest of those: where, and which is outside: "a", "b" or "both"; x < 0 if none.
+    int worstX = -1, worstY = -1;
+    std::string worstOutside;
 };
 
 struct RunReport {

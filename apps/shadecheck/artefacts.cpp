@@ -43,10 +43,9 @@ double luma(const std::uint8_t* p) {
     return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
 }
 
-const Image* findImage(const std::vector<std::pair<std::string, Image>>& images,
-                       const std::string& source) {
-    for (const auto& [s, img] : images)
-        if (s == source) return &img;
+const Image* findImage(const std::vector<JudgedImage>& images, const std::string& source) {
+    for (const JudgedImage& j : images)
+        if (j.source == source) return &j.image;
     return nullptr;
 }
 
@@ -158,7 +157,7 @@ std::string ReportExtras::writeExr(const std::string& caseId, const std::string&
 void ReportExtras::judged(const BandImage& band, const Image& driver, const Judgement& j,
                           CaseResult& r) {
     std::string base = r.backend + (r.path.empty() ? "" : "-" + r.path);
-    drivers_[r.caseId].emplace_back(sourceOf(r), driver);
+    drivers_[r.caseId].push_back(judgedImage(sourceOf(r), band, driver));
     if (isVariantId(r.caseId)) {
         // Only the images the comparison needs: the reference's, once per variant.
         if (!reference_.count(r.caseId)) reference_.emplace(r.caseId, band.nominalImage());
@@ -229,21 +228,17 @@ void ReportExtras::afterCase(const PreparedCase& pc, std::vector<CaseResult>& re
     };
     auto& images = found->second;
     std::stable_sort(images.begin(), images.end(),
-                     [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
+                     [&](const auto& a, const auto& b) { return rank(a.source) < rank(b.source); });
     for (std::size_t a = 0; a < images.size(); ++a)
         for (std::size_t b = a + 1; b < images.size(); ++b) {
-            DriverDifference d;
-            d.caseId = id;
-            d.a = images[a].first;
-            d.b = images[b].first;
-            std::vector<float> lsb = differenceLsb(images[a].second, images[b].second);
-            d.stats = differenceStats(lsb);
-            for (float v : lsb) d.pixelsDiffering += v > 0.f ? 1 : 0;
+            DriverDifference d = compareDrivers(id, images[a], images[b]);
             // An image only where they differ: identical pairs are most of them.
-            if (d.pixelsDiffering > 0)
+            if (d.pixelsDiffering > 0) {
+                const Image& ia = images[a].image;
                 d.stats.image = writePng(id, "diff-" + d.a + "-vs-" + d.b,
-                                         lsbHeatmap(lsb, images[a].second.width,
-                                                    images[a].second.height, heatmapScaleLsb_));
+                                         lsbHeatmap(differenceLsb(ia, images[b].image), ia.width,
+                                                    ia.height, heatmapScaleLsb_));
+            }
             differences_.push_back(std::move(d));
         }
     drivers_.erase(found);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "band.h"
+#include "driver_pairs.h"
 #include "image.h"
 #include "judge.h"
 #include "run_report.h"
@@ -80,8 +81,8 @@ class ReportExtras {
     std::vector<std::string> variantBases_;   // the cases with variants, in order
     std::map<std::string, Image> truth_;      // case id -> analytic image (those cases)
     std::map<std::string, Image> reference_;  // variant id -> the reference's image
-    // case id -> (source, driver image): this case's, or every variant's until finish.
-    std::map<std::string, std::vector<std::pair<std::string, Image>>> drivers_;
+    // case id -> the judged driver images: this case's, or every variant's until finish.
+    std::map<std::string, std::vector<JudgedImage>> drivers_;
     std::vector<DriverDifference> differences_;
 };
 

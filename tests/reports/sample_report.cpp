@@ -118,7 +118,14 @@ RunReport sampleReport() {
     d.a = "gl-llvmpipe fixed-function";
     d.b = kHostileId;
     d.pixelsDiffering = 17;
-    d.stats = {3.0, 0.0625, 1.0, "lighting.spot.cutoff/diff.png"};
+    d.stats = {255.0, 0.0625, 1.0, "lighting.spot.cutoff/diff.png"};
+    // 17 = 12 edge pixels either may draw + 2 roundings + 3 outside b's band.
+    d.withinBands = {{Cause::none, 2, 1.0}, {Cause::coverage, 12, 255.0}};
+    d.pixelsOutsideBand = 3;
+    d.outsideBand = {3.0, 2.5, 3.0, ""};
+    d.worstX = 5;
+    d.worstY = 6;
+    d.worstOutside = "b";
     report.driverDifferences = {d};
     return report;
 }

@@ -217,18 +217,41 @@ TEST(HtmlReport, SumsUpEachPairOfDriversAndLinksTheCaseWhereTheyDifferMost) {
     same.caseId = "lighting.torus";
     same.pixelsDiffering = 0;
     same.stats = {};
+    same.withinBands.clear();
+    same.pixelsOutsideBand = 0;
+    same.outsideBand = {};
+    same.worstX = same.worstY = -1;
+    // An edge both may draw either way: 255 LSB apart, and no finding.
+    DriverDifference edge = same;
+    edge.caseId = "shading.torus_flat";
+    edge.pixelsDiffering = 40;
+    edge.stats.maxLsb = 255.0;
+    edge.withinBands = {{Cause::coverage, 40, 255.0}};
     DriverDifference worse = report.driverDifferences[0];
     worse.caseId = "texture.bilinear";
-    worse.stats.maxLsb = 9.5;
-    report.driverDifferences = {report.driverDifferences[0], same, worse};
+    worse.outsideBand.maxLsb = 9.5;
+    worse.worstOutside = "both";
+    report.driverDifferences = {report.driverDifferences[0], same, edge, worse};
     std::string html = htmlReport(report);
     std::size_t at = html.find("<table id=\"driver-pairs\">");
     ASSERT_NE(at, std::string::npos);
     std::string table = html.substr(at, html.find("</table>", at) - at);
+    // The largest difference is the one outside a band (9.5), not the edge's 255.
     EXPECT_NE(table.find("<tr><td>gl-llvmpipe fixed-function</td><td>&lt;script&gt;alert(1)&lt;/"
-                         "script&gt;</td><td class=\"n\">3</td><td class=\"n\">1</td><td "
-                         "class=\"n\">9.50 LSB</td><td><a "
-                         "href=\"#case-texture.bilinear\">texture.bilinear</a></td></tr>"),
+                         "script&gt;</td><td class=\"n\">4</td><td class=\"n\">1</td><td>rounding "
+                         "4 (&le; 1.00 LSB), coverage 64 (&le; 255.00 LSB)</td><td "
+                         "class=\"n\">6</td><td class=\"n\">9.50 LSB</td><td><a "
+                         "href=\"#case-texture.bilinear\">texture.bilinear</a> (5, 6), both "
+                         "outside</td></tr>"),
+              std::string::npos)
+        << table;
+    // Where every difference is allowed, there is no largest one to name.
+    report.driverDifferences = {same, edge};
+    html = htmlReport(report);
+    at = html.find("<table id=\"driver-pairs\">");
+    table = html.substr(at, html.find("</table>", at) - at);
+    EXPECT_NE(table.find("<td>coverage 40 (&le; 255.00 LSB)</td><td class=\"n zero\">0</td><td "
+                         "class=\"n\">&ndash;</td><td></td></tr>"),
               std::string::npos)
         << table;
 }
@@ -256,8 +279,12 @@ TEST(HtmlReport, ShowsArtefactsAndDriverDifferencesWithTheirNumbersEscaped) {
     std::string spotSection = html.substr(spot, html.find("</section>", spot) - spot);
     EXPECT_NE(spotSection.find("Driver against driver"), std::string::npos);
     EXPECT_NE(spotSection.find("<td>&lt;script&gt;alert(1)&lt;/script&gt;</td><td "
-                               "class=\"n\">17</td>"),
-              std::string::npos);
+                               "class=\"n\">17</td><td>rounding 2 (&le; 1.00 LSB), coverage 12 "
+                               "(&le; 255.00 LSB)</td><td class=\"n\">3</td><td "
+                               "class=\"n\">3.00</td><td class=\"n\">2.50</td><td "
+                               "class=\"n\">3.00</td><td>(5, 6), b outside</td>"),
+              std::string::npos)
+        << spotSection;
     EXPECT_EQ(html.find(kHostileId), std::string::npos);
 }
 

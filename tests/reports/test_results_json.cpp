@@ -66,6 +66,29 @@ TEST(ResultsJson, BackendsCarryTheirPrecisionProfileAndItsReason) {
     EXPECT_EQ(vk["precision"]["provoking_vertex"], "first");
 }
 
+TEST(ResultsJson, DriverDifferencesSeparateWhatBothBandsAllowFromWhatOneDoesNot) {
+    Json doc = parsed(sampleReport());
+    ASSERT_EQ(doc["driver_differences"].size(), 1u);
+    const Json& d = doc["driver_differences"][0];
+    EXPECT_EQ(keys(d), (std::set<std::string>{"case", "a", "b", "pixels_differing", "stats",
+                                              "within_bands", "outside_band"}));
+    EXPECT_EQ(d["pixels_differing"], 17);
+    EXPECT_EQ(d["stats"]["max_lsb"], 255.0);
+    EXPECT_EQ(d["within_bands"],
+              (Json{{{"cause", "none"}, {"pixels", 2}, {"max_lsb", 1.0}},
+                    {{"cause", causeName(Cause::coverage)}, {"pixels", 12}, {"max_lsb", 255.0}}}));
+    EXPECT_EQ(d["outside_band"], (Json{{"max_lsb", 3.0},
+                                       {"mean_lsb", 2.5},
+                                       {"p99_lsb", 3.0},
+                                       {"pixels", 3},
+                                       {"worst", {{"x", 5}, {"y", 6}, {"outside", "b"}}}}));
+    // No pixel outside a band: no worst pixel.
+    RunReport report = sampleReport();
+    report.driverDifferences[0].pixelsOutsideBand = 0;
+    report.driverDifferences[0].worstX = report.driverDifferences[0].worstY = -1;
+    EXPECT_FALSE(parsed(report)["driver_differences"][0]["outside_band"].contains("worst"));
+}
+
 TEST(ResultsJson, SkippedBackendsAndCaseErrorsAreListed) {
     Json doc = parsed(sampleReport());
     ASSERT_EQ(doc["skipped_backends"].size(), 1u);
@@ -195,8 +218,16 @@ TEST(ResultsJson, ReadsBackWhatItWrote) {
     EXPECT_EQ(read->artefacts[1].notExpressible, report.artefacts[1].notExpressible);
     EXPECT_EQ(read->artefacts[0].gouraudPhong.p99Lsb, report.artefacts[0].gouraudPhong.p99Lsb);
     ASSERT_EQ(read->driverDifferences.size(), report.driverDifferences.size());
-    EXPECT_EQ(read->driverDifferences[0].pixelsDiffering,
-              report.driverDifferences[0].pixelsDiffering);
+    const DriverDifference &back = read->driverDifferences[0], &d = report.driverDifferences[0];
+    EXPECT_EQ(back.pixelsDiffering, d.pixelsDiffering);
+    ASSERT_EQ(back.withinBands.size(), 2u);
+    EXPECT_EQ(back.withinBands[1].cause, Cause::coverage);
+    EXPECT_EQ(back.withinBands[1].pixels, 12u);
+    EXPECT_EQ(back.pixelsOutsideBand, 3u);
+    EXPECT_EQ(back.outsideBand.meanLsb, 2.5);
+    EXPECT_EQ(back.worstX, 5);
+    EXPECT_EQ(back.worstY, 6);
+    EXPECT_EQ(back.worstOutside, "b");
 }
 
 TEST(ResultsJson, ABaselineReasonAndAPerturbationAreWrittenOnlyWhereSetAndReadBack) {

@@ -152,6 +152,14 @@ TEST(Artefacts, ARunDrawsTheVariantsButReportsOnlyTheCases) {
     EXPECT_TRUE(
         fs::exists(dir / "out" / "images" / "lit.sphere" / "reference-gouraud-vs-phong.png"));
     EXPECT_NE(html.find("Driver against driver"), std::string::npos);
+    // Every row passes, so every pixel where two of them differ is one both bands allow.
+    ASSERT_FALSE(r->driverDifferences.empty());
+    for (const DriverDifference& d : r->driverDifferences) {
+        std::size_t within = 0;
+        for (const AllowedDifference& w : d.withinBands) within += w.pixels;
+        EXPECT_EQ(within, d.pixelsDiffering) << d.a << " vs " << d.b;
+        EXPECT_EQ(d.pixelsOutsideBand, 0u) << d.a << " vs " << d.b;
+    }
     // Every row has its band width image, magnified worst region and EXR.
     for (const CaseResult& c : r->results) {
         std::string base = c.backend + "-" + c.path;
