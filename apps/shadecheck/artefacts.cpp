@@ -216,9 +216,14 @@ void ReportExtras::afterCase(const PreparedCase& pc, std::vector<CaseResult>& re
             truth_.emplace(id, std::move(truth));
     }
 
-    // Every pair of drivers that both drew the case.
+    // Every pair of drivers that both drew the case; not a negative case, whose band is
+    // perturbed on purpose and so cannot tell a difference it allows from one it does not.
     auto found = drivers_.find(id);
     if (found == drivers_.end()) return;
+    if (pc.c.expect == Expectation::fail) {
+        drivers_.erase(found);
+        return;
+    }
     // In the order of the case's rows: with --jobs, backends are judged in any order.
     std::vector<std::string> rowOrder;
     for (auto it = results.rbegin(); it != results.rend() && it->caseId == id; ++it)

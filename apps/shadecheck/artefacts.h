@@ -58,7 +58,8 @@ class ReportExtras {
     // driver's image for the comparisons.
     void judged(const BandImage& band, const Image& driver, const Judgement& j, CaseResult& r);
 
-    // At the end of a case: the analytic truth for its rows and the driver differences.
+    // At the end of a case: the analytic truth for its rows and the driver differences (none
+    // for a negative case: its band is perturbed on purpose).
     void afterCase(const PreparedCase& pc, std::vector<CaseResult>& results);
 
     // Before the report is written: takes the variant rows out of report.results, fills

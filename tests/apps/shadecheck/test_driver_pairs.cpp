@@ -122,6 +122,13 @@ TEST_F(DriverPairsRun, ResultsJsonSaysWhichDriverIsOutside) {
     EXPECT_GT(d.outsideBand.maxLsb, 100.0);
 }
 
+// A negative case's band is perturbed on purpose: it cannot judge a pair, so it has none.
+TEST_F(DriverPairsRun, ANegativeCaseHasNoPairs) {
+    writeCase("negative.toml", "expect = \"fail\"\n" + quadCase("wrong"));
+    EXPECT_EQ(run(options({"reference", "provoking"})), 1) << out_.str() << err_.str();
+    EXPECT_TRUE(results().driverDifferences.empty());
+}
+
 }  // namespace
 }  // namespace harness_test
 }  // namespace shadecheck
