@@ -22,13 +22,13 @@ std::string count(std::size_t n) {
            "</td>";
 }
 
-// "coverage 12, color 3": the allowed differences by cause, with their largest where asked.
-std::string byCause(const std::vector<AllowedDifference>& within, bool withMax) {
+// "coverage 12 (<= 255.00 LSB), color 3 (<= 1.00 LSB)": the allowed differences by cause.
+std::string byCause(const std::vector<AllowedDifference>& within) {
     std::string text;
     for (const AllowedDifference& w : within)
         text += (text.empty() ? "" : ", ") +
                 esc(w.cause == Cause::none ? "rounding" : causeName(w.cause)) + " " +
-                std::to_string(w.pixels) + (withMax ? " (&le; " + lsb(w.maxLsb) + " LSB)" : "");
+                std::to_string(w.pixels) + " (&le; " + lsb(w.maxLsb) + " LSB)";
     return text;
 }
 
@@ -93,8 +93,8 @@ std::string driverPairsTable(const RunReport& report,
         "<tbody>";
     for (const Pair& p : pairs) {
         html += "<tr><td>" + esc(p.a) + "</td><td>" + esc(p.b) + "</td>" + count(p.cases) +
-                count(p.identical) + "<td>" + byCause(p.within, true) + "</td>" +
-                count(p.outsidePixels) + "<td class=\"n\">" +
+                count(p.identical) + "<td>" + byCause(p.within) + "</td>" + count(p.outsidePixels) +
+                "<td class=\"n\">" +
                 (p.worst ? lsb(p.worst->outsideBand.maxLsb) + " LSB" : std::string("&ndash;")) +
                 "</td><td>" +
                 (p.worst ? caseLink(p.worst->caseId) + " " + esc(worstAt(*p.worst)) : "") +
@@ -109,7 +109,7 @@ std::string caseDriverDifferences(const RunReport& report, const std::string& ca
         if (d.caseId != caseId) continue;
         const DifferenceStats& o = d.outsideBand;
         body += "<tr><td>" + esc(d.a) + "</td><td>" + esc(d.b) + "</td>" +
-                count(d.pixelsDiffering) + "<td>" + byCause(d.withinBands, true) + "</td>" +
+                count(d.pixelsDiffering) + "<td>" + byCause(d.withinBands) + "</td>" +
                 count(d.pixelsOutsideBand) + "<td class=\"n\">" + lsb(o.maxLsb) +
                 "</td><td class=\"n\">" + lsb(o.meanLsb) + "</td><td class=\"n\">" + lsb(o.p99Lsb) +
                 "</td><td>" + esc(worstAt(d)) + "</td><td>" +
