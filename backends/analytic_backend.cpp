@@ -15,10 +15,9 @@ class AnalyticBackend final : public Backend {
         info_.renderer = "shadecheck analytic ray caster (exact surfaces)";
         info_.version = SHADECHECK_VERSION;
         info_.paths = {kCpuPath};
-        info_.precision.reason =
-            "exact surface: each pixel's ray meets the true torus, sphere or plane and is lit "
-            "with its analytic normal, not a tessellation; it shows how far the tessellated "
-            "pipelines are from the surface they approximate";
+        // Each pixel's ray meets the true torus, sphere or plane and is lit with its analytic
+        // normal, not a tessellation: how far the tessellated pipelines are from the surface.
+        info_.precision.reasons = nominalReasons();
     }
     const BackendInfo& describe() const override { return info_; }
     std::optional<std::string> unsupportedReason(const Case&,

@@ -15,7 +15,7 @@ class ReferenceBackend final : public Backend {
         info_.renderer = "shadecheck exact reference (double precision)";
         info_.version = SHADECHECK_VERSION;
         info_.paths = {kCpuPath};
-        info_.precision.reason = "exact: the nominal value, correctly rounded";
+        info_.precision.reasons = nominalReasons();
     }
     const BackendInfo& describe() const override { return info_; }
     std::optional<std::string> unsupportedReason(const Case&,

@@ -9,9 +9,11 @@ add_library(shadecheck_reference STATIC
     image.cpp
     judge.cpp
     perturbation.cpp
+    precision.cpp
     raster.cpp
     fragment.cpp
     vertex_stage.cpp
+    exact_unorm.cpp
     texture.cpp
     vec.cpp
 )

@@ -61,7 +61,7 @@ TexelBand textureBand(const Texture& t, const FragmentInputs& f, const FragmentI
         t, f.texcoord.x, f.texcoord.y,
         texcoordError(f.texcoord.x, fx.texcoord.x, fy.texcoord.x, positionError, eps),
         texcoordError(f.texcoord.y, fx.texcoord.y, fy.texcoord.y, positionError, eps),
-        texelsPerPixel(t, f, fx, fy), p.subtexelBits);
+        texelsPerPixel(t, f, fx, fy), FilterPrecision{p.subtexelBits, p.filteredValueBits});
 }
 
 const Texture* textureOf(const Object& o) {

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
+#include <span>
 #include <variant>
 
+#include "exact_unorm.h"
 #include "image.h"
 
 namespace shadecheck {
@@ -26,15 +29,34 @@ Rgba toRgba(const Vec4d& c) {
     return {c.x, c.y, c.z, c.w};
 }
 
-void storeTexel(TexelImage& image, int i, int j, const Rgba& color) {
-    const std::size_t at = (static_cast<std::size_t>(j) * static_cast<std::size_t>(image.width) +
-                            static_cast<std::size_t>(i)) *
-                           static_cast<std::size_t>(image.channels());
-    for (int ch = 0; ch < image.channels(); ++ch)
-        image.texels[at + static_cast<std::size_t>(ch)] = toUnorm8(color[ch]);
+using Texel = std::array<std::uint8_t, 4>;
+
+// One corner color with its integer weight in a procedural texel's blend.
+struct WeightedColor {
+    Rgba color;
+    std::uint64_t weight = 0;
+};
+
+// The texel of the exact blend sum_k w_k c_k / d, each channel by toUnorm8Exact.
+Texel exactTexel(std::initializer_list<WeightedColor> terms, std::uint64_t denominator) {
+    Texel texel{};
+    for (int ch = 0; ch < 4; ++ch) {
+        std::array<WeightedValue, 4> channel{};
+        std::size_t n = 0;
+        for (const WeightedColor& t : terms) channel[n++] = {t.color[ch], t.weight};
+        texel[ch] = toUnorm8Exact(std::span(channel.data(), n), denominator);
+    }
+    return texel;
 }
 
-// The bilinear blend of GL 2.1 equation 3.26 (also the gradient's corner interpolation).
+void storeTexel(TexelImage& image, std::uint64_t i, std::uint64_t j, const Texel& texel) {
+    const std::size_t at = (j * static_cast<std::size_t>(image.width) + i) *
+                           static_cast<std::size_t>(image.channels());
+    for (int ch = 0; ch < image.channels(); ++ch)
+        image.texels[at + static_cast<std::size_t>(ch)] = texel[ch];
+}
+
+// The bilinear blend of GL 2.1 equation 3.26.
 Rgba bilinear(const Rgba& t00, const Rgba& t10, const Rgba& t01, const Rgba& t11, double alpha,
               double beta) {
     Rgba out{};
@@ -281,6 +303,21 @@ Hull filterBand(const Texture& tex, TextureFilter filter, const AxisRange& range
     return hull;
 }
 
+// A filtered value rounded to `bits` bits per channel is one of the values k / (2^bits - 1)
+// next to the exact one, either of them (the rounding mode is the implementation's): so the
+// hull grows to the largest such value at or below lo and the smallest at or above hi. A bound
+// within kRepresentableSlack of a step of such a value is that value: the double evaluation of
+// a blend of representable texels errs by far less, and must not add a step of its own.
+constexpr double kRepresentableSlack = 1e-9;
+
+void widenToRepresentable(Hull& hull, int bits) {
+    const double steps = std::ldexp(1.0, std::clamp(bits, 1, 32)) - 1.0;
+    for (int ch = 0; ch < 4; ++ch) {
+        hull.lo[ch] = std::max(0.0, std::floor(hull.lo[ch] * steps + kRepresentableSlack) / steps);
+        hull.hi[ch] = std::min(1.0, std::ceil(hull.hi[ch] * steps - kRepresentableSlack) / steps);
+    }
+}
+
 }  // namespace
 
 // --- Procedural texels.
@@ -293,29 +330,35 @@ TexelImage generateTexels(const Texture& tex) {
     image.width = tex.width;
     image.height = tex.height;
     image.texels.assign(expectedTexelBytes(image), 0);
-    const auto w = static_cast<std::int64_t>(image.width);
-    const auto h = static_cast<std::int64_t>(image.height);
+    const auto w = static_cast<std::uint64_t>(image.width);
+    const auto h = static_cast<std::uint64_t>(image.height);
 
     if (const auto* checker = std::get_if<CheckerImage>(&tex.source)) {
         // Checker: square (floor(i sx / w), floor(j sy / h)), color0 where their sum is even.
-        const std::int64_t sx = std::max(1, checker->squaresX);
-        const std::int64_t sy = std::max(1, checker->squaresY);
-        const Rgba c0 = toRgba(checker->color0), c1 = toRgba(checker->color1);
-        for (std::int64_t j = 0; j < h; ++j)
-            for (std::int64_t i = 0; i < w; ++i) {
+        const auto sx = static_cast<std::uint64_t>(std::max(1, checker->squaresX));
+        const auto sy = static_cast<std::uint64_t>(std::max(1, checker->squaresY));
+        const Texel c0 = exactTexel({{toRgba(checker->color0), 1}}, 1);
+        const Texel c1 = exactTexel({{toRgba(checker->color1), 1}}, 1);
+        for (std::uint64_t j = 0; j < h; ++j)
+            for (std::uint64_t i = 0; i < w; ++i) {
                 const bool even = ((i * sx) / w + (j * sy) / h) % 2 == 0;
-                storeTexel(image, static_cast<int>(i), static_cast<int>(j), even ? c0 : c1);
+                storeTexel(image, i, j, even ? c0 : c1);
             }
     } else if (const auto* gradient = std::get_if<GradientImage>(&tex.source)) {
-        // Gradient: the four corners bilinear over texel centers, x = i / (w - 1).
+        // Gradient: the four corners bilinear over texel centers, x = i / (w - 1) and
+        // y = j / (h - 1) as exact fractions over the denominator a b (x = 0 where w = 1).
         const Rgba bl = toRgba(gradient->bottomLeft), br = toRgba(gradient->bottomRight);
         const Rgba tl = toRgba(gradient->topLeft), tr = toRgba(gradient->topRight);
-        for (std::int64_t j = 0; j < h; ++j)
-            for (std::int64_t i = 0; i < w; ++i) {
-                const double x = w > 1 ? static_cast<double>(i) / static_cast<double>(w - 1) : 0.0;
-                const double y = h > 1 ? static_cast<double>(j) / static_cast<double>(h - 1) : 0.0;
-                storeTexel(image, static_cast<int>(i), static_cast<int>(j),
-                           bilinear(bl, br, tl, tr, x, y));
+        const std::uint64_t a = w > 1 ? w - 1 : 1, b = h > 1 ? h - 1 : 1;
+        for (std::uint64_t j = 0; j < h; ++j)
+            for (std::uint64_t i = 0; i < w; ++i) {
+                const std::uint64_t x = w > 1 ? i : 0, y = h > 1 ? j : 0;
+                storeTexel(image, i, j,
+                           exactTexel({{bl, (a - x) * (b - y)},
+                                       {br, x * (b - y)},
+                                       {tl, (a - x) * y},
+                                       {tr, x * y}},
+                                      a * b));
             }
     }
     return image;
@@ -368,14 +411,14 @@ Rgba sampleTexture(const Texture& tex, double s, double t, double rho) {
 }
 
 TexelBand sampleTextureBand(const Texture& tex, double s, double t, double sError, double tError,
-                            double rho, int subtexelBits) {
+                            double rho, FilterPrecision precision) {
     TexelBand band;
     if (!isUsable(tex.image)) {
         band.lo = band.hi = {0.0, 0.0, 0.0, 1.0};
         return band;
     }
     // The weight (and NEAREST coordinate) quantization: 2^-bits either way.
-    const double q = std::ldexp(1.0, -std::clamp(subtexelBits, 0, 60));
+    const double q = std::ldexp(1.0, -std::clamp(precision.weightBits, 0, 60));
     const AxisRange rangeS = axisRange(tex.wrapS, s, sError, tex.image.width);
     const AxisRange rangeT = axisRange(tex.wrapT, t, tError, tex.image.height);
 
@@ -391,6 +434,7 @@ TexelBand sampleTextureBand(const Texture& tex, double s, double t, double sErro
         hull.add(filterBand(tex, tex.minFilter, rangeS, rangeT, q, ambiguous));
         if (magPossible) ambiguous = true;
     }
+    if (precision.valueBits > 0) widenToRepresentable(hull, precision.valueBits);
     band.lo = hull.lo;
     band.hi = hull.hi;
     band.ambiguous = ambiguous;

@@ -18,11 +18,15 @@ namespace shadecheck {
 using Rgba = std::array<double, 4>;
 
 // The texels of a procedural source (CheckerImage, GradientImage), tex.width x tex.height, in
-// tex.format (RGB drops alpha), each channel toUnorm8 of the exact value. A FileImage has no
-// texels to generate (loadTextures in image_io.h reads it): the result is empty, as it is for
-// a size below 1x1.
+// tex.format (RGB drops alpha). Each channel is an exact rational value (a color component is
+// a double, an exact dyadic rational) converted by toUnorm8Exact (exact_unorm.h): the byte
+// nearest 255 clamp(v, 0, 1), a tie rounded up, decided exactly. A FileImage has no texels to
+// generate (loadTextures in image_io.h reads it): the result is empty, as it is for a size
+// below 1x1.
 //   checker:  texel (i, j) is color0 when floor(i sx / w) + floor(j sy / h) is even;
-//   gradient: bilinear in x = i / (w - 1), y = j / (h - 1) (0 where the size is 1).
+//   gradient: bilinear in the exact fractions x = i / (w - 1), y = j / (h - 1) (0 where the
+//             size is 1): ((w-1-i)(h-1-j) bl + i (h-1-j) br + (w-1-i) j tl + i j tr) /
+//             ((w-1)(h-1)).
 TexelImage generateTexels(const Texture& tex);
 
 // Texel (i, j), 0 <= i < width, 0 <= j < height, as byte / 255 (GL 2.1 table 2.9); an RGB
@@ -58,18 +62,30 @@ struct TexelBand {
     bool ambiguous = false;
 };
 
+// The precision of an implementation's filter (PrecisionProfile gives both, with reasons).
+struct FilterPrecision {
+    // LINEAR's weights alpha, beta and NEAREST's u = s W are known to 2^-weightBits
+    // (subtexel bits).
+    int weightBits = 8;
+    // The filtered value may be returned rounded to valueBits bits per channel, to either
+    // value k / (2^valueBits - 1) next to the exact one; 0: returned unrounded.
+    int valueBits = 0;
+};
+
 // The band of sampleTexture when the implementation's s and t may be anywhere within
 // sError and tError of the nominal ones (snapping and interpolation, the caller's bound),
-// its LINEAR weights alpha, beta may be off by up to 2^-subtexelBits either way (within
+// its LINEAR weights alpha, beta may be off by up to 2^-weightBits either way (within
 // [0, 1]), its NEAREST coordinate u = s W likewise, and its rho anywhere in [rho, 2 rho]
 // (the approximation of equation 3.21 GL 2.1 allows: max(mu, mv) <= f <= mu + mv). So where
-// min and mag filters differ and lambda is near c, both filters are in the band.
+// min and mag filters differ and lambda is near c, both filters are in the band. Last, with
+// valueBits, the hull widens to the representable values next to it (a texel itself is one,
+// so NEAREST's band does not move).
 //   The hull is exact for small error boxes: LINEAR is bilinear in (alpha, beta) within a
 // cell of four texels, so its extremes over the box lie at the corners of each cell's
 // (alpha, beta) range. A box that spans many texels takes the hull of the texels it covers.
 // Never NaN: a coordinate or error that is not finite lets its axis take every texel.
 TexelBand sampleTextureBand(const Texture& tex, double s, double t, double sError, double tError,
-                            double rho, int subtexelBits);
+                            double rho, FilterPrecision precision);
 
 // The texture function, GL 2.1 section 3.8.13, table 3.21, for texture unit 0 (Cp = Cf):
 //   MODULATE: C = Cf Ct; A = Af At (RGBA) or Af (RGB);

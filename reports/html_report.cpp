@@ -298,7 +298,8 @@ std::string backendsSection(const RunReport& report) {
     std::string html =
         "<section id=\"backends\"><h2>Backends</h2><table><thead><tr><th>name</th><th>api</th>"
         "<th>driver</th><th>renderer</th><th>version</th><th>subpixel bits</th><th>subtexel "
-        "bits</th><th>color bits</th><th>relative error</th><th>precision profile from</th>"
+        "bits</th><th>filtered value bits</th><th>color bits</th><th>relative error</th>"
+        "<th>precision profile from</th>"
         "</tr></thead><tbody>";
     for (const BackendInfo& b : report.backends) {
         const PrecisionProfile& p = b.precision;
@@ -306,9 +307,10 @@ std::string backendsSection(const RunReport& report) {
                 "</td><td>" + esc(b.renderer) + "</td><td>" + esc(b.version) +
                 "</td><td class=\"n\">" + std::to_string(p.subpixelBits) + "</td><td class=\"n\">" +
                 std::to_string(p.subtexelBits) + "</td><td class=\"n\">" +
+                std::to_string(p.filteredValueBits) + "</td><td class=\"n\">" +
                 std::to_string(p.colorBits) + "</td><td class=\"n\">" +
-                esc(formatShort(p.relativeError, 12)) + "</td><td class=\"pre\">" + esc(p.reason) +
-                "</td></tr>";
+                esc(formatShort(p.relativeError, 12)) + "</td><td class=\"pre\">" +
+                esc(precisionReason(p)) + "</td></tr>";
     }
     html += "</tbody></table>";
     if (!report.skippedBackends.empty()) {

@@ -127,12 +127,14 @@ std::string junitXml(const RunReport& report) {
         std::string properties;
         for (const BackendInfo& b : report.backends) {
             if (b.name != name) continue;
-            properties += property("api", b.api) + property("driver", b.driver) +
-                          property("renderer", b.renderer) + property("version", b.version) +
-                          property("subpixel_bits", std::to_string(b.precision.subpixelBits)) +
-                          property("subtexel_bits", std::to_string(b.precision.subtexelBits)) +
-                          property("color_bits", std::to_string(b.precision.colorBits)) +
-                          property("precision_reason", b.precision.reason);
+            properties +=
+                property("api", b.api) + property("driver", b.driver) +
+                property("renderer", b.renderer) + property("version", b.version) +
+                property("subpixel_bits", std::to_string(b.precision.subpixelBits)) +
+                property("subtexel_bits", std::to_string(b.precision.subtexelBits)) +
+                property("filtered_value_bits", std::to_string(b.precision.filteredValueBits)) +
+                property("color_bits", std::to_string(b.precision.colorBits)) +
+                property("precision_reason", precisionReason(b.precision));
         }
         for (const SkippedBackend& s : report.skippedBackends) {
             if (s.name == name) properties += property("skipped", s.reason);

@@ -59,6 +59,16 @@ Json floats(const std::array<T, N>& values) {
     return array;
 }
 
+// PrecisionProfile::Reasons, keyed by the number each explains.
+constexpr std::pair<const char*, std::string PrecisionProfile::Reasons::*> kReasonKeys[] = {
+    {"subpixel_bits", &PrecisionProfile::Reasons::subpixel},
+    {"subtexel_bits", &PrecisionProfile::Reasons::subtexel},
+    {"filtered_value_bits", &PrecisionProfile::Reasons::filteredValue},
+    {"color_bits", &PrecisionProfile::Reasons::color},
+    {"relative_error", &PrecisionProfile::Reasons::relativeError},
+    {"provoking_vertex", &PrecisionProfile::Reasons::provokingVertex},
+};
+
 Json backendJson(const BackendInfo& b) {
     Json j;
     j["name"] = b.name;
@@ -68,9 +78,13 @@ Json backendJson(const BackendInfo& b) {
     j["version"] = b.version;
     j["precision"] = {{"subpixel_bits", b.precision.subpixelBits},
                       {"subtexel_bits", b.precision.subtexelBits},
+                      {"filtered_value_bits", b.precision.filteredValueBits},
                       {"color_bits", b.precision.colorBits},
                       {"relative_error", number(b.precision.relativeError)}};
-    j["precision_reason"] = b.precision.reason;
+    j["precision_reason"] = precisionReason(b.precision);
+    Json reasons = Json::object();
+    for (const auto& [key, field] : kReasonKeys) reasons[key] = b.precision.reasons.*field;
+    j["precision_reasons"] = reasons;
     j["paths"] = b.paths;
     return j;
 }
@@ -249,12 +263,16 @@ BackendInfo readBackend(const Json& j) {
     if (auto p = j.find("precision"); p != j.end()) {
         b.precision.subpixelBits = p->value("subpixel_bits", b.precision.subpixelBits);
         b.precision.subtexelBits = p->value("subtexel_bits", b.precision.subtexelBits);
+        b.precision.filteredValueBits =
+            p->value("filtered_value_bits", b.precision.filteredValueBits);
         b.precision.colorBits = p->value("color_bits", b.precision.colorBits);
         if (p->contains("relative_error")) {
             b.precision.relativeError = readNumber(*p, "relative_error");
         }
     }
-    b.precision.reason = j.value("precision_reason", "");
+    if (auto r = j.find("precision_reasons"); r != j.end() && r->is_object())
+        for (const auto& [key, field] : kReasonKeys)
+            b.precision.reasons.*field = r->value(key, std::string());
     b.paths = j.value("paths", std::vector<std::string>{});
     return b;
 }

@@ -13,8 +13,11 @@ namespace shadecheck {
 // The schema-1 document, pretty-printed (two-space indent), in this key order:
 //   schema, tool_version, heatmap_scale_lsb, band_width_scale_lsb,
 //   backends[]          name, api, driver, renderer, version,
-//                       precision {subpixel_bits, subtexel_bits, color_bits, relative_error},
-//                       precision_reason,
+//                       precision {subpixel_bits, subtexel_bits, filtered_value_bits,
+//                         color_bits, relative_error},
+//                       precision_reason: every number with its reason, as one text,
+//                       precision_reasons {subpixel_bits, subtexel_bits, filtered_value_bits,
+//                         color_bits, relative_error, provoking_vertex}: the reason of each,
 //                       paths[]: the ways the backend draws ("fixed-function", "glsl",
 //                         "cpu"), each a row of results[] with that "path" (BackendInfo)
 //   skipped_backends[]  name, reason

@@ -47,9 +47,9 @@ Status verdict(const Case& c, bool inBand) {
 }
 
 // The band depends on the profile that judges it; backends that share one share the band.
-using ProfileKey = std::tuple<int, int, int, double>;
+using ProfileKey = std::tuple<int, int, int, int, double>;
 ProfileKey keyOf(const PrecisionProfile& p) {
-    return {p.subpixelBits, p.subtexelBits, p.colorBits, p.relativeError};
+    return {p.subpixelBits, p.subtexelBits, p.filteredValueBits, p.colorBits, p.relativeError};
 }
 
 // What the backends of one case share: the reference's bands, one per precision profile,

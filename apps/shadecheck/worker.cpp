@@ -75,6 +75,27 @@ bool readAll(int fd, void* data, std::size_t size, std::chrono::steady_clock::ti
     return true;
 }
 
+// PrecisionProfile::Reasons, keyed by the number each explains.
+nlohmann::json reasonsJson(const PrecisionProfile::Reasons& r) {
+    return {{"subpixel_bits", r.subpixel},
+            {"subtexel_bits", r.subtexel},
+            {"filtered_value_bits", r.filteredValue},
+            {"color_bits", r.color},
+            {"relative_error", r.relativeError},
+            {"provoking_vertex", r.provokingVertex}};
+}
+
+PrecisionProfile::Reasons reasonsFromJson(const nlohmann::json& j) {
+    PrecisionProfile::Reasons r;
+    r.subpixel = j.at("subpixel_bits");
+    r.subtexel = j.at("subtexel_bits");
+    r.filteredValue = j.at("filtered_value_bits");
+    r.color = j.at("color_bits");
+    r.relativeError = j.at("relative_error");
+    r.provokingVertex = j.at("provoking_vertex");
+    return r;
+}
+
 nlohmann::json infoJson(const BackendInfo& i) {
     return {{"name", i.name},
             {"api", i.api},
@@ -83,9 +104,10 @@ nlohmann::json infoJson(const BackendInfo& i) {
             {"version", i.version},
             {"subpixel_bits", i.precision.subpixelBits},
             {"subtexel_bits", i.precision.subtexelBits},
+            {"filtered_value_bits", i.precision.filteredValueBits},
             {"color_bits", i.precision.colorBits},
             {"relative_error", i.precision.relativeError},
-            {"reason", i.precision.reason},
+            {"reasons", reasonsJson(i.precision.reasons)},
             {"paths", i.paths}};
 }
 
@@ -98,9 +120,10 @@ BackendInfo infoFromJson(const nlohmann::json& j) {
     i.version = j.at("version");
     i.precision.subpixelBits = j.at("subpixel_bits");
     i.precision.subtexelBits = j.at("subtexel_bits");
+    i.precision.filteredValueBits = j.at("filtered_value_bits");
     i.precision.colorBits = j.at("color_bits");
     i.precision.relativeError = j.at("relative_error");
-    i.precision.reason = j.at("reason");
+    i.precision.reasons = reasonsFromJson(j.at("reasons"));
     i.paths = j.at("paths").get<std::vector<std::string>>();
     return i;
 }

@@ -42,19 +42,16 @@ bool hasExtension(const char* extensions, const std::string& name) {
     return all.find(" " + name + " ") != std::string::npos;
 }
 
-// Where each number of zink's profile comes from.
-std::string precisionReason(const PrecisionProfile& p) {
-    return "subpixel " + std::to_string(p.subpixelBits) +
-           ": GL_SUBPIXEL_BITS as zink reports it (measured 4, the GL 2.1 minimum: zink does "
-           "not pass lavapipe's subPixelPrecisionBits 8 through, and lavapipe snaps vertices to "
-           "1/256 pixel, so it is at least as precise as it claims and the band takes the "
-           "claim); color " +
-           std::to_string(p.colorBits) +
-           ": GL_RED/GREEN/BLUE_BITS of the RGBA8 framebuffer object; subtexel 8: GL has no "
-           "query for it, and zink samples through lavapipe, whose VkPhysicalDeviceLimits "
-           "subTexelPrecisionBits is 8 (llvmpipe's AoS sampling path underneath; measured "
-           "bilinear error up to ~1.3 LSB, platform-notes.md)" +
-           vertexPrecisionReason();
+// Where the numbers of zink's profile that the driver decides come from.
+void stateReasons(PrecisionProfile::Reasons& r) {
+    r.subpixel =
+        "GL_SUBPIXEL_BITS as zink reports it (measured 4, the GL 2.1 minimum: zink does not "
+        "pass lavapipe's subPixelPrecisionBits 8 through, and lavapipe snaps vertices to 1/256 "
+        "pixel, so it is at least as precise as it claims and the band takes the claim)";
+    r.subtexel =
+        "GL has no query for it; zink samples through lavapipe, whose VkPhysicalDeviceLimits "
+        "subTexelPrecisionBits is 8 (llvmpipe's AoS sampling path underneath)";
+    r.color = "GL_RED/GREEN/BLUE_BITS of the RGBA8 framebuffer object";
 }
 
 // The environment zink over lavapipe needs, set before the display is made: software
@@ -218,7 +215,7 @@ std::optional<Error> EglBackend::start() {
 
     // The precision the driver advertises, with the FBO bound (its color bits).
     info_.precision = queryFixedFunctionPrecision();
-    info_.precision.reason = precisionReason(info_.precision);
+    stateReasons(info_.precision.reasons);
 
     // The largest case: the viewport's and the renderbuffers' limits.
     GLint viewportDims[2] = {0, 0};

@@ -376,14 +376,17 @@ PrecisionProfile queryFixedFunctionPrecision() {
     PrecisionProfile p;
     p.subpixelBits = subpixelBits;
     p.subtexelBits = 8;
+    p.filteredValueBits = 8;
     p.colorBits = std::min({redBits, greenBits, blueBits});
     p.relativeError = 1e-5;
+    p.reasons.filteredValue = filteredValueReason(p.filteredValueBits);
+    p.reasons.relativeError = relativeErrorReason() +
+                              ", the driver evaluating the vertex "
+                              "pipeline in float32";
+    p.reasons.provokingVertex =
+        "GL's last (GL 2.1 section 2.14.7); the GLSL path asks for it with "
+        "glProvokingVertex(GL_LAST_VERTEX_CONVENTION)";
     return p;
-}
-
-std::string vertexPrecisionReason() {
-    return "; relative error 1e-5: GL 2.1 section 2.1.1 (\"about 1 part in 10^5\"), the driver "
-           "evaluating the vertex pipeline in float32.";
 }
 
 }  // namespace shadecheck

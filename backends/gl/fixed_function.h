@@ -55,10 +55,9 @@ int queryMaxTextureSize();
 
 // The precision the current context advertises: subpixel bits from GL_SUBPIXEL_BITS, color
 // bits the least of GL_RED/GREEN/BLUE_BITS of the bound draw buffer, subtexel 8 (GL has no
-// query; the caller's reason says why 8), relative error 1e-5. The reason is left empty.
+// query; the caller's reason says why 8), the filtered value at the formats' 8 bits, relative
+// error 1e-5, GL's last provoking vertex. The reasons the caller knows best (subpixel,
+// subtexel, color: they depend on the driver and its buffer) are left empty; the others given.
 PrecisionProfile queryFixedFunctionPrecision();
-
-// The part of a precision reason every GL backend shares: where the relative error comes from.
-std::string vertexPrecisionReason();
 
 }  // namespace shadecheck

@@ -28,27 +28,26 @@ bool isKnownDriver(const std::string& driver) {
     return driver == "llvmpipe" || driver == "softpipe";
 }
 
-// Where each number of the profile comes from, per driver.
-std::string precisionReason(const std::string& driver, const PrecisionProfile& p) {
-    std::string queried = "subpixel " + std::to_string(p.subpixelBits) +
-                          ": GL_SUBPIXEL_BITS as the driver reports it; color " +
-                          std::to_string(p.colorBits) +
-                          ": GL_RED/GREEN/BLUE_BITS of the OSMESA_RGBA buffer; ";
-    const std::string vertex = vertexPrecisionReason();
-    if (driver == "llvmpipe")
-        return queried +
-               "llvmpipe's rasterizer snaps vertices to a fixed-point grid of 1/256 pixel "
-               "(FIXED_ORDER 8, lp_rast.h), which is the 8 it reports; subtexel 8: GL has no "
-               "query for it, and llvmpipe's fast AoS sampling path weighs texels with 8 "
-               "fraction bits (lp_bld_sample_aos.c; measured bilinear error up to ~1.3 LSB)" +
-               vertex;
-    return queried +
-           "softpipe reports the GL 2.1 minimum, 4, while its setup (sp_setup.c) walks edges "
-           "in float32 without snapping, so it is at least as precise as it claims and the "
-           "band takes the claim; subtexel 8: GL has no query for it, and softpipe filters "
-           "with float32 weights (sp_tex_sample.c), so it is at least as precise as the 8 "
-           "that llvmpipe and lavapipe are judged by (measured: correctly rounded)" +
-           vertex;
+// Where the numbers of the profile the driver decides come from.
+void stateReasons(const std::string& driver, PrecisionProfile::Reasons& r) {
+    r.color = "GL_RED/GREEN/BLUE_BITS of the OSMESA_RGBA buffer";
+    if (driver == "llvmpipe") {
+        r.subpixel =
+            "GL_SUBPIXEL_BITS as the driver reports it: llvmpipe's rasterizer snaps vertices to "
+            "a fixed-point grid of 1/256 pixel (FIXED_ORDER 8, lp_rast.h)";
+        r.subtexel =
+            "GL has no query for it; llvmpipe's fast AoS sampling path weighs texels with 8 "
+            "fraction bits (lp_bld_sample_aos.c), and the same path returns the filtered value "
+            "rounded to 8 bits (shadecheck probe measures both)";
+        return;
+    }
+    r.subpixel =
+        "GL_SUBPIXEL_BITS as the driver reports it: softpipe reports the GL 2.1 minimum, 4, "
+        "while its setup (sp_setup.c) walks edges in float32 without snapping, so it is at least "
+        "as precise as it claims and the band takes the claim";
+    r.subtexel =
+        "GL has no query for it; softpipe filters with float32 weights (sp_tex_sample.c), so it "
+        "is at least as precise as the 8 that llvmpipe and lavapipe are judged by";
 }
 
 class OsmesaBackend final : public Backend {
@@ -107,7 +106,7 @@ std::optional<Error> OsmesaBackend::start(const std::string& driver) {
 
     // The precision the driver advertises.
     info_.precision = queryFixedFunctionPrecision();
-    info_.precision.reason = precisionReason(driver, info_.precision);
+    stateReasons(driver, info_.precision.reasons);
 
     // The largest buffer a case may ask for.
     GLint viewportDims[2] = {0, 0};

@@ -48,22 +48,23 @@ PrecisionProfile precisionOf(const VulkanContext& context) {
     PrecisionProfile p;
     p.subpixelBits = static_cast<int>(limits.subPixelPrecisionBits);
     p.subtexelBits = static_cast<int>(limits.subTexelPrecisionBits);
+    p.filteredValueBits = 8;
     p.colorBits = 8;
     p.relativeError = 1e-5;
     p.provokingVertex = context.provokingVertexLast() ? PrecisionProfile::ProvokingVertex::last
                                                       : PrecisionProfile::ProvokingVertex::first;
-    p.reason =
-        "subpixel " + std::to_string(p.subpixelBits) +
-        ": VkPhysicalDeviceLimits::subPixelPrecisionBits; subtexel " +
-        std::to_string(p.subtexelBits) +
-        ": VkPhysicalDeviceLimits::subTexelPrecisionBits; color 8: the R8G8B8A8_UNORM color "
-        "attachment; relative error 1e-5: GL 2.1 section 2.1.1's allowance, which the shaders' "
-        "float32 arithmetic meets; provoking vertex " +
-        (context.provokingVertexLast()
-             ? std::string("last (GL's): VK_EXT_provoking_vertex with "
-                           "VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT")
-             : std::string("first: the device lacks VK_EXT_provoking_vertex's "
-                           "provokingVertexLast, so flat shading takes Vulkan's first vertex"));
+    p.reasons.subpixel = "VkPhysicalDeviceLimits::subPixelPrecisionBits";
+    p.reasons.subtexel =
+        "VkPhysicalDeviceLimits::subTexelPrecisionBits (\"the number of fraction bits "
+        "retained\" by frac in the Unnormalized Texel Coordinate Operations)";
+    p.reasons.filteredValue = filteredValueReason(p.filteredValueBits);
+    p.reasons.color = "the R8G8B8A8_UNORM color attachment";
+    p.reasons.relativeError =
+        relativeErrorReason() + ", GL's allowance, which the shaders' float32 arithmetic meets";
+    p.reasons.provokingVertex =
+        context.provokingVertexLast()
+            ? "GL's last: VK_EXT_provoking_vertex with VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT"
+            : "Vulkan's first: the device lacks VK_EXT_provoking_vertex's provokingVertexLast";
     return p;
 }
 

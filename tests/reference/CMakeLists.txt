@@ -10,7 +10,10 @@ add_executable(test_reference
     test_perturbation.cpp
     test_raster.cpp
     test_robustness.cpp
+    test_exact_unorm.cpp
+    test_procedural_texels.cpp
     test_texture.cpp
+    test_texture_filtered_value.cpp
     test_vertex_stage.cpp
     test_analytic.cpp
 )

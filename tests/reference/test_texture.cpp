@@ -217,7 +217,7 @@ TEST(SampleTextureBand, ContainsTheNominalValue) {
             for (int k = 0; k < 500; ++k) {
                 const double s = coord(random), t = coord(random);
                 const TexelBand band =
-                    sampleTextureBand(tex, s, t, error(random), error(random), 0.5, 8);
+                    sampleTextureBand(tex, s, t, error(random), error(random), 0.5, {8, 0});
                 EXPECT_TRUE(contains(band, sampleTexture(tex, s, t, 0.5))) << s << ", " << t;
             }
         }
@@ -233,7 +233,7 @@ TEST(SampleTextureBand, HoldsPerturbedAndQuantizedSamples) {
         const Texture tex = twoByTwo(TextureFilter::linear, wrap);
         for (int k = 0; k < 2000; ++k) {
             const double s = coord(random), t = coord(random);
-            const TexelBand band = sampleTextureBand(tex, s, t, sError, tError, 0.5, 8);
+            const TexelBand band = sampleTextureBand(tex, s, t, sError, tError, 0.5, {8, 0});
             const double sd = s + sError * unitRandom(random), td = t + tError * unitRandom(random);
             ASSERT_TRUE(contains(band, sampleTexture(tex, sd, td, 0.5)));
             // Quantize x = u - 1/2 to 8 fraction bits, both ways, and blend by hand.
@@ -284,8 +284,8 @@ TexelBand quantizedBlend(double a, double b, double q) {
 TEST(SampleTextureBand, WidensAsSubtexelBitsFall) {
     const Texture tex = twoByTwo(TextureFilter::linear, TextureWrap::clampToEdge);
     const double s = (0.5 + 0.3) / 2, t = 0.25;  // u - 1/2 = 0.3, v - 1/2 = 0
-    const TexelBand fine = sampleTextureBand(tex, s, t, 0.0, 0.0, 0.5, 8);
-    const TexelBand coarse = sampleTextureBand(tex, s, t, 0.0, 0.0, 0.5, 4);
+    const TexelBand fine = sampleTextureBand(tex, s, t, 0.0, 0.0, 0.5, {8, 0});
+    const TexelBand coarse = sampleTextureBand(tex, s, t, 0.0, 0.0, 0.5, {4, 0});
     EXPECT_FALSE(fine.ambiguous);
     EXPECT_FALSE(coarse.ambiguous);
     EXPECT_TRUE(contains(fine, blend(0.3, 0.0)));
@@ -306,13 +306,13 @@ TEST(SampleTextureBand, WidensAsSubtexelBitsFall) {
 // texels) may take either texel: ambiguous, both in the hull. Far from it, one texel exactly.
 TEST(SampleTextureBand, NearestNearABoundaryIsAmbiguous) {
     const Texture tex = twoByTwo(TextureFilter::nearest, TextureWrap::repeat);
-    const TexelBand edge = sampleTextureBand(tex, 0.498, 0.25, 0.0025, 0.0, 0.5, 8);
+    const TexelBand edge = sampleTextureBand(tex, 0.498, 0.25, 0.0025, 0.0, 0.5, {8, 0});
     EXPECT_TRUE(edge.ambiguous);
     EXPECT_TRUE(contains(edge, unit(kT00), 0.0));
     EXPECT_TRUE(contains(edge, unit(kT10), 0.0));
     EXPECT_FALSE(contains(edge, unit(kT01), 0.0));  // row 1 is beyond t's error
 
-    const TexelBand center = sampleTextureBand(tex, 0.25, 0.25, 0.0025, 0.0025, 0.5, 8);
+    const TexelBand center = sampleTextureBand(tex, 0.25, 0.25, 0.0025, 0.0025, 0.5, {8, 0});
     EXPECT_FALSE(center.ambiguous);
     EXPECT_TRUE(near(center.lo, unit(kT00)));
     EXPECT_TRUE(near(center.hi, unit(kT00)));
@@ -322,8 +322,8 @@ TEST(SampleTextureBand, NearestNearABoundaryIsAmbiguous) {
 // and the band is the texel give or take the weight quantization toward its neighbours.
 TEST(SampleTextureBand, LinearBreakpoints) {
     const Texture tex = twoByTwo(TextureFilter::linear, TextureWrap::repeat);
-    EXPECT_TRUE(sampleTextureBand(tex, 0.25, 0.3, 0.01, 0.0, 0.5, 8).ambiguous);
-    const TexelBand center = sampleTextureBand(tex, 0.25, 0.25, 0.0, 0.0, 0.5, 8);
+    EXPECT_TRUE(sampleTextureBand(tex, 0.25, 0.3, 0.01, 0.0, 0.5, {8, 0}).ambiguous);
+    const TexelBand center = sampleTextureBand(tex, 0.25, 0.25, 0.0, 0.0, 0.5, {8, 0});
     EXPECT_FALSE(center.ambiguous);
     EXPECT_TRUE(contains(center, unit(kT00), 0.0));
     EXPECT_LE(width(center), 255.0 / 256 / 255 * 2 + 1e-12);
@@ -339,17 +339,18 @@ TEST(SampleTextureBand, HugeOrInvalidInputsGiveTheHullOfAllTexels) {
             const Texture tex = twoByTwo(filter, wrap);
             const double nan = std::nan("");
             const double inf = std::numeric_limits<double>::infinity();
-            for (const TexelBand& band : {sampleTextureBand(tex, 0.3, 0.3, 50.0, 50.0, 0.5, 8),
-                                          sampleTextureBand(tex, 0.3, 0.3, 1e300, 1e300, 0.5, 8),
-                                          sampleTextureBand(tex, nan, inf, 0.0, 0.0, 0.5, 8),
-                                          sampleTextureBand(tex, 0.3, 0.3, inf, nan, 0.5, 8),
-                                          sampleTextureBand(tex, 0.3, 0.3, nan, nan, nan, 8)}) {
+            for (const TexelBand& band :
+                 {sampleTextureBand(tex, 0.3, 0.3, 50.0, 50.0, 0.5, {8, 0}),
+                  sampleTextureBand(tex, 0.3, 0.3, 1e300, 1e300, 0.5, {8, 0}),
+                  sampleTextureBand(tex, nan, inf, 0.0, 0.0, 0.5, {8, 0}),
+                  sampleTextureBand(tex, 0.3, 0.3, inf, nan, 0.5, {8, 0}),
+                  sampleTextureBand(tex, 0.3, 0.3, nan, nan, nan, {8, 0})}) {
                 EXPECT_TRUE(band.ambiguous);
                 EXPECT_TRUE(near(band.lo, lo));
                 EXPECT_TRUE(near(band.hi, hi));
             }
             // One axis unknown: every texel along it, the other axis as given.
-            const TexelBand row = sampleTextureBand(tex, nan, 0.1, 0.0, 0.0, 0.5, 8);
+            const TexelBand row = sampleTextureBand(tex, nan, 0.1, 0.0, 0.0, 0.5, {8, 0});
             EXPECT_TRUE(row.ambiguous);
             EXPECT_TRUE(contains(row, unit(kT00), 0.0));
             EXPECT_TRUE(contains(row, unit(kT10), 0.0));
@@ -358,7 +359,7 @@ TEST(SampleTextureBand, HugeOrInvalidInputsGiveTheHullOfAllTexels) {
             }
             for (double s : {1e4 + 0.3, -1e4 - 0.7, 1e300})
                 for (double e : {0.0, 1e-3}) {
-                    const TexelBand band = sampleTextureBand(tex, s, s, e, e, 0.5, 8);
+                    const TexelBand band = sampleTextureBand(tex, s, s, e, e, 0.5, {8, 0});
                     for (int ch = 0; ch < 4; ++ch) {
                         EXPECT_FALSE(std::isnan(band.lo[ch]));
                         EXPECT_LE(band.lo[ch], band.hi[ch]);
@@ -374,13 +375,13 @@ TEST(SampleTextureBand, EitherFilterNearTheSwitchOver) {
     Texture tex = twoByTwo(TextureFilter::linear, TextureWrap::repeat);
     tex.minFilter = TextureFilter::nearest;
     const double s = 0.5, t = 0.25;  // LINEAR: mean of T00, T10; NEAREST: T10
-    const TexelBand both = sampleTextureBand(tex, s, t, 0.0, 0.0, 0.75, 8);
+    const TexelBand both = sampleTextureBand(tex, s, t, 0.0, 0.0, 0.75, {8, 0});
     EXPECT_TRUE(both.ambiguous);
     EXPECT_TRUE(contains(both, blend(0.5, 0.0)));
     EXPECT_TRUE(contains(both, unit(kT10)));
-    const TexelBand magnified = sampleTextureBand(tex, 0.25, 0.25, 0.0, 0.0, 0.25, 8);
+    const TexelBand magnified = sampleTextureBand(tex, 0.25, 0.25, 0.0, 0.0, 0.25, {8, 0});
     EXPECT_FALSE(magnified.ambiguous);
-    const TexelBand minified = sampleTextureBand(tex, 0.25, 0.25, 0.0, 0.0, 4.0, 8);
+    const TexelBand minified = sampleTextureBand(tex, 0.25, 0.25, 0.0, 0.0, 4.0, {8, 0});
     EXPECT_FALSE(minified.ambiguous);
     EXPECT_TRUE(near(minified.lo, unit(kT00)));
     EXPECT_TRUE(near(minified.hi, unit(kT00)));
@@ -440,72 +441,7 @@ TEST(PaddedRows, RowsStartAtMultiplesOfTheAlignment) {
     EXPECT_EQ(paddedRows(wide.image, 8).size(), 16u);
 }
 
-// --- Procedural texels.
-
-std::uint8_t byte(double v) {
-    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
-}
-
-// Texel i of a 5-wide, 2-square checker: floor(2 i / 5) = 0, 0, 0, 1, 1.
-TEST(GenerateTexels, Checker) {
-    Texture tex;
-    tex.width = 5;
-    tex.height = 4;
-    tex.format = TexelFormat::rgb;
-    tex.source = CheckerImage{2, 2, {0.0, 0.25, 0.5, 1.0}, {1.0, 0.75, 0.0, 0.5}};
-    const TexelImage image = generateTexels(tex);
-    ASSERT_EQ(image.width, 5);
-    ASSERT_EQ(image.height, 4);
-    ASSERT_EQ(image.format, TexelFormat::rgb);
-    ASSERT_EQ(image.texels.size(), 5u * 4u * 3u);
-    const std::array<std::uint8_t, 3> c0 = {0, byte(0.25), byte(0.5)};
-    const std::array<std::uint8_t, 3> c1 = {255, byte(0.75), 0};
-    for (int j = 0; j < 4; ++j)
-        for (int i = 0; i < 5; ++i) {
-            const bool even = ((i >= 3 ? 1 : 0) + (j >= 2 ? 1 : 0)) % 2 == 0;
-            const auto& c = even ? c0 : c1;
-            for (int ch = 0; ch < 3; ++ch)
-                EXPECT_EQ(image.texels[(j * 5 + i) * 3 + ch], c[ch]) << i << ", " << j;
-        }
-
-    tex.format = TexelFormat::rgba;
-    const TexelImage rgba = generateTexels(tex);
-    ASSERT_EQ(rgba.texels.size(), 5u * 4u * 4u);
-    EXPECT_EQ(rgba.texels[3], 255);                          // texel (0, 0): color0's alpha 1
-    EXPECT_EQ(rgba.texels[(0 * 5 + 3) * 4 + 3], byte(0.5));  // texel (3, 0): color1's
-}
-
-// Gradient: x = i / (w - 1), y = j / (h - 1), the corners blended bilinearly.
-TEST(GenerateTexels, Gradient) {
-    Texture tex;
-    tex.width = 3;
-    tex.height = 2;
-    tex.format = TexelFormat::rgba;
-    GradientImage g;
-    g.bottomLeft = {0.0, 0.0, 0.0, 1.0};
-    g.bottomRight = {1.0, 0.0, 0.0, 1.0};
-    g.topLeft = {0.0, 1.0, 0.0, 1.0};
-    g.topRight = {1.0, 1.0, 0.6, 0.2};
-    tex.source = g;
-    const TexelImage image = generateTexels(tex);
-    ASSERT_EQ(image.texels.size(), 3u * 2u * 4u);
-    auto at = [&](int i, int j, int ch) { return image.texels[(j * 3 + i) * 4 + ch]; };
-    EXPECT_EQ(at(0, 0, 0), 0);
-    EXPECT_EQ(at(1, 0, 0), byte(0.5));  // 127.5 -> 128
-    EXPECT_EQ(at(2, 0, 0), 255);
-    EXPECT_EQ(at(0, 1, 1), 255);
-    EXPECT_EQ(at(1, 1, 2), byte(0.5 * 0.6));
-    EXPECT_EQ(at(1, 1, 3), byte(0.5 * 1.0 + 0.5 * 0.2));
-    EXPECT_EQ(at(2, 1, 3), byte(0.2));
-
-    // A size of 1 uses weight 0: the bottom-left corner.
-    tex.width = 1;
-    tex.height = 1;
-    tex.format = TexelFormat::rgb;
-    const TexelImage single = generateTexels(tex);
-    ASSERT_EQ(single.texels.size(), 3u);
-    EXPECT_EQ(single.texels[0], 0);
-}
+// --- Procedural texels (the values: test_procedural_texels.cpp).
 
 TEST(GenerateTexels, FileSourcesAndEmptySizesGiveNoTexels) {
     Texture tex;
@@ -516,7 +452,7 @@ TEST(GenerateTexels, FileSourcesAndEmptySizesGiveNoTexels) {
     EXPECT_TRUE(generateTexels(tex).texels.empty());
     Texture empty;
     EXPECT_TRUE(near(sampleTexture(empty, 0.5, 0.5, 1.0), {0.0, 0.0, 0.0, 1.0}));
-    const TexelBand band = sampleTextureBand(empty, 0.5, 0.5, 0.1, 0.1, 1.0, 8);
+    const TexelBand band = sampleTextureBand(empty, 0.5, 0.5, 0.1, 0.1, 1.0, {8, 0});
     EXPECT_TRUE(near(band.lo, {0.0, 0.0, 0.0, 1.0}));
 }
 

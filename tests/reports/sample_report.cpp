@@ -62,7 +62,8 @@ RunReport sampleReport() {
     gl.driver = "llvmpipe";
     gl.renderer = "llvmpipe (LLVM 15.0.6, 256 bits)";
     gl.version = "4.5 (Compatibility Profile) Mesa 22.3.6";
-    gl.precision.reason = "Mesa llvmpipe: 8 subpixel bits, 8 subtexel bits (documented)";
+    gl.precision.reasons.subpixel = "Mesa llvmpipe (documented)";
+    gl.precision.reasons.filteredValue = "the format's";
     BackendInfo vk;
     vk.name = "vk-lavapipe";
     vk.api = "vulkan";
@@ -73,7 +74,8 @@ RunReport sampleReport() {
     vk.precision.subtexelBits = 6;
     vk.precision.colorBits = 8;
     vk.precision.relativeError = 2e-5;
-    vk.precision.reason = "VkPhysicalDeviceLimits";
+    vk.precision.filteredValueBits = 0;
+    vk.precision.reasons.subpixel = "VkPhysicalDeviceLimits";
     report.backends = {gl, vk};
     report.skippedBackends = {{"gl-zink", "EGL: no device with \"zink\" <here>"}};
     report.caseErrors = {{"cases/bad/oops.toml", "cases/bad/oops.toml:3:7: unknown key 'colour'"},

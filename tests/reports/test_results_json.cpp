@@ -43,17 +43,27 @@ TEST(ResultsJson, BackendsCarryTheirPrecisionProfileAndItsReason) {
     Json doc = parsed(sampleReport());
     ASSERT_EQ(doc["backends"].size(), 2u);
     const Json& gl = doc["backends"][0];
-    EXPECT_EQ(keys(gl), (std::set<std::string>{"name", "api", "driver", "renderer", "version",
-                                               "precision", "precision_reason", "paths"}));
+    EXPECT_EQ(keys(gl),
+              (std::set<std::string>{"name", "api", "driver", "renderer", "version", "precision",
+                                     "precision_reason", "precision_reasons", "paths"}));
     EXPECT_EQ(gl["name"], "gl-llvmpipe");
     EXPECT_EQ(gl["api"], "opengl");
     EXPECT_EQ(gl["driver"], "llvmpipe");
     EXPECT_EQ(gl["renderer"], "llvmpipe (LLVM 15.0.6, 256 bits)");
     EXPECT_EQ(gl["version"], "4.5 (Compatibility Profile) Mesa 22.3.6");
+    // Each number with its reason, one clause each; a number without a reason is left out.
     EXPECT_EQ(gl["precision_reason"],
-              "Mesa llvmpipe: 8 subpixel bits, 8 subtexel bits (documented)");
-    EXPECT_EQ(keys(gl["precision"]), (std::set<std::string>{"subpixel_bits", "subtexel_bits",
-                                                            "color_bits", "relative_error"}));
+              "subpixel bits 8: Mesa llvmpipe (documented); filtered value bits 8: the format's");
+    EXPECT_EQ(gl["precision_reasons"]["subpixel_bits"], "Mesa llvmpipe (documented)");
+    EXPECT_EQ(gl["precision_reasons"]["filtered_value_bits"], "the format's");
+    EXPECT_EQ(gl["precision_reasons"]["color_bits"], "");
+    EXPECT_EQ(keys(gl["precision_reasons"]),
+              (std::set<std::string>{"subpixel_bits", "subtexel_bits", "filtered_value_bits",
+                                     "color_bits", "relative_error", "provoking_vertex"}));
+    EXPECT_EQ(keys(gl["precision"]),
+              (std::set<std::string>{"subpixel_bits", "subtexel_bits", "filtered_value_bits",
+                                     "color_bits", "relative_error"}));
+    EXPECT_EQ(gl["precision"]["filtered_value_bits"], 8);
     const Json& vk = doc["backends"][1];
     EXPECT_EQ(vk["name"], "vk-lavapipe");
     EXPECT_EQ(vk["renderer"], "llvmpipe <LLVM> & co");  // JSON needs no markup escaping
@@ -187,6 +197,8 @@ TEST(ResultsJson, ReadsBackWhatItWrote) {
     EXPECT_EQ(read->results[1].worst.cause, Cause::color);
     EXPECT_EQ(read->results[1].worst.lo[0], 0.49f);
     EXPECT_EQ(read->backends[1].precision.subtexelBits, 6);
+    EXPECT_EQ(read->backends[1].precision.filteredValueBits, 0);
+    EXPECT_EQ(read->backends[1].precision.reasons.subpixel, "VkPhysicalDeviceLimits");
     EXPECT_EQ(read->skippedBackends[0].reason, report.skippedBackends[0].reason);
     ASSERT_EQ(read->artefacts.size(), report.artefacts.size());
     EXPECT_EQ(read->artefacts[1].notExpressible, report.artefacts[1].notExpressible);

@@ -194,7 +194,13 @@ TEST_P(GlDriver, DescribesTheRequestedDriver) {
     EXPECT_EQ(info.precision.subtexelBits, 8);
     EXPECT_EQ(info.precision.colorBits, 8);
     EXPECT_EQ(info.precision.relativeError, 1e-5);
-    EXPECT_NE(info.precision.reason.find("GL_SUBPIXEL_BITS"), std::string::npos);
+    EXPECT_EQ(info.precision.filteredValueBits, 8);
+    const PrecisionProfile::Reasons& r = info.precision.reasons;
+    EXPECT_NE(r.subpixel.find("GL_SUBPIXEL_BITS"), std::string::npos) << r.subpixel;
+    for (const std::string* reason :
+         {&r.subtexel, &r.filteredValue, &r.color, &r.relativeError, &r.provokingVertex})
+        EXPECT_FALSE(reason->empty());
+    EXPECT_NE(r.filteredValue.find("2.1.1"), std::string::npos) << r.filteredValue;
     EXPECT_EQ(backend_->unsupportedReason(Case{}), std::nullopt);
 }
 
@@ -444,8 +450,8 @@ TEST_P(GlDriver, LinearMagnificationIsBilinear) {
                     maxError = std::max(maxError, std::abs(p[ch] - expected[ch]));
                 EXPECT_TRUE(pixelsNear(image, x, x + 1, size - 1 - y, size - y, expected, 2.0));
 
-                const TexelBand band =
-                    sampleTextureBand(tex, u / 2, v / 2, coordError, coordError, 2.0 / size, 8);
+                const TexelBand band = sampleTextureBand(tex, u / 2, v / 2, coordError, coordError,
+                                                         2.0 / size, {8, 0});
                 for (int ch = 0; ch < 4; ++ch)
                     if (p[ch] < std::floor(band.lo[ch] * 255 - 1e-9) ||
                         p[ch] > std::ceil(band.hi[ch] * 255 + 1e-9))

@@ -60,7 +60,12 @@ TEST_F(VulkanTest, DeviceIsLlvmpipe) {
     EXPECT_NE(info.renderer.find("llvmpipe"), std::string::npos) << info.renderer;
     EXPECT_GE(info.precision.subpixelBits, 4);
     EXPECT_EQ(info.precision.colorBits, 8);
-    EXPECT_FALSE(info.precision.reason.empty());
+    EXPECT_EQ(info.precision.filteredValueBits, 8);
+    const PrecisionProfile::Reasons& r = info.precision.reasons;
+    for (const std::string* reason : {&r.subpixel, &r.subtexel, &r.filteredValue, &r.color,
+                                      &r.relativeError, &r.provokingVertex})
+        EXPECT_FALSE(reason->empty());
+    EXPECT_NE(r.subtexel.find("subTexelPrecisionBits"), std::string::npos) << r.subtexel;
 }
 
 TEST_F(VulkanTest, UnlitQuadIsTheExactColor) {
@@ -111,7 +116,7 @@ TEST_F(VulkanTest, FlatShadingTakesTheProvokingVertex) {
     else
         expectPixel(image, 3, 12, 255, 0, 0, 255);
     // lavapipe has VK_EXT_provoking_vertex: GL's last vertex.
-    EXPECT_TRUE(last) << backend_->describe().precision.reason;
+    EXPECT_TRUE(last) << backend_->describe().precision.reasons.provokingVertex;
 }
 
 TEST_F(VulkanTest, TexturedQuadNearest2x2IsExact) {
