@@ -10,3 +10,9 @@ add_executable(test_negative_cases test_negative_cases.cpp)
 target_link_libraries(test_negative_cases PRIVATE shadecheck_image_io GTest::gtest_main)
 target_compile_definitions(test_negative_cases PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shadecheck_discover_tests(test_negative_cases LABELS unit)
+
+# How much the filtered-value term widens the catalogue's bands (docs/design.md, "The band").
+add_executable(test_band_width test_band_width.cpp)
+target_link_libraries(test_band_width PRIVATE shadecheck_image_io GTest::gtest_main)
+target_compile_definitions(test_band_width PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+shadecheck_discover_tests(test_band_width LABELS unit)
