@@ -3,6 +3,7 @@ add_executable(test_reference
     test_case_parser.cpp
     test_fragment.cpp
     test_geometry.cpp
+    test_geometry_conventions.cpp
     test_interval.cpp
     test_judge.cpp
     test_lighting.cpp
