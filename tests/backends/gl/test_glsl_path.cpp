@@ -93,15 +93,14 @@ TEST_P(GlslDriver, PhongShadingWithinTheBand) {
     expectGlslPasses("shading/torus_phong");
 }
 
-// A tangent-space normal map under Phong shading: the suite's case with the map sampled
-// NEAREST, so that each pixel's normal is one texel's exactly on every driver. Under the
-// case's LINEAR filter llvmpipe's (and so zink's and lavapipe's) filtered texels are not
-// c/255 to float precision, and a few highlight pixels leave the band (a driver finding,
-// docs/design.md); softpipe passes the case as it is.
+// A tangent-space normal map under Phong shading, as the suite's case has it (LINEAR) and
+// sampled NEAREST, so that each pixel's normal is one texel's exactly. Under LINEAR llvmpipe's
+// (and so zink's and lavapipe's) AoS sampler returns the filtered value rounded to 8 bits,
+// which the band allows (PrecisionProfile::filteredValueBits) and the normal map amplifies.
 TEST_P(GlslDriver, NormalMapWithinTheBand) {
     Case c = suiteCase("shading/phong_normal_map");
     ASSERT_TRUE(c.objects.at(0).normalMap.has_value());
-    if (GetParam() == "softpipe") expectGlslPasses(c);
+    expectGlslPasses(c);
     c.objects[0].normalMap->minFilter = TextureFilter::nearest;
     c.objects[0].normalMap->magFilter = TextureFilter::nearest;
     expectGlslPasses(c);
