@@ -50,8 +50,8 @@ std::string filteredValueReason(int bits) {
 }
 
 std::string relativeErrorReason() {
-    return "GL 2.1 section 2.1.1 (results \"accurate to about 1 part in 10^5\"), which float32 "
-           "arithmetic meets";
+    return "GL 2.1 section 2.1.1 (results \"accurate to about 1 part in 10^5\"), which the "
+           "driver's float32 arithmetic meets";
 }
 
 PrecisionProfile::Reasons nominalReasons() {

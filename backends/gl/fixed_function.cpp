@@ -380,9 +380,7 @@ PrecisionProfile queryFixedFunctionPrecision() {
     p.colorBits = std::min({redBits, greenBits, blueBits});
     p.relativeError = 1e-5;
     p.reasons.filteredValue = filteredValueReason(p.filteredValueBits);
-    p.reasons.relativeError = relativeErrorReason() +
-                              ", the driver evaluating the vertex "
-                              "pipeline in float32";
+    p.reasons.relativeError = relativeErrorReason();
     p.reasons.provokingVertex =
         "GL's last (GL 2.1 section 2.14.7); the GLSL path asks for it with "
         "glProvokingVertex(GL_LAST_VERTEX_CONVENTION)";

@@ -59,8 +59,7 @@ PrecisionProfile precisionOf(const VulkanContext& context) {
         "retained\" by frac in the Unnormalized Texel Coordinate Operations)";
     p.reasons.filteredValue = filteredValueReason(p.filteredValueBits);
     p.reasons.color = "the R8G8B8A8_UNORM color attachment";
-    p.reasons.relativeError =
-        relativeErrorReason() + ", GL's allowance, which the shaders' float32 arithmetic meets";
+    p.reasons.relativeError = relativeErrorReason();
     p.reasons.provokingVertex =
         context.provokingVertexLast()
             ? "GL's last: VK_EXT_provoking_vertex with VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT"

@@ -9,6 +9,7 @@ add_executable(test_reference
     test_lighting.cpp
     test_parallel.cpp
     test_perturbation.cpp
+    test_precision.cpp
     test_raster.cpp
     test_robustness.cpp
     test_exact_unorm.cpp
