@@ -105,7 +105,8 @@ TEST(HtmlReport, ShowsSummaryMatrixBackendsAndCaseErrors) {
     EXPECT_NE(html.find("cases/bad/oops.toml:3:7: unknown key &#39;colour&#39;"),
               std::string::npos);
     EXPECT_NE(html.find("4.5 (Compatibility Profile) Mesa 22.3.6"), std::string::npos);
-    EXPECT_NE(html.find("Mesa llvmpipe: 8 subpixel bits, 8 subtexel bits (documented)"),
+    EXPECT_NE(html.find("subpixel bits 8: Mesa llvmpipe (documented); filtered value bits 8: "
+                        "the format&#39;s"),
               std::string::npos);
     EXPECT_NE(html.find("VkPhysicalDeviceLimits"), std::string::npos);
     EXPECT_NE(html.find("7 unexpected"), std::string::npos);  // 5 results + 2 case files
