@@ -3,6 +3,7 @@
 #include <cmath>
 #include <exception>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 namespace shadecheck {
 namespace {
@@ -13,6 +14,16 @@ using ProvokingVertex = PrecisionProfile::ProvokingVertex;
 const char* provokingVertexName(ProvokingVertex v) {
     return v == ProvokingVertex::first ? "first" : "last";
 }
+
+// PrecisionProfile::Reasons, keyed by the number each explains.
+constexpr std::pair<const char*, std::string PrecisionProfile::Reasons::*> kReasonKeys[] = {
+    {"subpixel_bits", &PrecisionProfile::Reasons::subpixel},
+    {"subtexel_bits", &PrecisionProfile::Reasons::subtexel},
+    {"filtered_value_bits", &PrecisionProfile::Reasons::filteredValue},
+    {"color_bits", &PrecisionProfile::Reasons::color},
+    {"relative_error", &PrecisionProfile::Reasons::relativeError},
+    {"provoking_vertex", &PrecisionProfile::Reasons::provokingVertex},
+};
 
 Json number(double value) {
     return std::isfinite(value) ? Json(value) : Json(nullptr);
@@ -36,10 +47,14 @@ Json backendInfoToJson(const BackendInfo& info) {
     j["version"] = info.version;
     j["precision"] = {{"subpixel_bits", p.subpixelBits},
                       {"subtexel_bits", p.subtexelBits},
+                      {"filtered_value_bits", p.filteredValueBits},
                       {"color_bits", p.colorBits},
                       {"relative_error", number(p.relativeError)},
                       {"provoking_vertex", provokingVertexName(p.provokingVertex)}};
-    j["precision_reason"] = p.reason;
+    j["precision_reason"] = precisionReason(p);
+    Json reasons = Json::object();
+    for (const auto& [key, field] : kReasonKeys) reasons[key] = p.reasons.*field;
+    j["precision_reasons"] = reasons;
     j["paths"] = info.paths;
     return j;
 }
@@ -58,6 +73,7 @@ Result<BackendInfo> backendInfoFromJson(const Json& j) {
         if (auto precision = j.find("precision"); precision != j.end()) {
             read(*precision, "subpixel_bits", p.subpixelBits);
             read(*precision, "subtexel_bits", p.subtexelBits);
+            read(*precision, "filtered_value_bits", p.filteredValueBits);
             read(*precision, "color_bits", p.colorBits);
             if (auto e = precision->find("relative_error"); e != precision->end())
                 p.relativeError = e->is_null() ? std::nan("") : e->get<double>();
@@ -70,7 +86,9 @@ Result<BackendInfo> backendInfoFromJson(const Json& j) {
                     name == "first" ? ProvokingVertex::first : ProvokingVertex::last;
             }
         }
-        read(j, "precision_reason", p.reason);
+        // precision_reason is the reasons joined (precisionReason): written, not read.
+        if (auto r = j.find("precision_reasons"); r != j.end() && r->is_object())
+            for (const auto& [key, field] : kReasonKeys) read(*r, key, p.reasons.*field);
         read(j, "paths", info.paths);
         return info;
     } catch (const std::exception& e) {

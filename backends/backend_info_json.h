@@ -11,9 +11,12 @@
 namespace shadecheck {
 
 // {name, api, driver, renderer, version,
-//  precision {subpixel_bits, subtexel_bits, color_bits, relative_error (null if not finite),
-//             provoking_vertex ("last" or "first")},
-//  precision_reason, paths[]}, in this key order.
+//  precision {subpixel_bits, subtexel_bits, filtered_value_bits, color_bits,
+//             relative_error (null if not finite), provoking_vertex ("last" or "first")},
+//  precision_reason (every number with its reason, one text: precisionReason),
+//  precision_reasons {subpixel_bits, subtexel_bits, filtered_value_bits, color_bits,
+//             relative_error, provoking_vertex}: the reason of each,
+//  paths[]}, in this key order.
 nlohmann::ordered_json backendInfoToJson(const BackendInfo& info);
 
 // Reads what backendInfoToJson wrote. Only "name" is required: a key an older writer did not

@@ -46,10 +46,10 @@ Status verdict(const Case& c, bool inBand) {
     return inBand ? Status::pass : Status::fail;
 }
 
-// The band depends on the whole profile that judges it, but for its reason (text only):
+// The band depends on the whole profile that judges it, but for its reasons (text only):
 // backends whose profiles differ in nothing else share one band.
 PrecisionProfile bandKey(PrecisionProfile p) {
-    p.reason.clear();
+    p.reasons = {};
     return p;
 }
 

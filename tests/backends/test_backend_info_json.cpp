@@ -23,15 +23,23 @@ BackendInfo everyFieldSet() {
     PrecisionProfile& p = info.precision;
     p.subpixelBits = 4;
     p.subtexelBits = 6;
+    p.filteredValueBits = 0;
     p.colorBits = 10;
     p.relativeError = 3e-6;
     p.provokingVertex = ProvokingVertex::first;
-    p.reason = "VkPhysicalDeviceLimits";
+    p.reasons = {"VkPhysicalDeviceLimits::subPixelPrecisionBits",
+                 "VkPhysicalDeviceLimits::subTexelPrecisionBits",
+                 "filtered exactly",
+                 "VK_FORMAT_R8G8B8A8_UNORM",
+                 "GL 2.1 section 2.1.1",
+                 "no VK_EXT_provoking_vertex"};
 
     // A field added to BackendInfo or PrecisionProfile stops these bindings from compiling:
     // set it above, to a value that is not its default, and add it to the codec.
     auto& [name, api, driver, renderer, version, precision, paths] = info;
-    auto& [subpixel, subtexel, color, relativeError, provoking, reason] = info.precision;
+    auto& [subpixel, subtexel, filteredValue, color, relativeError, provoking, reasons] =
+        info.precision;
+    auto& [rSubpixel, rSubtexel, rFilteredValue, rColor, rRelativeError, rProvoking] = reasons;
     const BackendInfo defaults;
     const PrecisionProfile& d = defaults.precision;
     EXPECT_NE(name, defaults.name);
@@ -43,10 +51,13 @@ BackendInfo everyFieldSet() {
     EXPECT_NE(paths, defaults.paths);
     EXPECT_NE(subpixel, d.subpixelBits);
     EXPECT_NE(subtexel, d.subtexelBits);
+    EXPECT_NE(filteredValue, d.filteredValueBits);
     EXPECT_NE(color, d.colorBits);
     EXPECT_NE(relativeError, d.relativeError);
     EXPECT_NE(provoking, d.provokingVertex);
-    EXPECT_NE(reason, d.reason);
+    for (const std::string* r :
+         {&rSubpixel, &rSubtexel, &rFilteredValue, &rColor, &rRelativeError, &rProvoking})
+        EXPECT_NE(*r, std::string());
     return info;
 }
 
@@ -68,7 +79,7 @@ TEST(BackendInfoJson, EqualityMissesNoField) {
     changed.precision.provokingVertex = ProvokingVertex::last;
     EXPECT_NE(changed, info);
     changed = info;
-    changed.precision.reason += ".";
+    changed.precision.reasons.provokingVertex += ".";
     EXPECT_NE(changed, info);
     changed = info;
     changed.paths.pop_back();
@@ -79,14 +90,20 @@ TEST(BackendInfoJson, KeepsTheResultsJsonLayout) {
     Json j = backendInfoToJson(everyFieldSet());
     std::vector<std::string> keys;
     for (const auto& item : j.items()) keys.push_back(item.key());
-    EXPECT_EQ(keys, (std::vector<std::string>{"name", "api", "driver", "renderer", "version",
-                                              "precision", "precision_reason", "paths"}));
+    EXPECT_EQ(keys,
+              (std::vector<std::string>{"name", "api", "driver", "renderer", "version", "precision",
+                                        "precision_reason", "precision_reasons", "paths"}));
     EXPECT_EQ(j["precision"], (Json{{"subpixel_bits", 4},
                                     {"subtexel_bits", 6},
+                                    {"filtered_value_bits", 0},
                                     {"color_bits", 10},
                                     {"relative_error", 3e-6},
                                     {"provoking_vertex", "first"}}));
-    EXPECT_EQ(j["precision_reason"], "VkPhysicalDeviceLimits");
+    EXPECT_EQ(j["precision_reasons"]["subpixel_bits"],
+              "VkPhysicalDeviceLimits::subPixelPrecisionBits");
+    EXPECT_EQ(j["precision_reasons"]["provoking_vertex"], "no VK_EXT_provoking_vertex");
+    EXPECT_NE(j["precision_reason"].get<std::string>().find("no VK_EXT_provoking_vertex"),
+              std::string::npos);
     EXPECT_EQ(j["paths"], (Json{"glsl", "cpu"}));
     BackendInfo last = everyFieldSet();
     last.precision.provokingVertex = ProvokingVertex::last;

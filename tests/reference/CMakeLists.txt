@@ -3,14 +3,19 @@ add_executable(test_reference
     test_case_parser.cpp
     test_fragment.cpp
     test_geometry.cpp
+    test_geometry_conventions.cpp
     test_interval.cpp
     test_judge.cpp
     test_lighting.cpp
     test_parallel.cpp
     test_perturbation.cpp
+    test_precision.cpp
     test_raster.cpp
     test_robustness.cpp
+    test_exact_unorm.cpp
+    test_procedural_texels.cpp
     test_texture.cpp
+    test_texture_filtered_value.cpp
     test_vertex_stage.cpp
     test_analytic.cpp
     test_differential.cpp

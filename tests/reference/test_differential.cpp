@@ -323,10 +323,11 @@ TEST(Differential, TextureFilterInFloat32LiesInTheBandAndTheNominalMatchesLongDo
         in.rho = inputs.uniform(0.05, 4);
         const Texture& tex = in.texture;
         // The coordinate error: one operation's worth of GL's 1 part in 10^5 (the suite's
-        // fragment stage allows eight), and the weights at kSubtexelBits.
-        const TexelBand band =
-            sampleTextureBand(tex, in.s, in.t, kRelativeError * (std::abs(in.s) + 1.0),
-                              kRelativeError * (std::abs(in.t) + 1.0), in.rho, kSubtexelBits);
+        // fragment stage allows eight), the weights at kSubtexelBits, the value unrounded (a float
+        // filter: the strictest band).
+        const TexelBand band = sampleTextureBand(
+            tex, in.s, in.t, kRelativeError * (std::abs(in.s) + 1.0),
+            kRelativeError * (std::abs(in.t) + 1.0), in.rho, FilterPrecision{kSubtexelBits, 0});
         const Rgba nominal = sampleTexture(tex, in.s, in.t, in.rho);
         const auto f = shader_order::sample<float>(
             tex, static_cast<float>(in.s), static_cast<float>(in.t), static_cast<float>(in.rho));

@@ -48,7 +48,7 @@ class FirstVertexBackend final : public Backend {
         info_.api = "test";
         info_.paths = {"cpu"};
         info_.precision.provokingVertex = ProvokingVertex::first;
-        info_.precision.reason = "a test backend without VK_EXT_provoking_vertex";
+        info_.precision.reasons.provokingVertex = "a test backend without VK_EXT_provoking_vertex";
     }
     const BackendInfo& describe() const override { return info_; }
     std::optional<std::string> unsupportedReason(const Case&, const std::string&) const override {
