@@ -4,6 +4,31 @@
 
 namespace shadecheck {
 
+const std::vector<std::pair<std::string, DepthFunc>>& depthFuncNames() {
+    static const std::vector<std::pair<std::string, DepthFunc>> names = {
+        {"never", DepthFunc::never},     {"less", DepthFunc::less},
+        {"equal", DepthFunc::equal},     {"lequal", DepthFunc::lequal},
+        {"greater", DepthFunc::greater}, {"notequal", DepthFunc::notequal},
+        {"gequal", DepthFunc::gequal},   {"always", DepthFunc::always}};
+    return names;
+}
+
+const std::vector<std::pair<std::string, FrontFace>>& frontFaceNames() {
+    static const std::vector<std::pair<std::string, FrontFace>> names = {{"ccw", FrontFace::ccw},
+                                                                         {"cw", FrontFace::cw}};
+    return names;
+}
+
+const char* nameOf(DepthFunc f) {
+    for (const auto& [name, value] : depthFuncNames())
+        if (value == f) return name.c_str();
+    return "?";
+}
+
+const char* nameOf(FrontFace f) {
+    return f == FrontFace::ccw ? "ccw" : "cw";
+}
+
 Light Light::defaults(int index) {
     // GL 2.1 table 2.10: light 0 is white, the others black.
     Light l;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -186,9 +187,25 @@ struct Object {
     std::optional<Texture> normalMap;  // phong only: tangent-space normals, RGB = (n + 1) / 2
 };
 
+// glDepthFunc (GL 2.1 section 4.1.6), Vulkan's VkCompareOp: a fragment passes when its depth
+// compares so with the stored depth.
+enum class DepthFunc { never, less, equal, lequal, greater, notequal, gequal, always };
+
+// glFrontFace (section 2.14.1): which winding in window coordinates is the front face. It
+// decides which side two-sided lighting lights (the suite never culls).
+enum class FrontFace { ccw, cw };
+
+// The case file's names of these (docs/cases.md), shared by the parser and [perturb].
+const std::vector<std::pair<std::string, DepthFunc>>& depthFuncNames();
+const std::vector<std::pair<std::string, FrontFace>>& frontFaceNames();
+const char* nameOf(DepthFunc f);
+const char* nameOf(FrontFace f);
+
 struct RenderState {
     bool lighting = false;
     bool depthTest = false;
+    DepthFunc depthFunc = DepthFunc::less;
+    FrontFace frontFace = FrontFace::ccw;
     ShadeModel shadeModel = ShadeModel::smooth;
     TexcoordInterpolation texcoordInterpolation = TexcoordInterpolation::perspective;
     SpecularModel specularModel = SpecularModel::blinnPhong;
@@ -201,9 +218,10 @@ enum class Expectation { pass, fail };
 // One entry of a negative case's [perturb] table: the driver draws the case as written, the
 // reference is rendered with this parameter changed (reference/perturbation.h lists the keys).
 struct Perturbation {
-    std::string key;                          // "objects.0.material.shininess", "provoking_vertex"
-    std::variant<double, std::string> value;  // a number, or a name ("nearest", "first")
-    std::string where;                        // "file:line:col" of the entry, for messages
+    std::string key;  // "objects.0.material.shininess", "provoking_vertex"
+    // A number, a name ("nearest", "first"), a truth value, or numbers (a color, a vector).
+    std::variant<double, std::string, bool, std::vector<double>> value;
+    std::string where;  // "file:line:col" of the entry, for messages
 };
 
 struct Case {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -268,6 +269,20 @@ void readCamera(TableReader& r, Camera& cam) {
     r.finish();
 }
 
+// An array of numbers (integers or floats), or nullopt.
+std::optional<std::vector<double>> numbersOf(const toml::array& a) {
+    std::vector<double> v;
+    for (const toml::node& e : a) {
+        if (e.is_integer())
+            v.push_back(static_cast<double>(*e.value<std::int64_t>()));
+        else if (e.is_floating_point() && std::isfinite(*e.value<double>()))
+            v.push_back(*e.value<double>());
+        else
+            return std::nullopt;
+    }
+    return v;
+}
+
 // A negative case's [perturb] table: each key names a parameter (perturbation.h), each
 // value is what the reference renders it with. Checked against the parsed case, so that a
 // bad key or value is reported where it is written.
@@ -292,8 +307,14 @@ void readPerturbations(TableReader& r, Case& c, std::vector<std::string>& errors
             p.value = *node.value<double>();
         else if (node.is_string())
             p.value = *node.value<std::string>();
+        else if (node.is_boolean())
+            p.value = *node.value<bool>();
+        else if (const toml::array* a = node.as_array(); a && numbersOf(*a))
+            p.value = *numbersOf(*a);
         else {
-            errors.push_back(p.where + ": 'perturb." + p.key + "' must be a number or a string" +
+            errors.push_back(p.where + ": 'perturb." + p.key +
+                             "' must be a number, a string, true or false, or an array of "
+                             "numbers" +
                              (node.is_table() ? " (write a dotted key in quotes: \"" + p.key +
                                                     ".<key>\" = value)"
                                               : ""));
@@ -325,10 +346,16 @@ Case readCase(const toml::table& root, const std::string& path, const std::strin
         ir.color("background", c.background);
         ir.finish();
     }
+    std::optional<toml::source_region> frontFaceAt;
     if (const toml::table* t = r.table("render")) {
         TableReader rr(*t, "render", errors, path);
         rr.boolean("lighting", c.render.lighting);
         rr.boolean("depth_test", c.render.depthTest);
+        if (c.render.depthTest)
+            rr.choice<DepthFunc>("depth_func", c.render.depthFunc, depthFuncNames());
+        rr.unused("depth_func", "the depth test is off (render.depth_test = false)");
+        rr.choice<FrontFace>("front_face", c.render.frontFace, frontFaceNames());
+        if (rr.has("front_face")) frontFaceAt = t->get("front_face")->source();
         rr.choice<ShadeModel>("shade_model", c.render.shadeModel,
                               {{"flat", ShadeModel::flat},
                                {"smooth", ShadeModel::smooth},
@@ -395,6 +422,11 @@ Case readCase(const toml::table& root, const std::string& path, const std::strin
     }
     if (c.objects.empty() && errors.empty())
         r.error(root.source(), "a case needs at least one [[objects]] entry");
+    // The suite never culls: the front face matters only to two-sided lighting.
+    if (frontFaceAt && !(c.render.lighting && c.lightModel.twoSide))
+        r.error(*frontFaceAt,
+                "'render.front_face' is unused: the suite never culls, so the front face "
+                "matters only to two-sided lighting (light_model.two_side = true)");
     readPerturbations(r, c, errors);
     r.finish();
     return c;

@@ -3,18 +3,14 @@
 // driver image that still falls inside the band shows that the suite cannot tell the two
 // apart (an unexpected pass); one outside it shows that the change is detected.
 //
-// The keys of a case's [perturb] table (docs/cases.md):
-//   "objects.<i>.material.shininess"        number, [0, 4096]
-//   "objects.<i>.texture.min_filter"        "nearest" or "linear" (also mag_filter)
-//   "lights.<i>.spot_cutoff"                number, [0, 90] or 180
-//   "lights.<i>.spot_exponent"              number, [0, 128]
-//   "lights.<i>.constant_attenuation"       number, >= 0 (also linear_, quadratic_)
-//   "lights.<i>.position_scale"             number, > 0: the position's x, y, z times it
-//   "provoking_vertex"                      "first" or "last": the vertex whose color a
-//                                           flat-shaded triangle takes in the reference
+// The keys of a case's [perturb] table are listed, with their values, in docs/cases.md, and
+// perturbableKeys() names them; docs/coverage.md proves each one matters. A key is a path into
+// the case ("lights.<i>.diffuse", "objects.<i>.texture.wrap_s", "depth_func") or into the
+// API's conventions ("provoking_vertex", "viewport_flip_y"). The values are the case file's.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "band.h"
 #include "case.h"
@@ -23,6 +19,9 @@
 #include "result.h"
 
 namespace shadecheck {
+
+// Every key's pattern, "<i>" standing for an index into the case's lights or objects.
+std::vector<std::string> perturbableKeys();
 
 // Applies one perturbation to a case and to the precision profile that will judge it;
 // returns what changed, "objects.0.material.shininess 32 -> 33", or an Error (an unknown
@@ -37,9 +36,9 @@ PrecisionProfile perturbedPrecision(const Case& c, const PrecisionProfile& preci
 // What the perturbations change, "; "-separated; "" for a case without any.
 std::string perturbationDescription(const Case& c);
 
-// renderReference (raster.h) of the perturbed case and profile; the same as renderReference
-// for a case without perturbations. No perturbable key changes the geometry, so the case's
-// own geometry serves.
+// renderReference (raster.h) of the perturbed case and profile, mirrored top to bottom under
+// viewport_flip_y; the same as renderReference for a case without perturbations. No
+// perturbable key changes the geometry, so the case's own geometry serves.
 BandImage renderPerturbedReference(const Case& c, const SceneGeometry& geometry,
                                    const PrecisionProfile& precision);
 

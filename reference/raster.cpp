@@ -54,6 +54,55 @@ struct EdgeUse {
 
 enum class Pass { findSharedEdges, nominal, band };
 
+// The depth test (GL 2.1 section 4.1.6): whether a fragment at depth z passes against the
+// stored depth.
+bool depthPasses(DepthFunc f, double z, double stored) {
+    switch (f) {
+        case DepthFunc::never:
+            return false;
+        case DepthFunc::less:
+            return z < stored;
+        case DepthFunc::equal:
+            return z == stored;
+        case DepthFunc::lequal:
+            return z <= stored;
+        case DepthFunc::greater:
+            return z > stored;
+        case DepthFunc::notequal:
+            return z != stored;
+        case DepthFunc::gequal:
+            return z >= stored;
+        case DepthFunc::always:
+            return true;
+    }
+    return false;
+}
+
+constexpr double kFar = std::numeric_limits<double>::infinity();
+
+// A fragment's place in the order that decides the visible fragment, for the band: the
+// least key wins. With a depth function that orders depths (LESS, LEQUAL, GREATER, GEQUAL)
+// `order` is the depth (negated for GREATER and GEQUAL) and `tiebreak` the draw order among
+// equal depths (the first drawn wins a strict function, the last a non-strict one); with
+// ALWAYS or the depth test off, the last drawn wins. `exact` marks a depth that is exact: its
+// triangle's window z is constant, so the plane equation (3.5.1) gives that constant.
+struct DepthKey {
+    double order = kFar;
+    double tiebreak = kFar;
+    bool exact = false;
+    bool operator<(const DepthKey& k) const {
+        return order < k.order || (order == k.order && tiebreak < k.tiebreak);
+    }
+    bool operator!=(const DepthKey& k) const { return order != k.order || tiebreak != k.tiebreak; }
+    bool far() const { return order == kFar; }
+};
+
+// EQUAL and NOTEQUAL decide by the depth each earlier fragment left: no order of fragments
+// gives the visible one, so their band is the union of every fragment that may pass.
+bool ordersFragments(const RenderState& r) {
+    return !r.depthTest || (r.depthFunc != DepthFunc::equal && r.depthFunc != DepthFunc::notequal);
+}
+
 // A band of image rows, in GL window coordinates (y up): [begin, end).
 struct Rows {
     int begin = 0;
@@ -66,8 +115,8 @@ class Rasterizer {
         : c_(c),
           fragments_(c, stage.lights, precision),
           band_(c.width, c.height),
-          nearestKey_(band_.size(), kFar),
-          definiteKey_(band_.size(), kFar),
+          storedDepth_(band_.size(), 1.0),
+          definiteKey_(band_.size()),
           anyFragment_(band_.size(), 0) {
         // A vertex may land up to half a subpixel step away in each axis, plus the float
         // error of the transform at this viewport size.
@@ -75,6 +124,7 @@ class Rasterizer {
                          precision.relativeError * std::max(c.width, c.height);
         edgeTolerance_ = 2.0 * positionError_;
         depthTolerance_ = c.render.depthTest ? precision.relativeError : 0.0;
+        ordered_ = ordersFragments(c.render);
         for (std::size_t p = 0; p < band_.size(); ++p)
             for (int k = 0; k < 4; ++k)
                 band_.nominal[p * 4 + k] = band_.lo[p * 4 + k] = band_.hi[p * 4 + k] =
@@ -107,14 +157,17 @@ class Rasterizer {
         std::vector<Vec4d> win;
         for (const ClipVertex* v : poly)
             win.push_back(windowFromClip(v->clip, c_.width, c_.height));
-        // The facing, from the clipped polygon's signed area (2.6), counter-clockwise front.
         double area = 0.0;
         for (std::size_t i = 0; i < win.size(); ++i) {
             const Vec4d& a = win[i];
             const Vec4d& b = win[(i + 1) % win.size()];
             area += a.x * b.y - b.x * a.y;
         }
-        bool front = area > 0.0 || !c_.lightModel.twoSide;
+        // The facing, from the clipped polygon's signed area (2.6.1): counter-clockwise is
+        // front unless glFrontFace says clockwise.
+        bool counterClockwise = area > 0.0, clockwise = area < 0.0;
+        bool front = (c_.render.frontFace == FrontFace::ccw ? counterClockwise : clockwise) ||
+                     !c_.lightModel.twoSide;
         for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
             auto wv = [&](std::size_t k) {
                 return WindowVertex{win[k].x, win[k].y, win[k].z, win[k].w, poly[k]};
@@ -124,9 +177,11 @@ class Rasterizer {
     }
 
     BandImage finish() {
-        // Nothing surely covers an ambiguous pixel: the background may show.
+        // Nothing surely covers an ambiguous pixel: the background may show. Without an
+        // order of fragments (EQUAL, NOTEQUAL), every fragment may fail the test.
         for (std::size_t p = 0; p < band_.size(); ++p)
-            if (band_.coverageAmbiguous[p] && definiteKey_[p] == kFar)
+            if ((band_.coverageAmbiguous[p] || (!ordered_ && anyFragment_[p])) &&
+                definiteKey_[p].far())
                 for (int k = 0; k < 4; ++k) {
                     band_.lo[p * 4 + k] = std::min(band_.lo[p * 4 + k], background(k));
                     band_.hi[p * 4 + k] = std::max(band_.hi[p * 4 + k], background(k));
@@ -135,18 +190,20 @@ class Rasterizer {
     }
 
   private:
-    static constexpr double kFar = std::numeric_limits<double>::infinity();
-
     float background(int k) const {
         const Vec4d& b = c_.background;
         double v = k == 0 ? b.x : k == 1 ? b.y : k == 2 ? b.z : b.w;
         return static_cast<float>(std::clamp(v, 0.0, 1.0));
     }
 
-    // Which fragment wins a pixel: the nearest with the depth test (GL_LESS, the first
-    // drawn on a tie), the last drawn without it.
-    double key(double depth, std::size_t sequence) const {
-        return c_.render.depthTest ? depth : -static_cast<double>(sequence);
+    // The fragment's key in the order that decides the visible fragment (DepthKey).
+    DepthKey key(double depth, bool exact, std::size_t sequence) const {
+        const double n = static_cast<double>(sequence);
+        if (!c_.render.depthTest || c_.render.depthFunc == DepthFunc::always) return {-n, 0.0};
+        const DepthFunc f = c_.render.depthFunc;
+        const bool greater = f == DepthFunc::greater || f == DepthFunc::gequal;
+        const bool strict = f == DepthFunc::less || f == DepthFunc::greater;
+        return {greater ? -depth : depth, strict ? n : -n, exact};
     }
 
     // The edge function of a -> b at p: positive on the left, twice the signed area.
@@ -249,6 +306,7 @@ class Rasterizer {
             auto it = edgeUses_.find(edgeKey(a, b));
             shared[e] = it != edgeUses_.end() && it->second.sealed();
         }
+        const bool exactDepth = v[0].z == v[1].z && v[1].z == v[2].z;
         double margin = edgeTolerance_ + 1.0;
         auto lowest = [&](double a, double b, double c) {
             return std::floor(std::min({a, b, c}) - margin);
@@ -284,35 +342,66 @@ class Rasterizer {
                 }
                 if (!cov.may) continue;
                 double b[3] = {e[0] / area, e[1] / area, e[2] / area};
-                double depth = b[0] * v[0].z + b[1] * v[1].z + b[2] * v[2].z;
-                // The depth test against the cleared 1.0 (GL_LESS), and the depth range.
-                if (c_.render.depthTest && !(depth >= 0.0 && depth < 1.0)) continue;
+                // Window z from the plane through the three vertices (GL 2.1 section
+                // 3.5.1), written from vertex 0, so that a constant z is exactly that
+                // constant and two such triangles at one depth tie exactly.
+                double depth = v[0].z + b[1] * (v[1].z - v[0].z) + b[2] * (v[2].z - v[0].z);
+                if (c_.render.depthTest && !(depth >= 0.0 && depth <= 1.0)) continue;
                 std::size_t p = band_.index(x, c_.height - 1 - y);
                 auto inputs = [&] { return neighbourhood(v, b, area, x, y, object, front); };
-                double k = key(depth, sequence);
                 if (pass_ == Pass::nominal)
-                    nominalFragment(p, k, cov, inputs, object, front);
+                    nominalFragment(p, depth, key(depth, exactDepth, sequence), cov, inputs, object,
+                                    front);
                 else
-                    bandFragment(p, k, cov, inputs(), object, front);
+                    bandFragment(p, depth, key(depth, exactDepth, sequence), cov, inputs(), object,
+                                 front);
             }
     }
 
+    // The fragment passes the depth test against the cleared depth 1.0 (an ordering function
+    // needs nothing more to be a candidate for the visible fragment).
+    bool passesClear(double depth) const {
+        return !c_.render.depthTest || depthPasses(c_.render.depthFunc, depth, 1.0);
+    }
+
+    // The nominal image follows GL in draw order: the depth test against the stored depth,
+    // which a passing fragment replaces (4.1.6, the depth mask open).
     template <class Inputs>
-    void nominalFragment(std::size_t p, double k, const Coverage& cov, Inputs inputs,
-                         const Object& object, bool front) {
-        if (cov.surely) definiteKey_[p] = std::min(definiteKey_[p], k);
-        if (!cov.byRule || !(k < nearestKey_[p])) return;
-        nearestKey_[p] = k;
+    void nominalFragment(std::size_t p, double depth, const DepthKey& k, const Coverage& cov,
+                         Inputs inputs, const Object& object, bool front) {
+        if (cov.surely && ordered_ && passesClear(depth) && k < definiteKey_[p])
+            definiteKey_[p] = k;
+        if (!cov.byRule) return;
+        if (c_.render.depthTest) {
+            if (!depthPasses(c_.render.depthFunc, depth, storedDepth_[p])) return;
+            storedDepth_[p] = depth;
+        }
         Neighbourhood n = inputs();
         Rgba color = fragments_.nominal(object, front, n.f, n.fx, n.fy);
         for (int ch = 0; ch < 4; ++ch) band_.nominal[p * 4 + ch] = static_cast<float>(color[ch]);
     }
 
-    void bandFragment(std::size_t p, double k, const Coverage& cov, const Neighbourhood& n,
-                      const Object& object, bool front) {
+    // Whether a fragment may be the visible one, given the fragment that surely covers the
+    // pixel and wins among those (`definite`): its depth within the relative error of the
+    // winner's, or on the winning side of it. Two exact depths that are equal tie exactly,
+    // and the depth function decides the tie.
+    bool mayBeVisible(double depth, const DepthKey& k, const DepthKey& definite) const {
+        if (!ordered_) {
+            // EQUAL passes only what equals the stored depth, which stays the cleared 1.0.
+            return c_.render.depthFunc == DepthFunc::notequal ||
+                   std::abs(depth - 1.0) <= depthTolerance_;
+        }
+        if (!passesClear(depth)) return false;
+        if (definite.far()) return true;
+        if (k.exact && definite.exact && k.order == definite.order) return !(definite < k);
+        return k.order <= definite.order + depthTolerance_;
+    }
+
+    void bandFragment(std::size_t p, double depth, const DepthKey& k, const Coverage& cov,
+                      const Neighbourhood& n, const Object& object, bool front) {
         // This fragment may be the visible one: it may cover the pixel and nothing that
         // surely covers it is nearer.
-        if (!(k <= definiteKey_[p] + depthTolerance_)) return;
+        if (!mayBeVisible(depth, k, definiteKey_[p])) return;
         FragmentBand fb = fragments_.band(object, front, n.f, n.fx, n.fy, positionError_);
         if (cov.ambiguous) band_.coverageAmbiguous[p] = 1;
         for (int ch = 0; ch < 4; ++ch) {
@@ -342,13 +431,14 @@ class Rasterizer {
     const Case& c_;
     FragmentStage fragments_;
     BandImage band_;
-    std::vector<double> nearestKey_;   // the nominal fragment's key
-    std::vector<double> definiteKey_;  // the nearest surely covering fragment's key
+    std::vector<double> storedDepth_;    // the nominal image's depth buffer, cleared to 1
+    std::vector<DepthKey> definiteKey_;  // the winning surely covering fragment's key
     std::vector<std::uint8_t> anyFragment_;
     std::unordered_map<EdgeKey, EdgeUse, EdgeKeyHash> edgeUses_;
     double positionError_ = 0.0;
     double edgeTolerance_ = 0.0;
     double depthTolerance_ = 0.0;
+    bool ordered_ = true;
     Pass pass_ = Pass::findSharedEdges;
 };
 

@@ -189,6 +189,39 @@ void setSharedFixedState() {
     glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
 }
 
+void setCaseRasterState(const RenderState& render) {
+    setEnabled(GL_DEPTH_TEST, render.depthTest);
+    GLenum func = GL_LESS;
+    switch (render.depthFunc) {
+        case DepthFunc::never:
+            func = GL_NEVER;
+            break;
+        case DepthFunc::less:
+            func = GL_LESS;
+            break;
+        case DepthFunc::equal:
+            func = GL_EQUAL;
+            break;
+        case DepthFunc::lequal:
+            func = GL_LEQUAL;
+            break;
+        case DepthFunc::greater:
+            func = GL_GREATER;
+            break;
+        case DepthFunc::notequal:
+            func = GL_NOTEQUAL;
+            break;
+        case DepthFunc::gequal:
+            func = GL_GEQUAL;
+            break;
+        case DepthFunc::always:
+            func = GL_ALWAYS;
+            break;
+    }
+    glDepthFunc(func);
+    glFrontFace(render.frontFace == FrontFace::ccw ? GL_CCW : GL_CW);
+}
+
 std::string glErrorName(unsigned int error) {
     switch (error) {
         case GL_INVALID_ENUM:
@@ -282,8 +315,8 @@ Result<bool> drawFixedFunction(const Case& c, const SceneGeometry& geometry) {
                  static_cast<GLfloat>(c.background.z), static_cast<GLfloat>(c.background.w));
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    // Rasterization state: depth test (4.1.6) and shade model (2.14.7).
-    setEnabled(GL_DEPTH_TEST, c.render.depthTest);
+    // Rasterization state: depth test (4.1.6), front face (2.14.1), shade model (2.14.7).
+    setCaseRasterState(c.render);
     glShadeModel(c.render.shadeModel == ShadeModel::flat ? GL_FLAT : GL_SMOOTH);
     setEnabled(GL_LIGHTING, c.render.lighting);
 

@@ -41,6 +41,10 @@ Result<bool> drawFixedFunction(const Case& c, const SceneGeometry& geometry);
 // open, depth range [0, 1] and GL_LESS, and the unpack layout paddedRows() writes.
 void setSharedFixedState();
 
+// The case's depth test (GL 2.1 section 4.1.6: glEnable(GL_DEPTH_TEST), glDepthFunc) and
+// front face (2.14.1, glFrontFace), the same on both GL paths.
+void setCaseRasterState(const RenderState& render);
+
 // glGetString(name) of the current context, "" where it returns NULL.
 std::string glString(unsigned int name);
 

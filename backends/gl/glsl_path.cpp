@@ -215,15 +215,13 @@ Result<bool> GlslPath::draw(const Case& c, const SceneGeometry& geometry) {
     if (!*program_) return Error{"the GLSL program: " + program_->error().message};
     setFixedState();
 
-    // Viewport and clear (GL 3.3 sections 2.13.1 and 4.2.3), depth test (4.1.5).
+    // Viewport and clear (GL 3.3 sections 2.13.1 and 4.2.3), depth test (4.1.5) and front
+    // face (2.14.1), which gl_FrontFacing follows.
     glViewport(0, 0, c.width, c.height);
     glClearColor(static_cast<GLfloat>(c.background.x), static_cast<GLfloat>(c.background.y),
                  static_cast<GLfloat>(c.background.z), static_cast<GLfloat>(c.background.w));
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (c.render.depthTest)
-        glEnable(GL_DEPTH_TEST);
-    else
-        glDisable(GL_DEPTH_TEST);
+    setCaseRasterState(c.render);
 
     CaseObjects objects;
     glUseProgram((*program_)->name);

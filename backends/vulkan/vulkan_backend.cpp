@@ -518,7 +518,7 @@ Result<Image> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry) 
                                nullptr);
     }
 
-    Result<VkPipeline> pipeline = pipelines_->get({c.render.depthTest});
+    Result<VkPipeline> pipeline = pipelines_->get(PipelineKey::of(c.render));
     if (!pipeline) return pipeline.error();
 
     // Clear to the background and depth 1 (glClearDepth's initial value).

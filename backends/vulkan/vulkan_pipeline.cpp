@@ -33,6 +33,29 @@ bool depthAttachable(VkPhysicalDevice device, VkFormat format) {
     return (p.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) != 0;
 }
 
+// GL's depth function as Vulkan's compare op (the same eight, VkCompareOp).
+VkCompareOp compareOp(DepthFunc f) {
+    switch (f) {
+        case DepthFunc::never:
+            return VK_COMPARE_OP_NEVER;
+        case DepthFunc::less:
+            return VK_COMPARE_OP_LESS;
+        case DepthFunc::equal:
+            return VK_COMPARE_OP_EQUAL;
+        case DepthFunc::lequal:
+            return VK_COMPARE_OP_LESS_OR_EQUAL;
+        case DepthFunc::greater:
+            return VK_COMPARE_OP_GREATER;
+        case DepthFunc::notequal:
+            return VK_COMPARE_OP_NOT_EQUAL;
+        case DepthFunc::gequal:
+            return VK_COMPARE_OP_GREATER_OR_EQUAL;
+        case DepthFunc::always:
+            return VK_COMPARE_OP_ALWAYS;
+    }
+    return VK_COMPARE_OP_LESS;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<VulkanPipelines>> VulkanPipelines::create(const VulkanContext& context) {
@@ -177,9 +200,10 @@ Result<VkPipeline> VulkanPipelines::get(const PipelineKey& key) {
     raster.pNext = context_.provokingVertexLast() ? &provoking : nullptr;
     raster.polygonMode = VK_POLYGON_MODE_FILL;
     raster.cullMode = VK_CULL_MODE_NONE;
-    // Counter-clockwise in GL's window coordinates, y up: the negative-height viewport
-    // mirrors y, so the front faces are the counter-clockwise ones as in GL (README.md).
-    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    // glFrontFace's winding in GL's window coordinates, y up: the negative-height viewport
+    // mirrors y, so Vulkan's counter-clockwise is GL's (README.md).
+    raster.frontFace =
+        key.frontFace == FrontFace::ccw ? VK_FRONT_FACE_COUNTER_CLOCKWISE : VK_FRONT_FACE_CLOCKWISE;
     raster.lineWidth = 1.0f;
 
     VkPipelineMultisampleStateCreateInfo multisample{};
@@ -190,7 +214,7 @@ Result<VkPipeline> VulkanPipelines::get(const PipelineKey& key) {
     depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
     depth.depthTestEnable = key.depthTest ? VK_TRUE : VK_FALSE;
     depth.depthWriteEnable = key.depthTest ? VK_TRUE : VK_FALSE;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS;  // GL_LESS
+    depth.depthCompareOp = compareOp(key.depthFunc);
 
     VkPipelineColorBlendAttachmentState blendAttachment{};
     blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |

@@ -1,7 +1,7 @@
 // The render pass, descriptor layout and graphics pipelines of the fixed-function shaders,
-// created once per device. Pipelines are cached by the state that is baked into them (only
-// the depth test: everything else a case varies is in the uniform block, and the viewport
-// is dynamic).
+// created once per device. Pipelines are cached by the state that is baked into them (the
+// depth test and its compare op, the front face: everything else a case varies is in the
+// uniform block, and the viewport is dynamic).
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "case.h"
 #include "result.h"
 #include "vulkan_context.h"
 
@@ -19,7 +20,11 @@ constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 
 struct PipelineKey {
     bool depthTest = false;
+    DepthFunc depthFunc = DepthFunc::less;
+    FrontFace frontFace = FrontFace::ccw;
     auto operator<=>(const PipelineKey&) const = default;
+
+    static PipelineKey of(const RenderState& r) { return {r.depthTest, r.depthFunc, r.frontFace}; }
 };
 
 class VulkanPipelines {

@@ -278,15 +278,83 @@ shape = "quad"
     e = errorOf(negative + "\"lights.0.quadratic_attenuation\" = 0\n");
     EXPECT_NE(e.find("every attenuation coefficient"), std::string::npos) << e;
     e = errorOf(negative + "\"objects.0.material.gloss\" = 3\n");
-    EXPECT_NE(e.find("unknown object key 'objects.0.material.gloss'"), std::string::npos) << e;
+    EXPECT_NE(e.find("unknown perturbation key 'objects.0.material.gloss'"), std::string::npos)
+        << e;
     e = errorOf(negative + "provoking_vertex = 1\n");
-    EXPECT_NE(e.find("'provoking_vertex' takes \"first\" or \"last\""), std::string::npos) << e;
+    EXPECT_NE(e.find("'provoking_vertex' takes one of \"first\", \"last\""), std::string::npos)
+        << e;
     // An unquoted dotted key is a TOML table: the message says how to write it.
     e = errorOf(negative + "lights.0.spot_cutoff = 31\n");
     EXPECT_NE(e.find("write a dotted key in quotes"), std::string::npos) << e;
     e = errorOf(negative);
     EXPECT_NE(e.find("'perturb' is empty"), std::string::npos) << e;
     EXPECT_TRUE(parse(negative + "\"lights.0.position_scale\" = 1.01\n").ok());
+}
+
+TEST(CaseParser, DepthFunctionAndFrontFace) {
+    // GL's initial values: GL_LESS, GL_CCW.
+    Result<Case> r = parse(kMinimal);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->render.depthFunc, DepthFunc::less);
+    EXPECT_EQ(r->render.frontFace, FrontFace::ccw);
+    for (const auto& [name, f] : depthFuncNames()) {
+        r = parse("[render]\ndepth_test = true\ndepth_func = \"" + name + "\"\n" + kMinimal);
+        ASSERT_TRUE(r.ok()) << r.error().message;
+        EXPECT_EQ(r->render.depthFunc, f) << name;
+    }
+    r = parse(R"([render]
+lighting = true
+front_face = "cw"
+[light_model]
+two_side = true
+[[objects]]
+shape = "quad"
+)");
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->render.frontFace, FrontFace::cw);
+    std::string e = errorOf("[render]\ndepth_func = \"lequal\"\n" + std::string(kMinimal));
+    EXPECT_NE(e.find("cases/t.toml:2:14: 'render.depth_func' is unused: the depth test is off"),
+              std::string::npos)
+        << e;
+    e = errorOf("[render]\ndepth_test = true\ndepth_func = \"le\"\n" + std::string(kMinimal));
+    EXPECT_NE(e.find("'render.depth_func' must be one of \"never\", \"less\""), std::string::npos)
+        << e;
+    // The suite never culls: without two-sided lighting the front face means nothing.
+    e = errorOf("[render]\nlighting = true\nfront_face = \"cw\"\n" + std::string(kMinimal));
+    EXPECT_NE(e.find("cases/t.toml:3:14: 'render.front_face' is unused"), std::string::npos) << e;
+}
+
+TEST(CaseParser, PerturbValuesOfEveryKind) {
+    Result<Case> r = parse(R"(expect = "fail"
+[render]
+lighting = true
+depth_test = true
+[light_model]
+two_side = true
+[[lights]]
+[[objects]]
+shape = "quad"
+[perturb]
+depth_func = "lequal"
+front_face = "cw"
+"light_model.local_viewer" = true
+"lights.0.diffuse" = [0.5, 0.25, 1]
+"objects.0.back_material.emission" = [0.1, 0.2, 0.3, 1]
+viewport_flip_y = true
+)");
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_EQ(r->perturbations.size(), 6u);
+    std::string e = errorOf(R"(expect = "fail"
+[render]
+lighting = true
+[[objects]]
+shape = "quad"
+[perturb]
+"lights.0.diffuse" = [0.5, "red", 1]
+)");
+    EXPECT_NE(e.find("cases/t.toml:7:1: 'perturb.lights.0.diffuse' must be a number"),
+              std::string::npos)
+        << e;
 }
 
 TEST(CaseParser, CaseIdsAreDottedPaths) {

@@ -213,3 +213,120 @@ TEST(Raster, FlatShadingTakesTheProvokingVertexOfTheAPI) {
 
 }  // namespace
 }  // namespace shadecheck
+
+namespace shadecheck {
+namespace {
+
+// The depth test (GL 2.1 section 4.1.6) and the plane equation of window z (3.5.1).
+// Pixel x of the 16-pixel-wide orthoCase is 8 (X + 1): these quads' edges lie a quarter pixel
+// past pixel boundaries, never on a center.
+Object overlapQuad(double pixelLow, Vec4d color) {
+    const double size = 9.0 / 8.0, low = pixelLow / 8.0 - 1.0;  // 9 pixels wide
+    return quad({size, size}, {low + size / 2, low + size / 2, 0.0}, color);
+}
+
+TEST(RasterDepth, EqualConstantDepthsTieExactlyAndTheFunctionDecides) {
+    // Red from pixel 2.25 to 11.25, yellow drawn after it from 5.25 to 14.25, both at one
+    // window z: pixels 5..10 in each axis are covered by both.
+    const Vec4d red{1, 0, 0, 1}, yellow{1, 1, 0, 1};
+    for (DepthFunc f : {DepthFunc::less, DepthFunc::lequal}) {
+        Case c = orthoCase(16, 16);
+        c.render.depthTest = true;
+        c.render.depthFunc = f;
+        c.objects.push_back(overlapQuad(2.25, red));
+        c.objects.push_back(overlapQuad(5.25, yellow));
+        BandImage band = render(c);
+        const float green = f == DepthFunc::less ? 0.f : 1.f;  // red stays under LESS only
+        for (int y = 5; y <= 10; ++y)
+            for (int x = 5; x <= 10; ++x) {
+                std::size_t p = band.index(x, y);
+                EXPECT_EQ(band.nominal[p * 4 + 1], green) << nameOf(f) << " " << x << "," << y;
+                EXPECT_EQ(band.lo[p * 4 + 1], green) << nameOf(f) << " " << x << "," << y;
+                EXPECT_EQ(band.hi[p * 4 + 1], green) << nameOf(f) << " " << x << "," << y;
+                EXPECT_NE(band.widest[p], Cause::depth);
+            }
+    }
+}
+
+TEST(RasterDepth, AQuadDrawnAgainFollowsEachOfTheEightFunctions) {
+    // The decal technique: the same quad again, in green. Its depth (0.5 - 0 ...) is the
+    // constant window z of z = 0, below the cleared 1.0, so GREATER, GEQUAL and EQUAL never
+    // pass and NOTEQUAL passes the first draw only.
+    struct Expected {
+        DepthFunc f;
+        Vec4d color;
+    };
+    const Vec4d blue{0, 0, 1, 1}, green{0, 1, 0, 1}, none{0, 0, 0, 0};
+    for (const auto& [f, expected] :
+         {Expected{DepthFunc::never, none}, Expected{DepthFunc::less, blue},
+          Expected{DepthFunc::equal, none}, Expected{DepthFunc::lequal, green},
+          Expected{DepthFunc::greater, none}, Expected{DepthFunc::notequal, blue},
+          Expected{DepthFunc::gequal, none}, Expected{DepthFunc::always, green}}) {
+        Case c = orthoCase(8, 8);
+        c.render.depthTest = true;
+        c.render.depthFunc = f;
+        c.objects.push_back(quad({1.5, 1.5}, {0, 0, 0}, blue));
+        c.objects.push_back(quad({1.5, 1.5}, {0, 0, 0}, green));
+        BandImage band = render(c);
+        std::size_t p = band.index(4, 3);
+        const double want[4] = {expected.x, expected.y, expected.z, expected.w};
+        for (int ch = 0; ch < 4; ++ch) {
+            EXPECT_EQ(band.nominal[p * 4 + ch], want[ch]) << nameOf(f) << " channel " << ch;
+            // The ordering functions decide exactly; EQUAL and NOTEQUAL allow what any order
+            // of earlier fragments may leave.
+            if (f != DepthFunc::equal && f != DepthFunc::notequal) {
+                EXPECT_EQ(band.lo[p * 4 + ch], want[ch]) << nameOf(f) << " channel " << ch;
+                EXPECT_EQ(band.hi[p * 4 + ch], want[ch]) << nameOf(f) << " channel " << ch;
+            } else {
+                EXPECT_LE(band.lo[p * 4 + ch], want[ch]);
+                EXPECT_GE(band.hi[p * 4 + ch], want[ch]);
+            }
+        }
+    }
+}
+
+TEST(RasterDepth, DepthsEqualOnlyNominallyStillAcceptEitherFragment) {
+    // The same quad, tilted so that its depth varies, drawn twice: an implementation's two
+    // depths at a pixel may differ by its rounding, so the band holds both colors.
+    Case c = orthoCase(8, 8);
+    c.render.depthTest = true;
+    for (Vec4d color : {Vec4d{0, 0, 1, 1}, Vec4d{0, 1, 0, 1}}) {
+        Object o = quad({1.5, 1.5}, {0, 0, 0}, color);
+        o.transform.rotateDegrees = 30.0;
+        o.transform.rotateAxis = {0, 1, 0};
+        c.objects.push_back(o);
+    }
+    BandImage band = render(c);
+    std::size_t p = band.index(4, 3);
+    EXPECT_EQ(band.nominal[p * 4 + 2], 1.f);  // LESS: the first drawn, nominally
+    EXPECT_EQ(band.hi[p * 4 + 1], 1.f);       // but the second is allowed
+    EXPECT_EQ(band.widest[p], Cause::depth);
+}
+
+TEST(RasterFacing, FrontFaceChoosesWhichWindingTwoSidedLightingLightsAsFront) {
+    // A counter-clockwise quad facing the light: the front material (diffuse red) lights it
+    // with n . l = 1, unless glFrontFace(GL_CW) makes it a back face, lit with -n: then only
+    // the back material's ambient, times the global 0.2, remains.
+    Case c = orthoCase(4, 4);
+    c.render.lighting = true;
+    c.lightModel.twoSide = true;
+    c.lights.push_back(Light::defaults(0));
+    Object o = quad({2, 2}, {0, 0, 0}, {1, 1, 1, 1});
+    o.material.ambient = {0, 0, 0, 1};
+    o.material.diffuse = {1, 0, 0, 1};
+    Material back;
+    back.ambient = {0, 0, 1, 1};
+    back.diffuse = {0, 0, 0, 1};
+    o.backMaterial = back;
+    c.objects.push_back(o);
+    for (FrontFace f : {FrontFace::ccw, FrontFace::cw}) {
+        c.render.frontFace = f;
+        BandImage band = render(c);
+        std::size_t p = band.index(1, 1);
+        EXPECT_NEAR(band.nominal[p * 4 + 0], f == FrontFace::ccw ? 1.0 : 0.0, 1e-6) << nameOf(f);
+        EXPECT_NEAR(band.nominal[p * 4 + 2], f == FrontFace::ccw ? 0.0 : 0.2, 1e-6) << nameOf(f);
+    }
+}
+
+}  // namespace
+}  // namespace shadecheck
