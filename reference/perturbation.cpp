@@ -373,12 +373,18 @@ std::vector<std::string> perturbableKeys() {
     return keys;
 }
 
+std::string keyPattern(const std::string& key) {
+    // An index into the lights or objects becomes "<i>".
+    std::vector<std::string> parts = splitKey(key);
+    if (parts.size() < 3 || (parts[0] != "lights" && parts[0] != "objects")) return key;
+    return parts[0] + ".<i>" + key.substr(parts[0].size() + 1 + parts[1].size());
+}
+
 Result<std::string> applyPerturbation(const Perturbation& p, Case& c, PrecisionProfile& precision) {
-    // The key's pattern: an index into the lights or objects becomes "<i>".
     std::vector<std::string> parts = splitKey(p.key);
     Target t{p, c, precision};
-    std::string pattern = p.key;
-    if (parts.size() >= 3 && (parts[0] == "lights" || parts[0] == "objects")) {
+    const std::string pattern = keyPattern(p.key);
+    if (pattern != p.key) {
         bool lights = parts[0] == "lights";
         Result<std::size_t> i =
             indexOf(parts[1], lights ? c.lights.size() : c.objects.size(), parts[0]);
@@ -387,7 +393,6 @@ Result<std::string> applyPerturbation(const Perturbation& p, Case& c, PrecisionP
             t.light = &c.lights[*i];
         else
             t.object = &c.objects[*i];
-        pattern = parts[0] + ".<i>" + p.key.substr(parts[0].size() + 1 + parts[1].size());
     }
     for (const auto& [key, apply] : registry()) {
         if (key != pattern) continue;

@@ -22,6 +22,8 @@ namespace shadecheck {
 
 // Every key's pattern, "<i>" standing for an index into the case's lights or objects.
 std::vector<std::string> perturbableKeys();
+// A key's pattern: "lights.2.diffuse" -> "lights.<i>.diffuse"; other keys unchanged.
+std::string keyPattern(const std::string& key);
 
 // Applies one perturbation to a case and to the precision profile that will judge it;
 // returns what changed, "objects.0.material.shininess 32 -> 33", or an Error (an unknown

@@ -10,3 +10,10 @@ add_executable(test_negative_cases test_negative_cases.cpp)
 target_link_libraries(test_negative_cases PRIVATE shadecheck_image_io GTest::gtest_main)
 target_compile_definitions(test_negative_cases PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shadecheck_discover_tests(test_negative_cases LABELS unit)
+
+# docs/coverage.md's state table: every piece of state the suite sets changes the image of
+# its case beyond the band (no driver needed). It loads textures too.
+add_executable(test_state_coverage test_state_coverage.cpp)
+target_link_libraries(test_state_coverage PRIVATE shadecheck_image_io GTest::gtest_main)
+target_compile_definitions(test_state_coverage PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+shadecheck_discover_tests(test_state_coverage LABELS unit)
