@@ -389,12 +389,18 @@ AnalyticHit castPrepared(const Case& c, const std::vector<PreparedObject>& prepa
                          const Vec3d& originWorld, const Vec3d& directionWorld, double tMin,
                          double tMax) {
     AnalyticHit visible;
+    // The depth test in draw order (GL 2.1 section 4.1.6), by the distance along the ray,
+    // which orders points as window z does; the cleared depth is the far end, tMax. Without
+    // it the last drawn covers the others.
+    double stored = tMax;
     for (std::size_t k = 0; k < c.objects.size(); ++k) {
         AnalyticHit h = hitObject(c, prepared, k, originWorld, directionWorld, tMin, tMax);
         if (!h.hit) continue;
-        // The depth test GL_LESS keeps the nearest, the first drawn on a tie; without it the
-        // last drawn covers the others.
-        if (!c.render.depthTest || !visible.hit || h.t < visible.t) visible = h;
+        if (c.render.depthTest) {
+            if (!depthPasses(c.render.depthFunc, h.t, stored)) continue;
+            stored = h.t;
+        }
+        visible = h;
     }
     return visible;
 }
@@ -433,7 +439,10 @@ Vec4d shade(const Case& c, const AnalyticHit& hit, const AnalyticHit& right, con
     // Two-sided lighting (2.14.1): a surface facing away from the viewer, n . (-view ray) < 0,
     // takes the back material and the reversed normal. The eye ray runs along pEye for a
     // perspective camera and along -z for an orthographic one.
-    bool back = c.lightModel.twoSide && dot(nEye, directionEye) > 0.0;
+    // Shapes are wound counter-clockwise seen from their normal's side, so the normal facing
+    // away from the eye is a clockwise, back face unless glFrontFace says clockwise.
+    bool away = dot(nEye, directionEye) > 0.0;
+    bool back = c.lightModel.twoSide && (c.render.frontFace == FrontFace::ccw ? away : !away);
     const Material& m = back && object.backMaterial ? *object.backMaterial : object.material;
     VertexColor<double> color = lightVertex<double>(
         m, c.lightModel, lights, pEye, back ? -nEye : nEye, 0.0, LightingOptions::of(c.render));

@@ -44,8 +44,10 @@ struct AnalyticHit {
 };
 
 // The surface a ray shows among c.objects, with tMin <= t <= tMax: with c.render.depthTest
-// the nearest hit (the first object on a tie, as GL_LESS keeps); without it the last object
-// in drawing order that the ray hits at all, at its nearest hit.
+// the hit that passes c.render.depthFunc last in drawing order, distances along the ray
+// standing for depths and tMax for the cleared depth (GL_LESS: the nearest, the first
+// object on a tie); without it the last object in drawing order that the ray hits at all,
+// at its nearest hit.
 AnalyticHit castRay(const Case& c, const Vec3d& originWorld, const Vec3d& directionWorld,
                     double tMin = 0.0, double tMax = std::numeric_limits<double>::infinity());
 

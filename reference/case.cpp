@@ -25,6 +25,30 @@ const char* nameOf(DepthFunc f) {
     return "?";
 }
 
+// The depth test (GL 2.1 section 4.1.6): whether a fragment at depth z passes against the
+// stored depth.
+bool depthPasses(DepthFunc f, double z, double stored) {
+    switch (f) {
+        case DepthFunc::never:
+            return false;
+        case DepthFunc::less:
+            return z < stored;
+        case DepthFunc::equal:
+            return z == stored;
+        case DepthFunc::lequal:
+            return z <= stored;
+        case DepthFunc::greater:
+            return z > stored;
+        case DepthFunc::notequal:
+            return z != stored;
+        case DepthFunc::gequal:
+            return z >= stored;
+        case DepthFunc::always:
+            return true;
+    }
+    return false;
+}
+
 const char* nameOf(FrontFace f) {
     return f == FrontFace::ccw ? "ccw" : "cw";
 }

@@ -190,6 +190,8 @@ struct Object {
 // glDepthFunc (GL 2.1 section 4.1.6), Vulkan's VkCompareOp: a fragment passes when its depth
 // compares so with the stored depth.
 enum class DepthFunc { never, less, equal, lequal, greater, notequal, gequal, always };
+// Whether a fragment at depth z passes the test against the stored depth.
+bool depthPasses(DepthFunc f, double z, double stored);
 
 // glFrontFace (section 2.14.1): which winding in window coordinates is the front face. It
 // decides which side two-sided lighting lights (the suite never culls).

@@ -54,30 +54,6 @@ struct EdgeUse {
 
 enum class Pass { findSharedEdges, nominal, band };
 
-// The depth test (GL 2.1 section 4.1.6): whether a fragment at depth z passes against the
-// stored depth.
-bool depthPasses(DepthFunc f, double z, double stored) {
-    switch (f) {
-        case DepthFunc::never:
-            return false;
-        case DepthFunc::less:
-            return z < stored;
-        case DepthFunc::equal:
-            return z == stored;
-        case DepthFunc::lequal:
-            return z <= stored;
-        case DepthFunc::greater:
-            return z > stored;
-        case DepthFunc::notequal:
-            return z != stored;
-        case DepthFunc::gequal:
-            return z >= stored;
-        case DepthFunc::always:
-            return true;
-    }
-    return false;
-}
-
 constexpr double kFar = std::numeric_limits<double>::infinity();
 
 // A fragment's place in the order that decides the visible fragment, for the band: the

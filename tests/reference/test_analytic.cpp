@@ -460,6 +460,20 @@ TEST(AnalyticImage, DepthTestKeepsTheNearestAndWithoutItTheLastDrawnWins) {
     EXPECT_EQ(renderAnalytic(beyond).pixel(2, 2)[0], 0);
 }
 
+TEST(AnalyticImage, DepthFunctionDecidesTiesAndFarther) {
+    // Two quads in one plane, red first: LESS keeps red, LEQUAL takes green; GREATER against
+    // the cleared far depth passes nothing.
+    Case c = orthoCase(4, 4);
+    c.objects.push_back(quad({2, 2}, {0, 0, 0}, {1, 0, 0, 1}));
+    c.objects.push_back(quad({2, 2}, {0, 0, 0}, {0, 1, 0, 1}));
+    c.render.depthTest = true;
+    EXPECT_EQ(castRay(c, {0, 0, 5}, {0, 0, -1}).object, 0u);
+    c.render.depthFunc = DepthFunc::lequal;
+    EXPECT_EQ(castRay(c, {0, 0, 5}, {0, 0, -1}).object, 1u);
+    c.render.depthFunc = DepthFunc::greater;
+    EXPECT_FALSE(castRay(c, {0, 0, 5}, {0, 0, -1}).hit);
+}
+
 // --- A differential check: a flat quad has no tessellation error, so the analytic image
 // equals the reference's wherever coverage is not ambiguous.
 

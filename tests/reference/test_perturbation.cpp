@@ -119,6 +119,73 @@ TEST(Perturbation, ReferenceOfAttenuationAgainstNoneByHand) {
         }
 }
 
+TEST(Perturbation, StateKeysChangeTheirStateAndNeedItToMeanSomething) {
+    Case c = litQuad();
+    PrecisionProfile profile;
+    auto apply = [&](Case& target, Perturbation p) { return applyPerturbation(p, target, profile); };
+    Perturbation lequal = name("depth_func", "lequal");
+    EXPECT_FALSE(apply(c, lequal).ok());  // the depth test is off
+    c.render.depthTest = true;
+    Result<std::string> text = apply(c, lequal);
+    ASSERT_TRUE(text.ok()) << text.error().message;
+    EXPECT_EQ(*text, "depth_func less -> lequal");
+    EXPECT_EQ(c.render.depthFunc, DepthFunc::lequal);
+    EXPECT_FALSE(apply(c, name("front_face", "cw")).ok());  // one-sided lighting
+    c.lightModel.twoSide = true;
+    EXPECT_TRUE(apply(c, name("front_face", "cw")).ok());
+    EXPECT_EQ(c.render.frontFace, FrontFace::cw);
+    // A back material key gives the object a back material of its own, the front's changed.
+    Perturbation back{"objects.0.back_material.diffuse", std::vector<double>{0.1, 0.2, 0.3},
+                      "t.toml:1:1"};
+    text = apply(c, back);
+    ASSERT_TRUE(text.ok()) << text.error().message;
+    EXPECT_EQ(*text, "objects.0.back_material.diffuse (0.5, 0.5, 0.5, 1) -> (0.1, 0.2, 0.3, 1)");
+    ASSERT_TRUE(c.objects[0].backMaterial.has_value());
+    EXPECT_DOUBLE_EQ(c.objects[0].backMaterial->diffuse.z, 0.3);
+    EXPECT_DOUBLE_EQ(c.objects[0].material.diffuse.z, 0.5);
+    EXPECT_FALSE(apply(c, Perturbation{"lights.0.diffuse", true, "t.toml:1:1"}).ok());
+    EXPECT_TRUE(apply(c, Perturbation{"light_model.local_viewer", true, "t.toml:1:1"}).ok());
+    EXPECT_TRUE(c.lightModel.localViewer);
+    EXPECT_EQ(keyPattern("lights.3.spot_cutoff"), "lights.<i>.spot_cutoff");
+    EXPECT_EQ(keyPattern("depth_func"), "depth_func");
+}
+
+TEST(Perturbation, UnpackAlignmentRereadsTheClientsRows) {
+    // A 2x2 RGB texture packed with alignment 1: rows of 6 bytes, 12 in all. Read with
+    // alignment 4, row 1 starts at byte 8: the last byte of row 1's first texel, row 1's
+    // second texel, then 2 bytes past the client's memory (0).
+    Case c = litQuad();
+    Texture t;
+    t.format = TexelFormat::rgb;
+    t.unpackAlignment = 1;
+    t.image = {2, 2, TexelFormat::rgb, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}};
+    c.objects[0].texture = t;
+    PrecisionProfile profile;
+    Result<std::string> text = applyPerturbation(
+        number("objects.0.texture.unpack_alignment", 4), c, profile);
+    ASSERT_TRUE(text.ok()) << text.error().message;
+    EXPECT_EQ(*text, "objects.0.texture.unpack_alignment 1 -> 4");
+    EXPECT_EQ(c.objects[0].texture->image.texels,
+              (std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6, 9, 10, 11, 12, 0, 0}));
+    EXPECT_FALSE(
+        applyPerturbation(number("objects.0.texture.unpack_alignment", 3), c, profile).ok());
+}
+
+TEST(Perturbation, ViewportFlipMirrorsTheReferenceTopToBottom) {
+    // An unlit quad over the upper half of the view: flipped, it covers the lower half.
+    Case c = orthoCase(4, 4);
+    c.objects.push_back(quad({2, 1}, {0, 0.5, 0}, {1, 0, 0, 1}));
+    c.expect = Expectation::fail;
+    SceneGeometry g = buildGeometry(c);
+    Image asWritten = renderPerturbedReference(c, g, PrecisionProfile{}).nominalImage();
+    c.perturbations = {Perturbation{"viewport_flip_y", true, "t.toml:1:1"}};
+    Image flipped = renderPerturbedReference(c, g, PrecisionProfile{}).nominalImage();
+    for (int y = 0; y < 4; ++y) {
+        EXPECT_EQ(asWritten.pixel(1, y)[0], y < 2 ? 255 : 0) << y;
+        EXPECT_EQ(flipped.pixel(1, y)[0], y < 2 ? 0 : 255) << y;
+    }
+}
+
 TEST(Parser, ReadsAPerturbTableOfANegativeCase) {
     Result<Case> r = parseCaseText(R"(expect = "fail"
 [render]
