@@ -4,6 +4,55 @@
 
 namespace shadecheck {
 
+const std::vector<std::pair<std::string, DepthFunc>>& depthFuncNames() {
+    static const std::vector<std::pair<std::string, DepthFunc>> names = {
+        {"never", DepthFunc::never},     {"less", DepthFunc::less},
+        {"equal", DepthFunc::equal},     {"lequal", DepthFunc::lequal},
+        {"greater", DepthFunc::greater}, {"notequal", DepthFunc::notequal},
+        {"gequal", DepthFunc::gequal},   {"always", DepthFunc::always}};
+    return names;
+}
+
+const std::vector<std::pair<std::string, FrontFace>>& frontFaceNames() {
+    static const std::vector<std::pair<std::string, FrontFace>> names = {{"ccw", FrontFace::ccw},
+                                                                         {"cw", FrontFace::cw}};
+    return names;
+}
+
+const char* nameOf(DepthFunc f) {
+    for (const auto& [name, value] : depthFuncNames())
+        if (value == f) return name.c_str();
+    return "?";
+}
+
+// The depth test (GL 2.1 section 4.1.6): whether a fragment at depth z passes against the
+// stored depth.
+bool depthPasses(DepthFunc f, double z, double stored) {
+    switch (f) {
+        case DepthFunc::never:
+            return false;
+        case DepthFunc::less:
+            return z < stored;
+        case DepthFunc::equal:
+            return z == stored;
+        case DepthFunc::lequal:
+            return z <= stored;
+        case DepthFunc::greater:
+            return z > stored;
+        case DepthFunc::notequal:
+            return z != stored;
+        case DepthFunc::gequal:
+            return z >= stored;
+        case DepthFunc::always:
+            return true;
+    }
+    return false;
+}
+
+const char* nameOf(FrontFace f) {
+    return f == FrontFace::ccw ? "ccw" : "cw";
+}
+
 Light Light::defaults(int index) {
     // GL 2.1 table 2.10: light 0 is white, the others black.
     Light l;

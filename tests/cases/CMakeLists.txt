@@ -16,3 +16,10 @@ add_executable(test_band_width test_band_width.cpp)
 target_link_libraries(test_band_width PRIVATE shadecheck_image_io GTest::gtest_main)
 target_compile_definitions(test_band_width PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shadecheck_discover_tests(test_band_width LABELS unit)
+
+# docs/coverage.md's state table: every piece of state the suite sets changes the image of
+# its case beyond the band (no driver needed). It loads textures too.
+add_executable(test_state_coverage test_state_coverage.cpp)
+target_link_libraries(test_state_coverage PRIVATE shadecheck_image_io GTest::gtest_main)
+target_compile_definitions(test_state_coverage PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+shadecheck_discover_tests(test_state_coverage LABELS unit)
