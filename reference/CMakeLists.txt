@@ -13,6 +13,8 @@ add_library(shadecheck_reference STATIC
     fragment.cpp
     vertex_stage.cpp
     texture.cpp
+    trace.cpp
+    trace_text.cpp
     vec.cpp
 )
 target_include_directories(shadecheck_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

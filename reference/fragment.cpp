@@ -53,15 +53,41 @@ double texcoordError(double v, double vx, double vy, double positionError, doubl
     return slope(v, vx, vy) * positionError + kInterpolationOps * eps * (std::abs(v) + 1.0);
 }
 
-// The band of a texture's sample at the fragment.
+// The band of a texture's sample at the fragment; `trace` records its inputs.
 TexelBand textureBand(const Texture& t, const FragmentInputs& f, const FragmentInputs& fx,
-                      const FragmentInputs& fy, double positionError, const PrecisionProfile& p) {
+                      const FragmentInputs& fy, double positionError, const PrecisionProfile& p,
+                      std::optional<TextureTrace>* trace = nullptr) {
     const double eps = p.relativeError;
-    return sampleTextureBand(
-        t, f.texcoord.x, f.texcoord.y,
-        texcoordError(f.texcoord.x, fx.texcoord.x, fy.texcoord.x, positionError, eps),
-        texcoordError(f.texcoord.y, fx.texcoord.y, fy.texcoord.y, positionError, eps),
-        texelsPerPixel(t, f, fx, fy), p.subtexelBits);
+    const double sError =
+        texcoordError(f.texcoord.x, fx.texcoord.x, fy.texcoord.x, positionError, eps);
+    const double tError =
+        texcoordError(f.texcoord.y, fx.texcoord.y, fy.texcoord.y, positionError, eps);
+    const double rho = texelsPerPixel(t, f, fx, fy);
+    TexelBand band =
+        sampleTextureBand(t, f.texcoord.x, f.texcoord.y, sError, tError, rho, p.subtexelBits);
+    if (trace) {
+        TextureTrace& tr = trace->has_value() ? **trace : trace->emplace();
+        tr.sError = sError;
+        tr.tError = tError;
+        tr.band = band;
+    }
+    return band;
+}
+
+// The nominal sample at the fragment; `trace` records its texels and weights.
+Rgba textureSample(const Texture& t, const FragmentInputs& f, const FragmentInputs& fx,
+                   const FragmentInputs& fy, std::optional<TextureTrace>* trace = nullptr) {
+    const double rho = texelsPerPixel(t, f, fx, fy);
+    Rgba value = sampleTexture(t, f.texcoord.x, f.texcoord.y, rho);
+    if (trace) {
+        TextureTrace& tr = trace->has_value() ? **trace : trace->emplace();
+        tr.s = f.texcoord.x;
+        tr.t = f.texcoord.y;
+        tr.rho = rho;
+        tr.taps = textureTaps(t, f.texcoord.x, f.texcoord.y, rho);
+        tr.value = value;
+    }
+    return value;
 }
 
 const Texture* textureOf(const Object& o) {
@@ -109,7 +135,8 @@ FragmentStage::FragmentStage(const Case& c, const std::vector<EyeSpaceLight>& li
     : c_(c), lights_(lights), precision_(precision), options_(LightingOptions::of(c.render)) {}
 
 Rgba FragmentStage::nominal(const Object& o, bool front, const FragmentInputs& f,
-                            const FragmentInputs& fx, const FragmentInputs& fy) const {
+                            const FragmentInputs& fx, const FragmentInputs& fy,
+                            FragmentTrace* trace) const {
     Rgba primary = channels(f.shade.nominal, 0, 1.0);
     Rgba secondary = channels(f.shade.nominal, 4, 1.0);
     if (c_.render.lighting && c_.render.shadeModel == ShadeModel::phong) {
@@ -117,26 +144,29 @@ Rgba FragmentStage::nominal(const Object& o, bool front, const FragmentInputs& f
         const Material& m = front || !o.backMaterial ? o.material : *o.backMaterial;
         Vec3d n = unit(f.nEye) * (front ? 1.0 : -1.0);
         if (const Texture* map = normalMapOf(o)) {
-            Rgba c =
-                sampleTexture(*map, f.texcoord.x, f.texcoord.y, texelsPerPixel(*map, f, fx, fy));
+            Rgba c = textureSample(*map, f, fx, fy, trace ? &trace->normalMap : nullptr);
             n = mappedNormal(n, f.tangent, f.bitangent,
                              Vec3d{2 * c[0] - 1, 2 * c[1] - 1, 2 * c[2] - 1});
         }
-        VertexColor<double> lit =
-            lightVertex<double>(m, c_.lightModel, lights_, f.pEye, n, 0.0, options_);
+        VertexColor<double> lit = lightVertex<double>(m, c_.lightModel, lights_, f.pEye, n, 0.0,
+                                                      options_, trace ? &trace->lighting : nullptr);
         primary = {lit.primary.x, lit.primary.y, lit.primary.z, lit.alpha};
         secondary = {lit.secondary.x, lit.secondary.y, lit.secondary.z, 1.0};
+        if (trace) trace->phong = true, trace->normal = n;
     }
+    if (trace) trace->primary = primary, trace->secondary = secondary;
     if (const Texture* t = textureOf(o)) {
-        Rgba texel = sampleTexture(*t, f.texcoord.x, f.texcoord.y, texelsPerPixel(*t, f, fx, fy));
+        Rgba texel = textureSample(*t, f, fx, fy, trace ? &trace->texture : nullptr);
         primary = textureEnvironment(t->envMode, t->format, primary, texel);
     }
-    return colorSum(primary, secondary);
+    Rgba sum = colorSum(primary, secondary);
+    if (trace) trace->textured = primary, trace->sum = sum;
+    return sum;
 }
 
 FragmentBand FragmentStage::band(const Object& o, bool front, const FragmentInputs& f,
                                  const FragmentInputs& fx, const FragmentInputs& fy,
-                                 double positionError) const {
+                                 double positionError, FragmentTrace* trace) const {
     const double eps = precision_.relativeError;
     Rgba priLo, priHi, secLo, secHi;
     bool textureAmbiguous = false;
@@ -148,14 +178,16 @@ FragmentBand FragmentStage::band(const Object& o, bool front, const FragmentInpu
         Vec3<Interval> n = unit(uncertain(f.nEye, fx.nEye, fy.nEye, positionError, eps)) *
                            Interval(front ? 1.0 : -1.0);
         if (const Texture* map = normalMapOf(o)) {
-            TexelBand c = textureBand(*map, f, fx, fy, positionError, precision_);
+            TexelBand c = textureBand(*map, f, fx, fy, positionError, precision_,
+                                      trace ? &trace->normalMap : nullptr);
             auto component = [&](int k) { return Interval(2 * c.lo[k] - 1, 2 * c.hi[k] - 1, eps); };
             n = mappedNormal(n, f.tangent, f.bitangent,
                              Vec3<Interval>{component(0), component(1), component(2)});
             textureAmbiguous = c.ambiguous;
         }
-        VertexColor<Interval> lit =
-            lightVertex<Interval>(m, c_.lightModel, lights_, p, n, eps, options_);
+        VertexColor<Interval> lit = lightVertex<Interval>(
+            m, c_.lightModel, lights_, p, n, eps, options_, trace ? &trace->lightingBand : nullptr);
+        if (trace) trace->positionBand = p, trace->normalBand = n;
         const Interval pri[4] = {lit.primary.x, lit.primary.y, lit.primary.z, lit.alpha};
         const Interval sec[3] = {lit.secondary.x, lit.secondary.y, lit.secondary.z};
         for (int ch = 0; ch < 4; ++ch) priLo[ch] = pri[ch].lo, priHi[ch] = pri[ch].hi;
@@ -174,10 +206,15 @@ FragmentBand FragmentStage::band(const Object& o, bool front, const FragmentInpu
         }
     }
     secLo[3] = secHi[3] = 1.0;
+    if (trace) {
+        trace->primaryLo = priLo, trace->primaryHi = priHi;
+        trace->secondaryLo = secLo, trace->secondaryHi = secHi;
+    }
     FragmentBand out;
     out.textureAmbiguous = textureAmbiguous;
     if (const Texture* t = textureOf(o)) {
-        TexelBand texel = textureBand(*t, f, fx, fy, positionError, precision_);
+        TexelBand texel = textureBand(*t, f, fx, fy, positionError, precision_,
+                                      trace ? &trace->texture : nullptr);
         out.textureAmbiguous = out.textureAmbiguous || texel.ambiguous;
         // All values are >= 0, so the environment is monotone in each input.
         priLo = textureEnvironment(t->envMode, t->format, priLo, texel.lo);
@@ -185,6 +222,10 @@ FragmentBand FragmentStage::band(const Object& o, bool front, const FragmentInpu
     }
     out.lo = colorSum(priLo, secLo);
     out.hi = colorSum(priHi, secHi);
+    if (trace) {
+        trace->texturedLo = priLo, trace->texturedHi = priHi;
+        trace->sumLo = out.lo, trace->sumHi = out.hi;
+    }
     return out;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "lighting.h"
@@ -24,11 +25,40 @@ struct FragmentInputs {
     // the texture coordinates do not span the triangle.
     Vec3d tangent;
     Vec3d bitangent;
+    // The perspective-correct weights of the triangle's vertices (they sum to 1).
+    std::array<double, 3> weights{};
 };
 
 struct FragmentBand {
     Rgba lo{}, hi{};
     bool textureAmbiguous = false;  // the texel choice or filter weights widened it
+};
+
+// One texture's sample at a fragment, nominal and band (a trace for `shadecheck explain`).
+struct TextureTrace {
+    double s = 0.0, t = 0.0;            // the interpolated coordinate
+    double sError = 0.0, tError = 0.0;  // how far an implementation's may lie from it
+    double rho = 0.0;                   // texels per pixel (section 3.8.8)
+    TextureTaps taps;                   // the nominal sample's texels and weights
+    Rgba value{};                       // the nominal sample
+    TexelBand band;                     // sampleTextureBand
+};
+
+// What FragmentStage computed, stage by stage (nominal, and the band where `band` filled it).
+struct FragmentTrace {
+    // The shading input: the interpolated vertex color, or Phong's per-pixel lighting.
+    Rgba primary{}, secondary{};
+    Rgba primaryLo{}, primaryHi{}, secondaryLo{}, secondaryHi{};
+    bool phong = false;
+    Vec3d normal;                   // phong: the shading normal (renormalized, mapped)
+    Vec3<Interval> normalBand{};    // phong: its band
+    Vec3<Interval> positionBand{};  // phong: the eye position's band
+    LightingTrace<double> lighting;
+    LightingTrace<Interval> lightingBand;
+    std::optional<TextureTrace> normalMap;
+    std::optional<TextureTrace> texture;
+    Rgba textured{}, texturedLo{}, texturedHi{};  // after the texture environment (3.8.13)
+    Rgba sum{}, sumLo{}, sumHi{};                 // after the color sum (3.9)
 };
 
 class FragmentStage {
@@ -38,12 +68,13 @@ class FragmentStage {
 
     // `f` at the pixel center, `fx` and `fy` one pixel to the right and up (extrapolated
     // on the triangle's plane): their differences are the screen derivatives.
+    // `trace`, where given, records each stage (shadecheck explain).
     Rgba nominal(const Object& o, bool front, const FragmentInputs& f, const FragmentInputs& fx,
-                 const FragmentInputs& fy) const;
+                 const FragmentInputs& fy, FragmentTrace* trace = nullptr) const;
     // positionError: how far (pixels) a vertex may move by snapping and float error.
     FragmentBand band(const Object& o, bool front, const FragmentInputs& f,
-                      const FragmentInputs& fx, const FragmentInputs& fy,
-                      double positionError) const;
+                      const FragmentInputs& fx, const FragmentInputs& fy, double positionError,
+                      FragmentTrace* trace = nullptr) const;
 
   private:
     const Case& c_;

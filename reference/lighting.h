@@ -62,6 +62,13 @@ struct LightTerms {
     Vec3<T> ambientDiffuse;  // a_cm * a_cli + (n . VP) d_cm * d_cli
     Vec3<T> specular;        // f (n . h)^s_rm s_cm * s_cli
     T scale;                 // att_i * spot_i
+    // The parts of the sum, for a trace (explain): each term on its own.
+    Vec3<T> ambient;     // a_cm * a_cli
+    Vec3<T> diffuse;     // (n . VP) d_cm * d_cli
+    T nDotL{};           // n . VP_pli, before the clamp at 0
+    T specularCosine{};  // n . h (or r . e), clamped at 0
+    T attenuation{};     // att_i
+    T spot{};            // spot_i
 };
 
 template <class T>
@@ -112,24 +119,37 @@ LightTerms<T> lightTerms(const EyeSpaceLight& el, const Material& m, const Light
                            : max(dot(n, unit(toLight + toEye)), 0.0);
     T specular = selectIfGreater(nDotL, 0.0, pow(specularCosine, m.shininess), T(0.0));
 
-    Vec3<T> ambientDiffuse = liftRgb<T>(m.ambient, eps) * liftRgb<T>(l.ambient, eps) +
-                             liftRgb<T>(m.diffuse, eps) * liftRgb<T>(l.diffuse, eps) * diffuse;
+    Vec3<T> ambient = liftRgb<T>(m.ambient, eps) * liftRgb<T>(l.ambient, eps);
+    Vec3<T> diffuseTerm = liftRgb<T>(m.diffuse, eps) * liftRgb<T>(l.diffuse, eps) * diffuse;
     Vec3<T> spec = liftRgb<T>(m.specular, eps) * liftRgb<T>(l.specular, eps) * specular;
-    return {ambientDiffuse, spec, att * spot};
+    return {ambient + diffuseTerm, spec, att * spot, ambient, diffuseTerm, nDotL,
+            specularCosine,        att,  spot};
 }
+
+// What lightVertex summed, term by term (a trace for `shadecheck explain`).
+template <class T>
+struct LightingTrace {
+    Vec3<T> emission;       // e_cm
+    Vec3<T> globalAmbient;  // a_cm * a_cs
+    std::vector<LightTerms<T>> lights;
+};
 
 // c_pri and c_sec of one vertex at eye-space position v with unit normal n.
 template <class T>
 VertexColor<T> lightVertex(const Material& m, const LightModel& model,
                            const std::vector<EyeSpaceLight>& lights, const Vec3<T>& v,
-                           const Vec3<T>& n, double eps, const LightingOptions& options = {}) {
+                           const Vec3<T>& n, double eps, const LightingOptions& options = {},
+                           LightingTrace<T>* trace = nullptr) {
     // e_cm + a_cm * a_cs
-    Vec3<T> primary =
-        liftRgb<T>(m.emission, eps) + liftRgb<T>(m.ambient, eps) * liftRgb<T>(model.ambient, eps);
+    Vec3<T> emission = liftRgb<T>(m.emission, eps);
+    Vec3<T> globalAmbient = liftRgb<T>(m.ambient, eps) * liftRgb<T>(model.ambient, eps);
+    Vec3<T> primary = emission + globalAmbient;
+    if (trace) *trace = {emission, globalAmbient, {}};
     Vec3<T> secondary{T(0.0), T(0.0), T(0.0)};
     bool separate = model.colorControl == ColorControl::separateSpecular;
     for (const EyeSpaceLight& el : lights) {
         LightTerms<T> t = lightTerms(el, m, model, v, n, eps, options);
+        if (trace) trace->lights.push_back(t);
         primary += t.ambientDiffuse * t.scale;
         (separate ? secondary : primary) += t.specular * t.scale;
     }

@@ -83,6 +83,16 @@ class Rasterizer {
 
     void beginPass(Pass pass) { pass_ = pass; }
 
+    // Records every fragment at pixel (x, y), GL window coordinates, into `trace`.
+    void traceAt(RasterTrace* trace, int x, int y) {
+        trace_ = trace;
+        tracedX_ = x;
+        tracedY_ = y;
+        trace->positionError = positionError_;
+        trace->edgeTolerance = edgeTolerance_;
+        trace->depthTolerance = depthTolerance_;
+    }
+
     // One primitive: clipped, its facing chosen, and rasterized as a fan. The first pass
     // finds the edges that triangles share; the second decides the nominal image and the
     // nearest fragment that surely covers each pixel; the third widens each pixel's band by
@@ -126,16 +136,33 @@ class Rasterizer {
     BandImage finish() {
         // Nothing surely covers an ambiguous pixel: the background may show.
         for (std::size_t p = 0; p < band_.size(); ++p)
-            if (band_.coverageAmbiguous[p] && definiteKey_[p] == kFar)
+            if (band_.coverageAmbiguous[p] && definiteKey_[p] == kFar) {
+                if (trace_ && p == tracedIndex()) trace_->backgroundJoins = true;
                 for (int k = 0; k < 4; ++k) {
                     band_.lo[p * 4 + k] = std::min(band_.lo[p * 4 + k], background(k));
                     band_.hi[p * 4 + k] = std::max(band_.hi[p * 4 + k], background(k));
                 }
+            }
+        if (trace_) {
+            const std::size_t p = tracedIndex();
+            for (int k = 0; k < 4; ++k) {
+                trace_->nominal[k] = band_.nominal[p * 4 + k];
+                trace_->lo[k] = band_.lo[p * 4 + k];
+                trace_->hi[k] = band_.hi[p * 4 + k];
+            }
+            trace_->widest = band_.widest[p];
+            trace_->coverageAmbiguous = band_.coverageAmbiguous[p] != 0;
+            trace_->surelyCoveredKey = definiteKey_[p];
+            for (std::size_t i = 0; i < trace_->fragments.size() && i < nominalWins_.size(); ++i)
+                trace_->fragments[i].nominal = nominalWins_[i];
+        }
         return std::move(band_);
     }
 
   private:
     static constexpr double kFar = std::numeric_limits<double>::infinity();
+
+    std::size_t tracedIndex() const { return band_.index(tracedX_, c_.height - 1 - tracedY_); }
 
     float background(int k) const {
         const Vec4d& b = c_.background;
@@ -183,6 +210,7 @@ class Rasterizer {
             f.nEye += a.nEye * w[i];
             f.texcoord.x += tw[i] * a.texcoord.x;
             f.texcoord.y += tw[i] * a.texcoord.y;
+            f.weights[static_cast<std::size_t>(i)] = w[i];
         }
         return f;
     }
@@ -290,29 +318,66 @@ class Rasterizer {
                 std::size_t p = band_.index(x, c_.height - 1 - y);
                 auto inputs = [&] { return neighbourhood(v, b, area, x, y, object, front); };
                 double k = key(depth, sequence);
-                if (pass_ == Pass::nominal)
-                    nominalFragment(p, k, cov, inputs, object, front);
-                else
-                    bandFragment(p, k, cov, inputs(), object, front);
+                bool traced = trace_ && x == tracedX_ && y == tracedY_;
+                if (pass_ == Pass::nominal) {
+                    bool wrote = nominalFragment(p, k, cov, inputs, object, front);
+                    if (traced) nominalWins_.push_back(wrote);
+                } else {
+                    Neighbourhood n = inputs();
+                    std::optional<FragmentBand> fb = bandFragment(p, k, cov, n, object, front);
+                    if (traced)
+                        record(v, b, e, edgeLength, depth, cov, n, fb, object, front, sequence);
+                }
             }
     }
 
+    // The traced pixel's fragment, as this pass saw it.
+    void record(const std::array<WindowVertex, 3>& v, const double (&b)[3], const double (&e)[3],
+                const double (&edgeLength)[3], double depth, const Coverage& cov,
+                const Neighbourhood& n, const std::optional<FragmentBand>& fb, const Object& object,
+                bool front, std::size_t sequence) {
+        TracedFragment t;
+        t.sequence = sequence;
+        t.objectIndex = static_cast<std::size_t>(&object - c_.objects.data());
+        t.front = front;
+        for (std::size_t i = 0; i < 3; ++i) {
+            t.window[i] = {v[i].x, v[i].y, v[i].z, v[i].invW};
+            t.vertices[i] = *v[i].attributes;
+            t.barycentric[i] = b[i];
+            t.edgeDistance[i] = e[i] / edgeLength[i];
+        }
+        t.depth = depth;
+        t.ambiguous = cov.ambiguous;
+        t.surelyCovers = cov.surely;
+        t.coversByRule = cov.byRule;
+        t.visible = fb.has_value();
+        t.f = n.f;
+        t.fx = n.fx;
+        t.fy = n.fy;
+        if (fb) t.band = *fb;
+        trace_->fragments.push_back(std::move(t));
+    }
+
+    // Whether this fragment wrote the nominal value.
     template <class Inputs>
-    void nominalFragment(std::size_t p, double k, const Coverage& cov, Inputs inputs,
+    bool nominalFragment(std::size_t p, double k, const Coverage& cov, Inputs inputs,
                          const Object& object, bool front) {
         if (cov.surely) definiteKey_[p] = std::min(definiteKey_[p], k);
-        if (!cov.byRule || !(k < nearestKey_[p])) return;
+        if (!cov.byRule || !(k < nearestKey_[p])) return false;
         nearestKey_[p] = k;
         Neighbourhood n = inputs();
         Rgba color = fragments_.nominal(object, front, n.f, n.fx, n.fy);
         for (int ch = 0; ch < 4; ++ch) band_.nominal[p * 4 + ch] = static_cast<float>(color[ch]);
+        return true;
     }
 
-    void bandFragment(std::size_t p, double k, const Coverage& cov, const Neighbourhood& n,
-                      const Object& object, bool front) {
+    // The fragment's band where it may be the visible one, else nothing.
+    std::optional<FragmentBand> bandFragment(std::size_t p, double k, const Coverage& cov,
+                                             const Neighbourhood& n, const Object& object,
+                                             bool front) {
         // This fragment may be the visible one: it may cover the pixel and nothing that
         // surely covers it is nearer.
-        if (!(k <= definiteKey_[p] + depthTolerance_)) return;
+        if (!(k <= definiteKey_[p] + depthTolerance_)) return std::nullopt;
         FragmentBand fb = fragments_.band(object, front, n.f, n.fx, n.fy, positionError_);
         if (cov.ambiguous) band_.coverageAmbiguous[p] = 1;
         for (int ch = 0; ch < 4; ++ch) {
@@ -337,6 +402,7 @@ class Rasterizer {
                                          : 0;
         };
         if (rank(cause) > rank(band_.widest[p])) band_.widest[p] = cause;
+        return fb;
     }
 
     const Case& c_;
@@ -350,14 +416,21 @@ class Rasterizer {
     double edgeTolerance_ = 0.0;
     double depthTolerance_ = 0.0;
     Pass pass_ = Pass::findSharedEdges;
+    RasterTrace* trace_ = nullptr;  // traceAt: the one pixel's record
+    int tracedX_ = -1, tracedY_ = -1;
+    std::vector<bool> nominalWins_;  // per traced fragment, in draw order
 };
 
 }  // namespace
 
-BandImage renderReference(const Case& c, const SceneGeometry& geometry,
-                          const PrecisionProfile& precision) {
-    VertexStage stage = runVertexStage(c, geometry, precision);
+namespace {
+
+// The three passes over every primitive; with a trace, the nominal and band passes draw only
+// the traced pixel's row.
+BandImage rasterize(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
+                    const PrecisionProfile& precision, RasterTrace* trace) {
     Rasterizer raster(c, stage, precision);
+    if (trace) raster.traceAt(trace, trace->x, trace->y);
     // Every primitive in draw order, over the given rows.
     auto draw = [&](Rows rows) {
         std::size_t sequence = 0;
@@ -390,12 +463,35 @@ BandImage renderReference(const Case& c, const SceneGeometry& geometry,
     draw({0, c.height});
     for (Pass pass : {Pass::nominal, Pass::band}) {
         raster.beginPass(pass);
+        if (trace) {
+            draw({trace->y, trace->y + 1});
+            continue;
+        }
         parallelFor(static_cast<std::size_t>(c.height), 16,
                     [&](std::size_t begin, std::size_t end) {
                         draw({static_cast<int>(begin), static_cast<int>(end)});
                     });
     }
     return raster.finish();
+}
+
+}  // namespace
+
+BandImage renderReference(const Case& c, const SceneGeometry& geometry,
+                          const PrecisionProfile& precision) {
+    VertexStage stage = runVertexStage(c, geometry, precision);
+    return rasterize(c, geometry, stage, precision, nullptr);
+}
+
+RasterTrace traceReferencePixel(const Case& c, const SceneGeometry& geometry,
+                                const VertexStage& stage, const PrecisionProfile& precision, int x,
+                                int y) {
+    RasterTrace trace;
+    trace.x = x;
+    trace.y = y;
+    if (x < 0 || y < 0 || x >= c.width || y >= c.height) return trace;
+    rasterize(c, geometry, stage, precision, &trace);
+    return trace;
 }
 
 }  // namespace shadecheck

@@ -78,23 +78,34 @@ std::int64_t floorToInt(double x) {
     return static_cast<std::int64_t>(std::floor(x));
 }
 
-// The filtered value of one filter at unnormalized (u, v) (GL 2.1 section 3.8.8).
-Rgba filtered(const Texture& tex, TextureFilter filter, double u, double v) {
+// The texels one filter takes at unnormalized (u, v), and their weights (GL 2.1 section
+// 3.8.8).
+void takeTexels(const Texture& tex, TextureTaps& out) {
     const TexelImage& image = tex.image;
     const int w = image.width, h = image.height;
+    auto tap = [&](int i, int j, double weight) {
+        out.taps.push_back({i, j, weight, texelAt(image, i, j)});
+    };
     // Step 1, NEAREST (equations 3.23, 3.24): i = floor(u), j = floor(v), wrapped.
-    if (filter == TextureFilter::nearest)
-        return texelAt(image, wrapTexel(tex.wrapS, floorToInt(u), w),
-                       wrapTexel(tex.wrapT, floorToInt(v), h));
+    if (out.filter == TextureFilter::nearest) {
+        tap(wrapTexel(tex.wrapS, floorToInt(out.u), w), wrapTexel(tex.wrapT, floorToInt(out.v), h),
+            1.0);
+        return;
+    }
     // Step 2, LINEAR: i0 = floor(u - 1/2), i1 = i0 + 1, alpha = frac(u - 1/2), the same in v
-    // with beta, and the four texels blended by equation 3.26.
-    const double x = u - 0.5, y = v - 0.5;
+    // with beta, and the four texels weighted by equation 3.26.
+    const double x = out.u - 0.5, y = out.v - 0.5;
     const double fx = std::floor(x), fy = std::floor(y);
     const auto i0 = static_cast<std::int64_t>(fx), j0 = static_cast<std::int64_t>(fy);
     const int ia = wrapTexel(tex.wrapS, i0, w), ib = wrapTexel(tex.wrapS, i0 + 1, w);
     const int ja = wrapTexel(tex.wrapT, j0, h), jb = wrapTexel(tex.wrapT, j0 + 1, h);
-    return bilinear(texelAt(image, ia, ja), texelAt(image, ib, ja), texelAt(image, ia, jb),
-                    texelAt(image, ib, jb), x - fx, y - fy);
+    const double alpha = x - fx, beta = y - fy;
+    out.alpha = alpha;
+    out.beta = beta;
+    tap(ia, ja, (1.0 - alpha) * (1.0 - beta));
+    tap(ib, ja, alpha * (1.0 - beta));
+    tap(ia, jb, (1.0 - alpha) * beta);
+    tap(ib, jb, alpha * beta);
 }
 
 // --- The band.
@@ -358,13 +369,29 @@ TextureFilter filterAt(const Texture& tex, double rho) {
     return rho > 1.0 ? tex.minFilter : tex.magFilter;
 }
 
-Rgba sampleTexture(const Texture& tex, double s, double t, double rho) {
-    if (!isUsable(tex.image)) return {0.0, 0.0, 0.0, 1.0};
+TextureTaps textureTaps(const Texture& tex, double s, double t, double rho) {
+    TextureTaps out;
+    out.filter = filterAt(tex, rho);
+    if (!isUsable(tex.image)) return out;
     if (!std::isfinite(s)) s = 0.0;
     if (!std::isfinite(t)) t = 0.0;
-    const double u = unnormalized(tex.wrapS, s, tex.image.width);
-    const double v = unnormalized(tex.wrapT, t, tex.image.height);
-    return filtered(tex, filterAt(tex, rho), u, v);
+    out.u = unnormalized(tex.wrapS, s, tex.image.width);
+    out.v = unnormalized(tex.wrapT, t, tex.image.height);
+    takeTexels(tex, out);
+    return out;
+}
+
+Rgba sampleTexture(const Texture& tex, double s, double t, double rho) {
+    const TextureTaps taps = textureTaps(tex, s, t, rho);
+    if (taps.taps.empty()) return {0.0, 0.0, 0.0, 1.0};
+    // The weighted sum in the taps' order (equation 3.26's).
+    Rgba out{};
+    for (int ch = 0; ch < 4; ++ch) {
+        out[ch] = taps.taps[0].weight * taps.taps[0].texel[ch];
+        for (std::size_t k = 1; k < taps.taps.size(); ++k)
+            out[ch] += taps.taps[k].weight * taps.taps[k].texel[ch];
+    }
+    return out;
 }
 
 TexelBand sampleTextureBand(const Texture& tex, double s, double t, double sError, double tError,

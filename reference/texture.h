@@ -48,6 +48,22 @@ TextureFilter filterAt(const Texture& tex, double rho);
 // sample at 0; an empty image samples as (0, 0, 0, 1).
 Rgba sampleTexture(const Texture& tex, double s, double t, double rho);
 
+// The texels the nominal sample takes at (s, t) and their weights, which sampleTexture sums
+// (a trace for `shadecheck explain`): NEAREST takes one texel (equations 3.23, 3.24) with
+// weight 1; LINEAR four, (i0, j0), (i1, j0), (i0, j1), (i1, j1), weighted by equation 3.26.
+struct TexelTap {
+    int i = 0, j = 0;  // wrapped texel indices
+    double weight = 0.0;
+    Rgba texel{};
+};
+struct TextureTaps {
+    TextureFilter filter = TextureFilter::nearest;  // the one that applies at rho
+    double u = 0.0, v = 0.0;         // s W and t H, whole periods of REPEAT removed first
+    double alpha = 0.0, beta = 0.0;  // LINEAR: frac(u - 1/2), frac(v - 1/2)
+    std::vector<TexelTap> taps;      // empty for an empty image
+};
+TextureTaps textureTaps(const Texture& tex, double s, double t, double rho);
+
 // The values a conformant implementation may sample, per channel [lo, hi] (lo <= hi).
 struct TexelBand {
     Rgba lo{};

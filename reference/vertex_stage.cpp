@@ -54,6 +54,14 @@ Vec3<T> transform(const Mat4& m, const float (&p)[3], double w, double eps) {
 
 }  // namespace
 
+EyeVertex eyeVertex(const Vertex& v, const Mat4& eyeFromWorld, const Mat4& normalFromWorld,
+                    double eps) {
+    return {transform<double>(eyeFromWorld, v.position, 1.0, 0.0),
+            unit(transform<double>(normalFromWorld, v.normal, 0.0, 0.0)),
+            transform<Interval>(eyeFromWorld, v.position, 1.0, eps),
+            unit(transform<Interval>(normalFromWorld, v.normal, 0.0, eps))};
+}
+
 ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t) {
     auto l = [t](double x, double y) { return x + t * (y - x); };
     auto l3 = [&](const Vec3d& x, const Vec3d& y) {
@@ -123,21 +131,20 @@ VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
             const Material& back = object.backMaterial ? *object.backMaterial : object.material;
             const Vertex& vx = geometry.vertices[i];
             ClipVertex& v = out.vertices[i];
-            v.pEye = transform<double>(eyeFromWorld, vx.position, 1.0, 0.0);
-            v.nEye = unit(transform<double>(normalFromWorld, vx.normal, 0.0, 0.0));  // GL_NORMALIZE
+            const EyeVertex eye = eyeVertex(vx, eyeFromWorld, normalFromWorld, eps);
+            v.pEye = eye.p;
+            v.nEye = eye.n;
             v.clip = out.camera.clipFromEye * Vec4d{v.pEye.x, v.pEye.y, v.pEye.z, 1.0};
             v.texcoord = {vx.texcoord[0], vx.texcoord[1]};
             if (!perVertexLighting) {
                 v.front = v.back = unlitShade(vx);
                 continue;
             }
-            Vec3<Interval> pBand = transform<Interval>(eyeFromWorld, vx.position, 1.0, eps);
-            Vec3<Interval> nBand = unit(transform<Interval>(normalFromWorld, vx.normal, 0.0, eps));
             auto light = [&](const Material& m, double sign) {
                 return shadeFrom(lightVertex<double>(m, c.lightModel, out.lights, v.pEye,
                                                      v.nEye * sign, 0.0, options),
-                                 lightVertex<Interval>(m, c.lightModel, out.lights, pBand,
-                                                       nBand * Interval(sign), eps, options));
+                                 lightVertex<Interval>(m, c.lightModel, out.lights, eye.pBand,
+                                                       eye.nBand * Interval(sign), eps, options));
             };
             v.front = light(object.material, 1.0);
             v.back = c.lightModel.twoSide ? light(back, -1.0) : v.front;

@@ -45,6 +45,15 @@ struct VertexStage {
     std::vector<ClipVertex> vertices;   // one per geometry vertex
 };
 
+// A vertex as the lighting equation takes it: its eye-space position and unit normal
+// (GL_NORMALIZE), nominal and as the band's intervals.
+struct EyeVertex {
+    Vec3d p, n;
+    Vec3<Interval> pBand, nBand;
+};
+EyeVertex eyeVertex(const Vertex& v, const Mat4& eyeFromWorld, const Mat4& normalFromWorld,
+                    double eps);
+
 VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
                            const PrecisionProfile& precision);
 

@@ -10,6 +10,7 @@ add_library(shadecheck_reports STATIC
     report_layout.cpp
     results_json.cpp
     run_report.cpp
+    worst_pixel_box.cpp
 )
 target_include_directories(shadecheck_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shadecheck_reports

@@ -8,6 +8,7 @@
 #include "negative_cases.h"
 #include "number_format.h"
 #include "report_layout.h"
+#include "worst_pixel_box.h"
 
 namespace shadecheck {
 namespace {
@@ -65,6 +66,8 @@ img.px { width: 256px; height: auto; image-rendering: crisp-edges; image-renderi
 .swatch { display: inline-block; width: 12px; height: 12px; vertical-align: -1px;
           border: 1px solid #888; margin: 0 4px 0 10px; }
 table.worst td.out { background: #fbd2ce; font-weight: 600; }
+details.trace { margin-top: 6px; max-width: 100%; }
+details.trace pre { font-size: 11px; max-height: 40em; overflow: auto; background: #f6f6f6; padding: 6px; }
 .known { color: #6a4c00; background: #fff4d6; padding: 0 4px; border-radius: 3px; }
 .path { font-family: ui-monospace, monospace; font-size: 12px; color: var(--muted); }
 img.zoom { image-rendering: crisp-edges; image-rendering: pixelated; border: 1px solid var(--line); }
@@ -354,28 +357,6 @@ std::string figure(const std::string& path, const char* caption, const std::stri
            caption + "\"></a><figcaption>" + caption + "</figcaption>" + extra + "</figure>";
 }
 
-std::string worstPixel(const WorstPixel& w) {
-    if (w.x < 0 || w.y < 0) return "";
-    std::string html = "<table class=\"worst\"><caption class=\"muted\">worst pixel (" +
-                       std::to_string(w.x) + ", " + std::to_string(w.y) +
-                       "): " + esc(causeName(w.cause)) + ", error " + lsb(w.errorLsb) +
-                       " LSB; values in 8-bit units</caption><thead><tr><th></th><th>R</th>"
-                       "<th>G</th><th>B</th><th>A</th></tr></thead><tbody><tr><th>nominal</th>";
-    for (float v : w.nominal) html += "<td class=\"n\">" + formatFixed(255.0 * v, 2) + "</td>";
-    html += "</tr><tr><th>band</th>";
-    for (std::size_t c = 0; c < 4; ++c) {
-        html += "<td class=\"n\">" + formatFixed(255.0 * w.lo[c], 2) + " &ndash; " +
-                formatFixed(255.0 * w.hi[c], 2) + "</td>";
-    }
-    html += "</tr><tr><th>driver</th>";
-    for (std::size_t c = 0; c < 4; ++c) {
-        bool outside = !withinBand(w.driver[c], w.lo[c], w.hi[c]);  // the judge's own rule
-        html += std::string("<td class=\"n") + (outside ? " out" : "") + "\">" +
-                std::to_string(w.driver[c]) + "</td>";
-    }
-    return html + "</tr></tbody></table>";
-}
-
 // The blink toggle: the reference with the driver's image over it, shown while the
 // checkbox is checked (CSS :checked, no script).
 std::string flip(const CaseResult& r, const std::string& id) {
@@ -440,7 +421,7 @@ std::string resultRow(const CaseResult& r, const std::string& id, std::size_t le
     std::string zoom = zoomFigure(r.zoomReferenceImage, "reference, worst region") +
                        zoomFigure(r.zoomDriverImage, "driver, worst region") +
                        zoomFigure(r.zoomHeatmapImage, "heatmap, worst region");
-    std::string worst = worstPixel(r.worst);
+    std::string worst = worstPixelBox(r.worst, r.worstTrace);
     if (!zoom.empty() || !worst.empty())
         html += "<div class=\"zoomrow worst-region\">" + zoom + "<div>" + worst + "</div></div>";
     if (!r.errorExr.empty())

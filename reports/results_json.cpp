@@ -109,6 +109,7 @@ Json resultJson(const CaseResult& r) {
                             {"driver", floats(w.driver)},
                             {"error_lsb", shortest(w.errorLsb)},
                             {"cause", causeName(w.cause)}};
+        if (!r.worstTrace.empty()) j["worst_pixel"]["trace"] = r.worstTrace;
     }
     return j;
 }
@@ -199,6 +200,7 @@ CaseResult readResult(const Json& j) {
             if (cause == causeName(c)) r.worst.cause = c, known = true;
         }
         if (!known) throw std::runtime_error("unknown cause \"" + cause + "\"");
+        r.worstTrace = w->value("trace", "");
     }
     return r;
 }

@@ -46,6 +46,9 @@ struct CaseResult {
     std::string heatmapImage;  // error against the nominal value, on a fixed LSB scale
     std::string maskImage;     // pixels outside the band, colored by cause
     WorstPixel worst;
+    // How the reference arrives at the worst pixel, stage by stage (reference/trace_text.h),
+    // with the driver's value: failing rows only; empty otherwise.
+    std::string worstTrace;
     // The analytic truth (the exact surfaces, ray-cast once per case in the parent).
     std::string analyticImage;
     // The band's width, hi - lo of the widest channel in LSB, on a fixed scale.

@@ -3,6 +3,7 @@ add_library(shadecheck_harness STATIC
     artefacts.cpp
     baseline.cpp
     compare.cpp
+    explain.cpp
     merge.cpp
     progress.cpp
     run.cpp

@@ -9,6 +9,7 @@
 #include "backend.h"
 #include "case_parser.h"
 #include "compare.h"
+#include "explain.h"
 #include "image_io.h"
 #include "merge.h"
 #include "run.h"
@@ -188,6 +189,18 @@ int main(int argc, char** argv) {
     mergeCmd->add_option("SHARD_DIRS", shardDirs, "The shards' run folders")->required();
     mergeCmd->add_option("--out", mergeOut, "The folder of the merged run")->required();
 
+    ExplainOptions explain;
+    CLI::App* explainCmd = app.add_subcommand(
+        "explain", "How the value at one pixel comes about, stage by stage, and the driver's");
+    explainCmd->add_option("--case", explain.caseArg, "The case file, or its id")->required();
+    explainCmd->add_option("--backend", explain.backend, "The backend: gl-llvmpipe, ...")
+        ->required();
+    explainCmd
+        ->add_option("--pixel", explain.pixel, "X,Y as the report shows it (row 0 at the top)")
+        ->required();
+    explainCmd->add_option("--path", explain.path, "The backend's path (default: its first)");
+    explainCmd->add_option("--cases", casesDir, "The folder of cases")->capture_default_str();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -201,6 +214,10 @@ int main(int argc, char** argv) {
     if (*compareCmd)
         return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, std::cerr);
     if (*mergeCmd) return mergeRuns(shardDirs, mergeOut, std::cout, std::cerr);
+    if (*explainCmd) {
+        explain.casesDir = casesDir;
+        return explainPixel(explain, std::cout, std::cerr);
+    }
     Result<std::vector<std::string>> names = backendList(backends);
     if (!names) {
         std::cerr << names.error().message << "\n";

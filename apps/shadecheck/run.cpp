@@ -26,6 +26,7 @@
 #include "results_json.h"
 #include "run_folder.h"
 #include "run_report.h"
+#include "trace_text.h"
 #include "worker.h"
 
 namespace shadecheck {
@@ -292,12 +293,23 @@ class Run {
                     lock.unlock();  // the band is read-only from here on
                     r.perturbation = perturbationDescription(pc.c);
                     judgeImage(pc.c, it->second, reply.image, r);
+                    if (r.status == Status::fail && imageSuffix_.empty())
+                        r.worstTrace = worstPixelTrace(pc, info.precision, r);
                     break;
                 }
             }
             rows.push_back(std::move(r));
         }
         return rows;
+    }
+
+    // The worst pixel of a failing row, explained (shadecheck explain's trace).
+    static std::string worstPixelTrace(const PreparedCase& pc, const PrecisionProfile& precision,
+                                       const CaseResult& r) {
+        Result<PixelTrace> trace = tracePixel(pc.c, pc.geometry, precision, r.worst.x, r.worst.y);
+        if (!trace) return "";
+        DriverSample driver = driverSampleOf(r.worst, r.backend + " " + r.path);
+        return traceText(*trace, &driver);
     }
 
     // A failure the baseline does not explain, to be run once more.
