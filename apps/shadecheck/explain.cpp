@@ -92,7 +92,7 @@ int explainPixel(const ExplainOptions& o, std::ostream& out, std::ostream& err) 
         err << pixel.error().message << "\n";
         return 2;
     }
-    const std::vector<std::string> known = knownBackendNames();
+    const std::vector<std::string>& known = o.backendNames;
     if (std::find(known.begin(), known.end(), o.backend) == known.end()) {
         std::string list;
         for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;

@@ -5,6 +5,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "worker.h"
 
@@ -18,6 +19,7 @@ struct ExplainOptions {
     std::string path;      // --path: one of the backend's paths; empty: its first
     double timeoutSeconds = 60.0;
     BackendFactory makeBackend = createBackend;
+    std::vector<std::string> backendNames = knownBackendNames();  // what --backend may name
 };
 
 // "X,Y" as two non-negative integers, or an Error saying what --pixel takes.

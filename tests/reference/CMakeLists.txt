@@ -11,6 +11,7 @@ add_executable(test_reference
     test_raster.cpp
     test_robustness.cpp
     test_texture.cpp
+    test_trace.cpp
     test_vertex_stage.cpp
     test_analytic.cpp
 )

@@ -10,6 +10,7 @@ add_executable(test_reports
     test_negative_cases.cpp
     test_results_json.cpp
     test_run_report.cpp
+    test_worst_pixel_box.cpp
 )
 target_link_libraries(test_reports PRIVATE
     shadecheck_reports nlohmann_json::nlohmann_json GTest::gtest_main)

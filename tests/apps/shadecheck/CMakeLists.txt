@@ -1,4 +1,4 @@
-add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test_baseline.cpp
+add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test_baseline.cpp test_explain.cpp
                             test_compare.cpp test_merge.cpp test_progress.cpp)
 target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
                                            nlohmann_json::nlohmann_json)
