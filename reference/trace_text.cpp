@@ -167,7 +167,9 @@ void vertexLines(std::string& out, const FragmentExplanation& e, const PixelTrac
         Rgba n, lo, hi;
         for (int ch = 0; ch < 4; ++ch)
             n[ch] = v.shade.nominal[ch], lo[ch] = v.shade.lo[ch], hi[ch] = v.shade.hi[ch];
-        out += "      c_pri (clamped, 2.14.6)        " + rgba(n, lo, hi) + "\n";
+        out += std::string(v.lit ? "      c_pri (clamped, 2.14.6)        "
+                                 : "      color                          ") +
+               rgba(n, lo, hi) + "\n";
         if (c.lightModel.colorControl == ColorControl::separateSpecular) {
             Rgba sn{}, sl{}, sh{};
             for (int ch = 0; ch < 3; ++ch)
