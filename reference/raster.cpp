@@ -152,7 +152,6 @@ class Rasterizer {
             }
             trace_->widest = band_.widest[p];
             trace_->coverageAmbiguous = band_.coverageAmbiguous[p] != 0;
-            trace_->surelyCoveredKey = definiteKey_[p];
             for (std::size_t i = 0; i < trace_->fragments.size() && i < nominalWins_.size(); ++i)
                 trace_->fragments[i].nominal = nominalWins_[i];
         }

@@ -42,12 +42,10 @@ struct TracedFragment {
 };
 
 struct RasterTrace {
-    int x = 0, y = 0;               // GL window coordinates of the pixel (y up)
-    double positionError = 0.0;     // pixels a vertex may move (snapping and float error)
-    double edgeTolerance = 0.0;     // an edge this near may cover the center or not
-    double depthTolerance = 0.0;    // fragments this near in window z both count
-    double surelyCoveredKey = 0.0;  // the nearest surely covering fragment's depth (or
-                                    // -sequence without the depth test); infinite: none
+    int x = 0, y = 0;             // GL window coordinates of the pixel (y up)
+    double positionError = 0.0;   // pixels a vertex may move (snapping and float error)
+    double edgeTolerance = 0.0;   // an edge this near may cover the center or not
+    double depthTolerance = 0.0;  // fragments this near in window z both count
     std::vector<TracedFragment> fragments;
     bool backgroundJoins = false;  // nothing surely covers an ambiguous pixel
     // The pixel as renderReference gives it.
