@@ -15,6 +15,8 @@ add_library(shadecheck_reference STATIC
     vertex_stage.cpp
     exact_unorm.cpp
     texture.cpp
+    trace.cpp
+    trace_text.cpp
     vec.cpp
 )
 target_include_directories(shadecheck_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

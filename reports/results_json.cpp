@@ -95,6 +95,7 @@ Json resultJson(const CaseResult& r) {
                             {"driver", floats(w.driver)},
                             {"error_lsb", shortest(w.errorLsb)},
                             {"cause", causeName(w.cause)}};
+        if (!r.worstTrace.empty()) j["worst_pixel"]["trace"] = r.worstTrace;
     }
     return j;
 }
@@ -196,6 +197,7 @@ CaseResult readResult(const Json& j) {
         readArray(w->at("driver"), r.worst.driver);
         r.worst.errorLsb = static_cast<float>(readNumber(*w, "error_lsb"));
         r.worst.cause = readCause(w->value("cause", causeName(Cause::none)));
+        r.worstTrace = w->value("trace", "");
     }
     return r;
 }

@@ -4,6 +4,7 @@ add_library(shadecheck_harness STATIC
     baseline.cpp
     compare.cpp
     driver_pairs.cpp
+    explain.cpp
     merge.cpp
     progress.cpp
     run.cpp

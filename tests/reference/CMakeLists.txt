@@ -16,6 +16,7 @@ add_executable(test_reference
     test_procedural_texels.cpp
     test_texture.cpp
     test_texture_filtered_value.cpp
+    test_trace.cpp
     test_vertex_stage.cpp
     test_analytic.cpp
     test_differential.cpp
