@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "case.h"
+#include "float_readback.h"
 #include "geometry.h"
 #include "image.h"
 #include "precision.h"
@@ -44,6 +45,13 @@ class Backend {
     // Draws `c` on `path`; a path the backend lacks is an Error.
     virtual Result<Image> render(const Case& c, const SceneGeometry& geometry,
                                  const std::string& path) = 0;
+    // Draws `c` on `path` into a float color target (RGBA32F) with a float depth buffer and
+    // reads both back as float, unrounded: the probes' minimal reproduction of a driver's
+    // precision. A backend without such a target returns an Error saying so.
+    virtual Result<FloatReadback> renderFloat(const Case& /*c*/, const SceneGeometry& /*geometry*/,
+                                              const std::string& /*path*/) {
+        return Error{describe().name + " has no float render target"};
+    }
 
     // The same on the backend's first path.
     std::optional<std::string> unsupportedReason(const Case& c) const {

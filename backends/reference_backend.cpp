@@ -28,6 +28,15 @@ class ReferenceBackend final : public Backend {
         if (path != kCpuPath) return Error{unknownPathReason(info_, path)};
         return renderReference(c, geometry, info_.precision).nominalImage();
     }
+    // The nominal value unrounded; the reference keeps no depth image, so none is given.
+    Result<FloatReadback> renderFloat(const Case& c, const SceneGeometry& geometry,
+                                      const std::string& path) override {
+        if (path != kCpuPath) return Error{unknownPathReason(info_, path)};
+        BandImage band = renderReference(c, geometry, info_.precision);
+        FloatReadback image(band.width, band.height);
+        image.rgba = std::move(band.nominal);
+        return image;
+    }
 
   private:
     BackendInfo info_;

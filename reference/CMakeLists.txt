@@ -9,6 +9,8 @@ add_library(shadecheck_reference STATIC
     image.cpp
     judge.cpp
     perturbation.cpp
+    probe_measure.cpp
+    probes.cpp
     raster.cpp
     fragment.cpp
     vertex_stage.cpp

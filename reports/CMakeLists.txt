@@ -7,6 +7,7 @@ add_library(shadecheck_reports STATIC
     markup_escape.cpp
     negative_cases.cpp
     number_format.cpp
+    probe_report.cpp
     report_layout.cpp
     results_json.cpp
     run_report.cpp

@@ -4,6 +4,7 @@ add_library(shadecheck_harness STATIC
     baseline.cpp
     compare.cpp
     merge.cpp
+    probe.cpp
     progress.cpp
     run.cpp
     run_folder.cpp

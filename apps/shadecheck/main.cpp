@@ -11,6 +11,7 @@
 #include "compare.h"
 #include "image_io.h"
 #include "merge.h"
+#include "probe.h"
 #include "run.h"
 
 namespace {
@@ -188,6 +189,18 @@ int main(int argc, char** argv) {
     mergeCmd->add_option("SHARD_DIRS", shardDirs, "The shards' run folders")->required();
     mergeCmd->add_option("--out", mergeOut, "The folder of the merged run")->required();
 
+    std::string probeBackends = "all", probeOut = "shadecheck-probe";
+    double probeTimeout = 60.0;
+    CLI::App* probeCmd = app.add_subcommand(
+        "probe", "Measure each driver's filtering, snapping, depth and lighting in float");
+    probeCmd->add_option("--backends", probeBackends, "Backends, comma-separated, or 'all'")
+        ->capture_default_str();
+    probeCmd->add_option("--out", probeOut, "The folder for probe.json and probe.html")
+        ->capture_default_str();
+    probeCmd->add_option("--timeout", probeTimeout, "Seconds a backend may take for one probe")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -201,6 +214,14 @@ int main(int argc, char** argv) {
     if (*compareCmd)
         return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, std::cerr);
     if (*mergeCmd) return mergeRuns(shardDirs, mergeOut, std::cout, std::cerr);
+    if (*probeCmd) {
+        Result<std::vector<std::string>> names = backendList(probeBackends);
+        if (!names) {
+            std::cerr << names.error().message << "\n";
+            return 2;
+        }
+        return probeCommand(*names, probeOut, probeTimeout, std::cout, std::cerr);
+    }
     Result<std::vector<std::string>> names = backendList(backends);
     if (!names) {
         std::cerr << names.error().message << "\n";

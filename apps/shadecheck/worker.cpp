@@ -14,20 +14,31 @@ namespace shadecheck {
 
 namespace {
 
-// A request: the case's index and the path's length, then the path's bytes. A reply: a fixed
-// header, then `textLength` bytes of text, then width * height * 4 bytes of pixels.
+// A request: the case's index, the path's length and the target (RGBA8 or float), then the
+// path's bytes. A reply: a fixed header, then `textLength` bytes of text, then the pixels:
+// width * height * 4 bytes (image), or width * height * 4 floats of color and
+// `depthLength` floats of depth (floatImage).
 struct Request {
     std::uint32_t index = 0;
     std::uint32_t pathLength = 0;
+    std::uint32_t asFloat = 0;
 };
 
-enum class MessageKind : std::uint32_t { ready, startFailed, image, unsupported, error };
+enum class MessageKind : std::uint32_t {
+    ready,
+    startFailed,
+    image,
+    unsupported,
+    error,
+    floatImage
+};
 struct Header {
     MessageKind kind;
     std::uint32_t width = 0;
     std::uint32_t height = 0;
     std::uint32_t textLength = 0;
     double timeMs = 0.0;
+    std::uint32_t depthLength = 0;
 };
 
 bool writeAll(int fd, const void* data, std::size_t size) {
@@ -49,6 +60,18 @@ bool sendMessage(int fd, MessageKind kind, const std::string& text, const Image*
              static_cast<std::uint32_t>(text.size()), timeMs};
     return writeAll(fd, &h, sizeof h) && writeAll(fd, text.data(), text.size()) &&
            (!image || writeAll(fd, image->rgba.data(), image->rgba.size()));
+}
+
+bool sendFloatImage(int fd, const FloatReadback& image, double timeMs) {
+    Header h{MessageKind::floatImage,
+             static_cast<std::uint32_t>(image.width),
+             static_cast<std::uint32_t>(image.height),
+             0,
+             timeMs,
+             static_cast<std::uint32_t>(image.depth.size())};
+    return writeAll(fd, &h, sizeof h) &&
+           writeAll(fd, image.rgba.data(), image.rgba.size() * sizeof(float)) &&
+           writeAll(fd, image.depth.data(), image.depth.size() * sizeof(float));
 }
 
 // Reads exactly `size` bytes before the deadline. false: end of file, error or time out
@@ -129,11 +152,22 @@ BackendInfo infoFromJson(const nlohmann::json& j) {
             continue;
         }
         auto t0 = std::chrono::steady_clock::now();
-        Result<Image> image = (*backend)->render(pc.c, pc.geometry, path);
-        double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                        .count();
-        bool sent = image ? sendMessage(fd, MessageKind::image, "", &*image, ms)
-                          : sendMessage(fd, MessageKind::error, image.error().message, nullptr, ms);
+        auto elapsedMs = [&] {
+            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        };
+        bool sent = false;
+        if (request.asFloat != 0) {
+            Result<FloatReadback> image = (*backend)->renderFloat(pc.c, pc.geometry, path);
+            double ms = elapsedMs();
+            sent = image ? sendFloatImage(fd, *image, ms)
+                         : sendMessage(fd, MessageKind::error, image.error().message, nullptr, ms);
+        } else {
+            Result<Image> image = (*backend)->render(pc.c, pc.geometry, path);
+            double ms = elapsedMs();
+            sent = image ? sendMessage(fd, MessageKind::image, "", &*image, ms)
+                         : sendMessage(fd, MessageKind::error, image.error().message, nullptr, ms);
+        }
         if (!sent) _exit(0);
     }
 }
@@ -238,6 +272,16 @@ RenderReply BackendWorker::render(std::size_t index, double timeoutSeconds) {
 
 RenderReply BackendWorker::render(std::size_t index, const std::string& path,
                                   double timeoutSeconds) {
+    return request(index, path, false, timeoutSeconds);
+}
+
+RenderReply BackendWorker::renderFloat(std::size_t index, const std::string& path,
+                                       double timeoutSeconds) {
+    return request(index, path, true, timeoutSeconds);
+}
+
+RenderReply BackendWorker::request(std::size_t index, const std::string& path, bool asFloat,
+                                   double timeoutSeconds) {
     RenderReply reply;
     if (fd_ < 0) {
         Result<bool> restarted = spawn(timeoutSeconds);
@@ -251,7 +295,7 @@ RenderReply BackendWorker::render(std::size_t index, const std::string& path,
     auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(timeoutSeconds));
     const Request request{static_cast<std::uint32_t>(index),
-                          static_cast<std::uint32_t>(path.size())};
+                          static_cast<std::uint32_t>(path.size()), asFloat ? 1u : 0u};
     Header h{};
     bool timedOut = false;
     bool got = writeAll(fd_, &request, sizeof request) && writeAll(fd_, path.data(), path.size()) &&
@@ -264,6 +308,13 @@ RenderReply BackendWorker::render(std::size_t index, const std::string& path,
     if (got && h.kind == MessageKind::image) {
         reply.image = Image(static_cast<int>(h.width), static_cast<int>(h.height));
         got = readAll(fd_, reply.image.rgba.data(), reply.image.rgba.size(), deadline, timedOut);
+    }
+    if (got && h.kind == MessageKind::floatImage) {
+        FloatReadback& f = reply.floatImage;
+        f = FloatReadback(static_cast<int>(h.width), static_cast<int>(h.height));
+        f.depth.resize(h.depthLength);
+        got = readAll(fd_, f.rgba.data(), f.rgba.size() * sizeof(float), deadline, timedOut) &&
+              readAll(fd_, f.depth.data(), f.depth.size() * sizeof(float), deadline, timedOut);
     }
     if (!got) {
         double waited =
@@ -280,7 +331,8 @@ RenderReply BackendWorker::render(std::size_t index, const std::string& path,
     }
     reply.timeMs = h.timeMs;
     reply.message = text;
-    reply.kind = h.kind == MessageKind::image         ? RenderReply::Kind::image
+    reply.kind = h.kind == MessageKind::image || h.kind == MessageKind::floatImage
+                     ? RenderReply::Kind::image
                  : h.kind == MessageKind::unsupported ? RenderReply::Kind::unsupported
                                                       : RenderReply::Kind::error;
     return reply;

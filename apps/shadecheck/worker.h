@@ -26,8 +26,9 @@ struct RenderReply {
     enum class Kind { image, unsupported, error, crash, timeout };
     Kind kind = Kind::error;
     Image image;
-    std::string message;  // the reason for anything but an image
-    double timeMs = 0.0;  // the render call itself, measured in the child
+    FloatReadback floatImage;  // renderFloat's image instead
+    std::string message;       // the reason for anything but an image
+    double timeMs = 0.0;       // the render call itself, measured in the child
 };
 
 class BackendWorker {
@@ -48,11 +49,15 @@ class BackendWorker {
     RenderReply render(std::size_t index, const std::string& path, double timeoutSeconds);
     // The same on the backend's first path.
     RenderReply render(std::size_t index, double timeoutSeconds);
+    // The same through Backend::renderFloat: the reply's floatImage instead of its image.
+    RenderReply renderFloat(std::size_t index, const std::string& path, double timeoutSeconds);
 
   private:
     BackendWorker(std::string name, BackendFactory factory, const std::vector<PreparedCase>& cases)
         : name_(std::move(name)), factory_(std::move(factory)), cases_(cases) {}
     Result<bool> spawn(double startTimeoutSeconds);
+    RenderReply request(std::size_t index, const std::string& path, bool asFloat,
+                        double timeoutSeconds);
     void stop(bool kill);
     std::string reapReason();
 

@@ -6,7 +6,7 @@
 # nothing (platform-notes.md). The gl* calls of the EGL backend resolve to libOSMesa's entry
 # points too, which dispatch to whichever context is current in the thread.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-add_library(shadecheck_gl STATIC fixed_function.cpp gl_texture.cpp glsl_path.cpp osmesa_backend.cpp
+add_library(shadecheck_gl STATIC fixed_function.cpp gl_texture.cpp glsl_path.cpp float_target.cpp osmesa_backend.cpp
             egl_backend.cpp)
 target_include_directories(shadecheck_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shadecheck_gl PUBLIC shadecheck_reference

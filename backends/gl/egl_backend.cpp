@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "fixed_function.h"
+#include "float_target.h"
 #include "glsl_path.h"
 
 namespace shadecheck {
@@ -96,6 +97,8 @@ class EglBackend final : public Backend {
     }
     Result<Image> render(const Case& c, const SceneGeometry& geometry,
                          const std::string& path) override;
+    Result<FloatReadback> renderFloat(const Case& c, const SceneGeometry& geometry,
+                                      const std::string& path) override;
 
   private:
     std::optional<Error> resize(int width, int height);
@@ -110,7 +113,8 @@ class EglBackend final : public Backend {
     int height_ = 0;
     BackendInfo info_;
     GlLimits limits_;
-    GlslPath glsl_;  // its program lives as long as the context
+    GlslPath glsl_;        // its program lives as long as the context
+    GlFloatTarget float_;  // renderFloat's framebuffer object
 };
 
 EglBackend::~EglBackend() {
@@ -120,6 +124,7 @@ EglBackend::~EglBackend() {
             if (framebuffer_ != 0) glDeleteFramebuffers(1, &framebuffer_);
             if (colorBuffer_ != 0) glDeleteRenderbuffers(1, &colorBuffer_);
             if (depthBuffer_ != 0) glDeleteRenderbuffers(1, &depthBuffer_);
+            float_.release();
         }
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(display_, context_);
@@ -266,6 +271,27 @@ Result<Image> EglBackend::render(const Case& c, const SceneGeometry& geometry,
         std::memcpy(image.pixel(0, y),
                     pixels.data() + static_cast<std::size_t>(c.height - 1 - y) * rowBytes,
                     rowBytes);
+    return image;
+}
+
+// The same draw into the float target instead of the RGBA8 framebuffer object.
+Result<FloatReadback> EglBackend::renderFloat(const Case& c, const SceneGeometry& geometry,
+                                              const std::string& path) {
+    if (path != kFixedFunctionPath && path != kGlslPath)
+        return Error{unknownPathReason(info_, path)};
+    if (auto reason = fixedFunctionInvalid(c, geometry, limits_))
+        return fail("case " + c.id + ": " + *reason);
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);  // as render()
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+        return fail("eglMakeCurrent failed: " + eglErrorHex());
+    if (auto error = float_.bind(c.width, c.height)) return fail("case " + c.id + ": " + *error);
+    auto drawn = path == kGlslPath ? glsl_.draw(c, geometry) : drawFixedFunction(c, geometry);
+    if (!drawn) {
+        GlFloatTarget::unbind();
+        return fail("case " + c.id + ": " + drawn.error().message);
+    }
+    Result<FloatReadback> image = float_.read(c.width, c.height);
+    if (!image) return fail("case " + c.id + ": " + image.error().message);
     return image;
 }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fixed_function.h"
+#include "float_target.h"
 #include "glsl_path.h"
 
 namespace shadecheck {
@@ -68,6 +69,8 @@ class OsmesaBackend final : public Backend {
     }
     Result<Image> render(const Case& c, const SceneGeometry& geometry,
                          const std::string& path) override;
+    Result<FloatReadback> renderFloat(const Case& c, const SceneGeometry& geometry,
+                                      const std::string& path) override;
 
   private:
     std::optional<Error> bind(int width, int height);
@@ -79,6 +82,7 @@ class OsmesaBackend final : public Backend {
     GlslPath glsl_;  // its program lives as long as the context                        // GL 2.1's
                      // minimums until start() queries them
     std::vector<std::uint8_t> framebuffer_;  // OSMesa's color buffer, row 0 at the bottom
+    GlFloatTarget float_;                    // renderFloat's framebuffer object
 };
 
 // Makes the context current on a fresh width x height RGBA8 buffer.
@@ -140,6 +144,25 @@ Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry
         std::memcpy(image.pixel(0, y),
                     framebuffer_.data() + static_cast<std::size_t>(c.height - 1 - y) * rowBytes,
                     rowBytes);
+    return image;
+}
+
+// The same draw into the float target, over OSMesa's buffer (which makes the context current).
+Result<FloatReadback> OsmesaBackend::renderFloat(const Case& c, const SceneGeometry& geometry,
+                                                 const std::string& path) {
+    if (path != kFixedFunctionPath && path != kGlslPath)
+        return Error{unknownPathReason(info_, path)};
+    if (auto reason = fixedFunctionInvalid(c, geometry, limits_))
+        return fail("case " + c.id + ": " + *reason);
+    if (auto error = bind(c.width, c.height)) return *error;
+    if (auto error = float_.bind(c.width, c.height)) return fail("case " + c.id + ": " + *error);
+    auto drawn = path == kGlslPath ? glsl_.draw(c, geometry) : drawFixedFunction(c, geometry);
+    if (!drawn) {
+        GlFloatTarget::unbind();
+        return fail("case " + c.id + ": " + drawn.error().message);
+    }
+    Result<FloatReadback> image = float_.read(c.width, c.height);
+    if (!image) return fail("case " + c.id + ": " + image.error().message);
     return image;
 }
 

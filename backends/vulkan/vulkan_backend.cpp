@@ -114,6 +114,16 @@ struct CaseTexture {
     VkSampler sampler = VK_NULL_HANDLE;
 };
 
+// A render target: the pipelines whose render pass fixes its formats, and its images,
+// framebuffer and readback buffers (depth only for the float target), kept while the case
+// size stays the same.
+struct RenderTarget {
+    std::unique_ptr<VulkanPipelines> pipelines;
+    VulkanImage color, depth;
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    VulkanBuffer readback, depthReadback;
+};
+
 class VulkanBackend final : public Backend {
   public:
     explicit VulkanBackend(std::unique_ptr<VulkanContext> context) : context_(std::move(context)) {}
@@ -130,17 +140,21 @@ class VulkanBackend final : public Backend {
     }
     Result<Image> render(const Case& c, const SceneGeometry& geometry,
                          const std::string& path) override;
+    Result<FloatReadback> renderFloat(const Case& c, const SceneGeometry& geometry,
+                                      const std::string& path) override;
 
   private:
     Error fail(const std::string& message) const { return Error{info_.name + ": " + message}; }
     std::optional<std::string> invalid(const Case& c, const SceneGeometry& geometry) const;
-    std::optional<Error> ensureTarget(std::uint32_t width, std::uint32_t height);
+    std::optional<Error> ensureTarget(RenderTarget& target, std::uint32_t width,
+                                      std::uint32_t height);
     Result<VkSampler> sampler(const Texture& tex);
     Result<CaseTexture> uploadTexture(const Texture& tex, VkCommandBuffer cmd);
-    Result<Image> draw(const Case& c, const SceneGeometry& geometry);
+    Result<bool> drawCase(const Case& c, const SceneGeometry& geometry, const std::string& path,
+                          RenderTarget& target);
+    Result<bool> draw(const Case& c, const SceneGeometry& geometry, RenderTarget& target);
 
     std::unique_ptr<VulkanContext> context_;
-    std::unique_ptr<VulkanPipelines> pipelines_;
     BackendInfo info_;
     VkCommandPool pool_ = VK_NULL_HANDLE;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
@@ -149,10 +163,8 @@ class VulkanBackend final : public Backend {
     // The 1x1 texture bound where an object has none (every binding must be valid).
     VulkanImage dummy_;
     bool dummyReady_ = false;
-    // The render target, kept while the case size stays the same.
-    VulkanImage color_, depth_;
-    VkFramebuffer framebuffer_ = VK_NULL_HANDLE;
-    VulkanBuffer readback_;
+    RenderTarget unorm_;  // render's: RGBA8
+    RenderTarget float_;  // renderFloat's: RGBA32F and depth, made on its first use
     VulkanBuffer vertices_;
 };
 
@@ -160,15 +172,19 @@ VulkanBackend::~VulkanBackend() {
     VkDevice device = context_->device();
     vkDeviceWaitIdle(device);
     for (auto& [key, s] : samplers_) vkDestroySampler(device, s, nullptr);
-    if (framebuffer_ != VK_NULL_HANDLE) vkDestroyFramebuffer(device, framebuffer_, nullptr);
+    for (RenderTarget* t : {&unorm_, &float_}) {
+        if (t->framebuffer != VK_NULL_HANDLE) vkDestroyFramebuffer(device, t->framebuffer, nullptr);
+        t->color.reset();
+        t->depth.reset();
+        t->readback.reset();
+        t->depthReadback.reset();
+    }
     if (fence_ != VK_NULL_HANDLE) vkDestroyFence(device, fence_, nullptr);
     if (pool_ != VK_NULL_HANDLE) vkDestroyCommandPool(device, pool_, nullptr);
     dummy_.reset();
-    color_.reset();
-    depth_.reset();
-    readback_.reset();
     vertices_.reset();
-    pipelines_.reset();
+    unorm_.pipelines.reset();
+    float_.pipelines.reset();
 }
 
 std::optional<Error> VulkanBackend::start(const std::string& name) {
@@ -184,7 +200,7 @@ std::optional<Error> VulkanBackend::start(const std::string& name) {
 
     Result<std::unique_ptr<VulkanPipelines>> pipelines = VulkanPipelines::create(*context_);
     if (!pipelines) return fail(pipelines.error().message);
-    pipelines_ = std::move(*pipelines);
+    unorm_.pipelines = std::move(*pipelines);
 
     VkDevice device = context_->device();
     VkCommandPoolCreateInfo poolInfo{};
@@ -207,7 +223,7 @@ std::optional<Error> VulkanBackend::start(const std::string& name) {
 
     // Build the pipelines a case can use now, so that their cost is the start's.
     for (bool depthTest : {false, true})
-        if (Result<VkPipeline> pipeline = pipelines_->get({depthTest}); !pipeline)
+        if (Result<VkPipeline> pipeline = unorm_.pipelines->get({depthTest}); !pipeline)
             return fail(pipeline.error().message);
     auto messages = context_->takeValidationMessages();
     if (!messages.empty()) return fail("while starting: " + messages.front());
@@ -259,38 +275,54 @@ std::optional<std::string> VulkanBackend::invalid(const Case& c,
     return std::nullopt;
 }
 
-std::optional<Error> VulkanBackend::ensureTarget(std::uint32_t width, std::uint32_t height) {
-    if (framebuffer_ != VK_NULL_HANDLE && color_.width() == width && color_.height() == height)
+std::optional<Error> VulkanBackend::ensureTarget(RenderTarget& target, std::uint32_t width,
+                                                 std::uint32_t height) {
+    if (target.framebuffer != VK_NULL_HANDLE && target.color.width() == width &&
+        target.color.height() == height)
         return std::nullopt;
     VkDevice device = context_->device();
-    if (framebuffer_ != VK_NULL_HANDLE) vkDestroyFramebuffer(device, framebuffer_, nullptr);
-    framebuffer_ = VK_NULL_HANDLE;
+    if (target.framebuffer != VK_NULL_HANDLE)
+        vkDestroyFramebuffer(device, target.framebuffer, nullptr);
+    target.framebuffer = VK_NULL_HANDLE;
+    const VulkanPipelines& pipelines = *target.pipelines;
+    const bool keepDepth = pipelines.target() == ColorTarget::float32;
+    const VkDeviceSize pixelBytes = keepDepth ? 16 : 4;
     Result<VulkanImage> color =
-        VulkanImage::create(*context_, width, height, kColorFormat,
+        VulkanImage::create(*context_, width, height, pipelines.colorFormat(),
                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                             VK_IMAGE_ASPECT_COLOR_BIT);
     if (!color) return fail(color.error().message);
-    Result<VulkanImage> depth =
-        VulkanImage::create(*context_, width, height, pipelines_->depthFormat(),
-                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+    Result<VulkanImage> depth = VulkanImage::create(
+        *context_, width, height, pipelines.depthFormat(),
+        keepDepth ? VkImageUsageFlags{VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                                      VK_IMAGE_USAGE_TRANSFER_SRC_BIT}
+                  : VkImageUsageFlags{VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT},
+        VK_IMAGE_ASPECT_DEPTH_BIT);
     if (!depth) return fail(depth.error().message);
     Result<VulkanBuffer> readback = VulkanBuffer::create(
-        *context_, VkDeviceSize{width} * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        *context_, VkDeviceSize{width} * height * pixelBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     if (!readback) return fail(readback.error().message);
-    color_ = std::move(*color);
-    depth_ = std::move(*depth);
-    readback_ = std::move(*readback);
+    if (keepDepth) {
+        Result<VulkanBuffer> depthReadback = VulkanBuffer::create(
+            *context_, VkDeviceSize{width} * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        if (!depthReadback) return fail(depthReadback.error().message);
+        target.depthReadback = std::move(*depthReadback);
+    }
+    target.color = std::move(*color);
+    target.depth = std::move(*depth);
+    target.readback = std::move(*readback);
 
-    const std::array<VkImageView, 2> views{color_.view(), depth_.view()};
+    const std::array<VkImageView, 2> views{target.color.view(), target.depth.view()};
     VkFramebufferCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-    info.renderPass = pipelines_->renderPass();
+    info.renderPass = pipelines.renderPass();
     info.attachmentCount = static_cast<std::uint32_t>(views.size());
     info.pAttachments = views.data();
     info.width = width;
     info.height = height;
     info.layers = 1;
-    if (VkResult r = vkCreateFramebuffer(device, &info, nullptr, &framebuffer_); r != VK_SUCCESS)
+    if (VkResult r = vkCreateFramebuffer(device, &info, nullptr, &target.framebuffer);
+        r != VK_SUCCESS)
         return fail("vkCreateFramebuffer failed: " + vkResultName(r));
     return std::nullopt;
 }
@@ -376,25 +408,60 @@ Result<CaseTexture> VulkanBackend::uploadTexture(const Texture& tex, VkCommandBu
     return out;
 }
 
-Result<Image> VulkanBackend::render(const Case& c, const SceneGeometry& geometry,
-                                    const std::string& path) {
+Result<bool> VulkanBackend::drawCase(const Case& c, const SceneGeometry& geometry,
+                                     const std::string& path, RenderTarget& target) {
     if (path != kGlslPath) return Error{unknownPathReason(info_, path)};
     if (auto reason = invalid(c, geometry)) return fail("case " + c.id + ": " + *reason);
     context_->takeValidationMessages();  // an earlier case's are reported with it
-    Result<Image> image = draw(c, geometry);
+    Result<bool> drawn = draw(c, geometry, target);
     auto messages = context_->takeValidationMessages();
     if (!messages.empty())
         return fail("case " + c.id + ": " + std::to_string(messages.size()) +
                     " validation message(s), the first: " + messages.front());
-    if (!image) return fail("case " + c.id + ": " + image.error().message);
-    return image;
+    if (!drawn) return fail("case " + c.id + ": " + drawn.error().message);
+    return true;
 }
 
-Result<Image> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry) {
+Result<Image> VulkanBackend::render(const Case& c, const SceneGeometry& geometry,
+                                    const std::string& path) {
+    Result<bool> drawn = drawCase(c, geometry, path, unorm_);
+    if (!drawn) return drawn.error();
+    // The negative-height viewport put GL's top row in framebuffer row 0, the Image's row 0.
+    Image out(c.width, c.height);
+    std::memcpy(out.rgba.data(), unorm_.readback.data(), out.rgba.size());
+    return out;
+}
+
+Result<FloatReadback> VulkanBackend::renderFloat(const Case& c, const SceneGeometry& geometry,
+                                                 const std::string& path) {
+    if (!float_.pipelines) {
+        auto pipelines = VulkanPipelines::create(*context_, ColorTarget::float32);
+        if (!pipelines) return fail(pipelines.error().message);
+        float_.pipelines = std::move(*pipelines);
+    }
+    Result<bool> drawn = drawCase(c, geometry, path, float_);
+    if (!drawn) return drawn.error();
+    FloatReadback out(c.width, c.height);
+    std::memcpy(out.rgba.data(), float_.readback.data(), out.rgba.size() * sizeof(float));
+    // D32_SFLOAT is float already; X8_D24's low 24 bits are the UNORM depth.
+    out.depth.resize(out.rgba.size() / 4);
+    if (float_.pipelines->depthFormat() == VK_FORMAT_D32_SFLOAT) {
+        std::memcpy(out.depth.data(), float_.depthReadback.data(), out.depth.size() * 4);
+    } else {
+        const auto* d = static_cast<const std::uint32_t*>(float_.depthReadback.data());
+        for (std::size_t i = 0; i < out.depth.size(); ++i)
+            out.depth[i] = static_cast<float>((d[i] & 0xFFFFFFu) / 16777215.0);
+    }
+    return out;
+}
+
+Result<bool> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry,
+                                 RenderTarget& target) {
     VkDevice device = context_->device();
     const auto width = static_cast<std::uint32_t>(c.width);
     const auto height = static_cast<std::uint32_t>(c.height);
-    if (auto error = ensureTarget(width, height)) return *error;
+    if (auto error = ensureTarget(target, width, height)) return *error;
+    VulkanPipelines& pipelines = *target.pipelines;
 
     // The vertices, unchanged (geometry.h), in one buffer that grows as needed.
     const VkDeviceSize vertexBytes =
@@ -491,7 +558,7 @@ Result<Image> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry) 
             imageInfo[k] = {textures.back().sampler, textures.back().image.view(),
                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         }
-        VkDescriptorSetLayout layout = pipelines_->setLayout();
+        VkDescriptorSetLayout layout = pipelines.setLayout();
         VkDescriptorSetAllocateInfo alloc{};
         alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
         alloc.descriptorPool = pool;
@@ -518,7 +585,7 @@ Result<Image> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry) 
                                nullptr);
     }
 
-    Result<VkPipeline> pipeline = pipelines_->get({c.render.depthTest});
+    Result<VkPipeline> pipeline = pipelines.get({c.render.depthTest});
     if (!pipeline) return pipeline.error();
 
     // Clear to the background and depth 1 (glClearDepth's initial value).
@@ -528,8 +595,8 @@ Result<Image> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry) 
     clears[1].depthStencil = {1.0f, 0};
     VkRenderPassBeginInfo pass{};
     pass.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-    pass.renderPass = pipelines_->renderPass();
-    pass.framebuffer = framebuffer_;
+    pass.renderPass = pipelines.renderPass();
+    pass.framebuffer = target.framebuffer;
     pass.renderArea = {{0, 0}, {width, height}};
     pass.clearValueCount = static_cast<std::uint32_t>(clears.size());
     pass.pClearValues = clears.data();
@@ -551,7 +618,7 @@ Result<Image> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry) 
     for (std::size_t i = 0; i < drawCount; ++i) {
         const Draw& d = geometry.draws[i];
         if (d.vertexCount == 0) continue;
-        vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->layout(), 0, 1,
+        vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1,
                                 &descriptorSets[i], 0, nullptr);
         vkCmdDraw(cmd_, static_cast<std::uint32_t>(d.vertexCount), 1,
                   static_cast<std::uint32_t>(d.firstVertex), 0);
@@ -562,18 +629,27 @@ Result<Image> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry) 
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {width, height, 1};
-    vkCmdCopyImageToBuffer(cmd_, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           readback_.handle(), 1, &region);
+    vkCmdCopyImageToBuffer(cmd_, target.color.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           target.readback.handle(), 1, &region);
+    if (pipelines.target() == ColorTarget::float32) {
+        VkBufferImageCopy depthRegion = region;
+        depthRegion.imageSubresource.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
+        vkCmdCopyImageToBuffer(cmd_, target.depth.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               target.depthReadback.handle(), 1, &depthRegion);
+    }
     VkBufferMemoryBarrier toHost{};
     toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
     toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
     toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.buffer = readback_.handle();
+    toHost.buffer = target.readback.handle();
     toHost.size = VK_WHOLE_SIZE;
+    std::array<VkBufferMemoryBarrier, 2> toHostBoth{toHost, toHost};
+    toHostBoth[1].buffer = target.depthReadback.handle();
+    const std::uint32_t barriers = pipelines.target() == ColorTarget::float32 ? 2 : 1;
     vkCmdPipelineBarrier(cmd_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0,
-                         nullptr, 1, &toHost, 0, nullptr);
+                         nullptr, barriers, toHostBoth.data(), 0, nullptr);
     if (VkResult r = vkEndCommandBuffer(cmd_); r != VK_SUCCESS)
         return Error{"vkEndCommandBuffer failed: " + vkResultName(r)};
 
@@ -588,11 +664,7 @@ Result<Image> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry) 
         vkDeviceWaitIdle(device);
         return Error{"vkWaitForFences failed: " + vkResultName(r)};
     }
-
-    // The negative-height viewport put GL's top row in framebuffer row 0, the Image's row 0.
-    Image out(c.width, c.height);
-    std::memcpy(out.rgba.data(), readback_.data(), out.rgba.size());
-    return out;
+    return true;
 }
 
 }  // namespace

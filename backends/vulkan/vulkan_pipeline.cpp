@@ -35,8 +35,9 @@ bool depthAttachable(VkPhysicalDevice device, VkFormat format) {
 
 }  // namespace
 
-Result<std::unique_ptr<VulkanPipelines>> VulkanPipelines::create(const VulkanContext& context) {
-    std::unique_ptr<VulkanPipelines> p(new VulkanPipelines(context));
+Result<std::unique_ptr<VulkanPipelines>> VulkanPipelines::create(const VulkanContext& context,
+                                                                 ColorTarget target) {
+    std::unique_ptr<VulkanPipelines> p(new VulkanPipelines(context, target));
     if (auto error = p->start()) return *error;
     return p;
 }
@@ -51,7 +52,7 @@ std::optional<Error> VulkanPipelines::start() {
 
     // One subpass: clear color and depth, keep color for the copy to the readback buffer.
     std::array<VkAttachmentDescription, 2> attachments{};
-    attachments[0].format = kColorFormat;
+    attachments[0].format = colorFormat();
     attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
     attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
@@ -63,6 +64,11 @@ std::optional<Error> VulkanPipelines::start() {
     attachments[1].format = depthFormat_;
     attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
     attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    const bool keepDepth = target_ == ColorTarget::float32;
+    if (keepDepth) {
+        attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        attachments[1].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    }
     VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
     VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
     VkSubpassDescription subpass{};
@@ -78,6 +84,10 @@ std::optional<Error> VulkanPipelines::start() {
     after.dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
     after.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
     after.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    if (keepDepth) {
+        after.srcStageMask |= VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+        after.srcAccessMask |= VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    }
     VkRenderPassCreateInfo rp{};
     rp.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
     rp.attachmentCount = static_cast<std::uint32_t>(attachments.size());

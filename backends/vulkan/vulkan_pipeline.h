@@ -16,6 +16,9 @@
 namespace shadecheck {
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+// The float target of renderFloat (the probes): color as float32, depth kept for reading back.
+constexpr VkFormat kFloatColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+enum class ColorTarget { unorm8, float32 };
 
 struct PipelineKey {
     bool depthTest = false;
@@ -24,7 +27,8 @@ struct PipelineKey {
 
 class VulkanPipelines {
   public:
-    static Result<std::unique_ptr<VulkanPipelines>> create(const VulkanContext& context);
+    static Result<std::unique_ptr<VulkanPipelines>> create(
+        const VulkanContext& context, ColorTarget target = ColorTarget::unorm8);
     ~VulkanPipelines();
     VulkanPipelines(const VulkanPipelines&) = delete;
     VulkanPipelines& operator=(const VulkanPipelines&) = delete;
@@ -33,14 +37,21 @@ class VulkanPipelines {
     VkDescriptorSetLayout setLayout() const { return setLayout_; }
     VkPipelineLayout layout() const { return layout_; }
     VkFormat depthFormat() const { return depthFormat_; }
+    VkFormat colorFormat() const {
+        return target_ == ColorTarget::float32 ? kFloatColorFormat : kColorFormat;
+    }
+    // float32: the render pass stores depth and leaves it ready for a copy to a buffer.
+    ColorTarget target() const { return target_; }
 
     Result<VkPipeline> get(const PipelineKey& key);
 
   private:
-    explicit VulkanPipelines(const VulkanContext& context) : context_(context) {}
+    VulkanPipelines(const VulkanContext& context, ColorTarget target)
+        : context_(context), target_(target) {}
     std::optional<Error> start();
 
     const VulkanContext& context_;
+    ColorTarget target_;
     VkFormat depthFormat_ = VK_FORMAT_D32_SFLOAT;
     VkRenderPass renderPass_ = VK_NULL_HANDLE;
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;

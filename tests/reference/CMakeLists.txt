@@ -8,6 +8,7 @@ add_executable(test_reference
     test_lighting.cpp
     test_parallel.cpp
     test_perturbation.cpp
+    test_probe_measure.cpp
     test_raster.cpp
     test_robustness.cpp
     test_texture.cpp

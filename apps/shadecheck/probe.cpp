@@ -1,0 +1,113 @@
+#include "probe.h"
+
+#include <filesystem>
+#include <map>
+#include <ostream>
+
+#include "atomic_file.h"
+#include "number_format.h"
+
+namespace shadecheck {
+
+namespace {
+
+constexpr double kStartTimeoutSeconds = 60.0;
+
+const char* failureStatus(RenderReply::Kind kind) {
+    switch (kind) {
+        case RenderReply::Kind::unsupported:
+            return "skip";
+        case RenderReply::Kind::crash:
+            return "crash";
+        case RenderReply::Kind::timeout:
+            return "timeout";
+        default:
+            return "error";
+    }
+}
+
+}  // namespace
+
+ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSeconds,
+                   const BackendFactory& makeBackend) {
+    const std::vector<Probe> probes = probeCatalogue();
+    // Tessellated before the fork: the worker shares them.
+    std::vector<PreparedCase> cases;
+    for (const Probe& p : probes) cases.push_back({p.c, buildGeometry(p.c)});
+
+    ProbeRun run;
+    for (const std::string& name : backends) {
+        Result<std::unique_ptr<BackendWorker>> worker =
+            BackendWorker::start(name, makeBackend, cases, kStartTimeoutSeconds);
+        if (!worker) {
+            run.skipped.emplace_back(name, worker.error().message);
+            continue;
+        }
+        const BackendInfo info = (*worker)->info();
+        run.backends.push_back(info);
+        for (const std::string& path : info.paths)
+            for (std::size_t i = 0; i < probes.size(); ++i) {
+                const Probe& p = probes[i];
+                ProbeRow row{p.id, probeKindName(p.kind), p.what, info.name, path, "", "", {}};
+                RenderReply reply = (*worker)->renderFloat(i, path, timeoutSeconds);
+                if (reply.kind != RenderReply::Kind::image) {
+                    row.status = failureStatus(reply.kind);
+                    row.message = reply.message;
+                } else if (Result<ProbeFigure> f =
+                               measureProbe(p, cases[i].geometry, reply.floatImage, info.precision);
+                           !f) {
+                    row.status = "error";
+                    row.message = f.error().message;
+                } else {
+                    row.status = "measured";
+                    row.figure = *f;
+                }
+                run.rows.push_back(row);
+            }
+    }
+    return run;
+}
+
+int probeCommand(const std::vector<std::string>& backends, const std::string& outDir,
+                 double timeoutSeconds, std::ostream& out, std::ostream& err) {
+    std::error_code ec;
+    std::filesystem::create_directories(outDir, ec);
+    if (ec) {
+        err << outDir << ": " << ec.message() << "\n";
+        return 2;
+    }
+    const ProbeRun run = runProbes(backends, timeoutSeconds);
+    for (const auto& [name, reason] : run.skipped) out << name << ": skipped: " << reason << "\n";
+    for (const ProbeRow& r : run.rows) {
+        out << r.backend << " " << r.path << " " << r.probe << ": ";
+        if (r.status != "measured") {
+            out << r.status << ": " << r.message << "\n";
+            continue;
+        }
+        const ProbeFigure& f = r.figure;
+        out << "max " << formatShort(f.maxError, 4) << " " << f.unit;
+        if (f.unit != "bits") out << ", rms " << formatShort(f.rmsError, 4);
+        if (f.onGrid >= 0) out << ", on 8-bit grid " << formatFixed(100.0 * f.onGrid, 1) << "%";
+        out << ", band allows " << formatShort(f.bandAllows, 4) << ", outside band "
+            << f.outsideBand << "/" << f.samples;
+        if (f.outsideBand > 0) out << " by up to " << formatShort(f.beyondBand, 4);
+        if (f.allowance > 0) out << " (" << f.outsideAllowed << " beyond the allowance)";
+        out << (f.covered ? ", covered" : ", NOT covered");
+        if (!f.note.empty()) out << " (" << f.note << ")";
+        out << "\n";
+    }
+    for (const auto& [file, text] :
+         {std::pair<std::string, std::string>{"probe.json", probeJson(run)},
+          {"probe.html", probePageHtml(run)}}) {
+        Result<bool> written =
+            writeFileAtomically((std::filesystem::path(outDir) / file).string(), text);
+        if (!written) {
+            err << written.error().message << "\n";
+            return 2;
+        }
+    }
+    out << "wrote " << (std::filesystem::path(outDir) / "probe.html").string() << "\n";
+    return probesCovered(run) ? 0 : 1;
+}
+
+}  // namespace shadecheck
