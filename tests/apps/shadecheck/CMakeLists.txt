@@ -1,6 +1,26 @@
 add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test_baseline.cpp
-                            test_compare.cpp test_merge.cpp test_progress.cpp)
+                            test_compare.cpp test_merge.cpp test_progress.cpp test_probe.cpp)
 target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
                                            nlohmann_json::nlohmann_json)
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(test_harness PROPERTIES LABELS unit)
+
+# The probes on each driver: one ctest entry per backend, labelled probe, the backend's name
+# and its API; a backend that cannot start here prints gtest's SKIPPED, which ctest reports
+# as skipped.
+add_executable(test_probe_drivers test_probe_drivers.cpp)
+target_link_libraries(test_probe_drivers PRIVATE shadecheck_harness GTest::gtest_main)
+foreach(backend IN ITEMS gl-llvmpipe gl-softpipe gl-zink vk-lavapipe)
+    if(backend MATCHES "^vk-")
+        set(api vulkan)
+        # Only lavapipe's ICD: the others cost instance creation time (platform notes).
+        set(environment "SHADECHECK_PROBE_BACKEND=${backend};VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
+    else()
+        set(api gl)
+        set(environment "SHADECHECK_PROBE_BACKEND=${backend}")
+    endif()
+    add_test(NAME probe.${backend} COMMAND test_probe_drivers)
+    set_tests_properties(probe.${backend} PROPERTIES
+        LABELS "probe;${backend};${api}" ENVIRONMENT "${environment}" TIMEOUT 300
+        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endforeach()

@@ -1,0 +1,149 @@
+// The probes through the harness, driver-free: the worker carries a float image, the
+// reference's own filtering agrees with the probes' exact filter, a crash is a row.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "probe.h"
+#include "raster.h"
+#include "worker.h"
+
+namespace shadecheck {
+namespace {
+
+// The reference's float image, but a crash on the subpixel probe and a float image of the
+// wrong size on the depth probes.
+class FloatBackend final : public Backend {
+  public:
+    FloatBackend() {
+        info_.name = "float-test";
+        info_.api = "test";
+        info_.paths = {"cpu"};
+    }
+    const BackendInfo& describe() const override { return info_; }
+    std::optional<std::string> unsupportedReason(const Case& c, const std::string&) const override {
+        if (c.id == "probe.lighting.pixel") return "no per-pixel lighting here";
+        return std::nullopt;
+    }
+    Result<Image> render(const Case& c, const SceneGeometry& g, const std::string&) override {
+        return renderReference(c, g, info_.precision).nominalImage();
+    }
+    Result<FloatReadback> renderFloat(const Case& c, const SceneGeometry& g,
+                                      const std::string&) override {
+        if (c.id == "probe.subpixel.edges") raise(SIGSEGV);
+        BandImage band = renderReference(c, g, info_.precision);
+        FloatReadback image(band.width, band.height);
+        image.rgba = band.nominal;
+        image.depth.assign(band.size(), 0.5f);
+        return image;
+    }
+
+  private:
+    BackendInfo info_;
+};
+
+Result<std::unique_ptr<Backend>> makeBackend(const std::string& name) {
+    if (name == "float-test") return std::unique_ptr<Backend>(new FloatBackend);
+    return createBackend(name);
+}
+
+TEST(ProbeWorker, CarriesTheFloatImageAndItsDepth) {
+    PreparedCase pc;
+    pc.c.width = 5;
+    pc.c.height = 3;
+    pc.c.background = {0.25, 0.5, 0.75, 1.0};
+    std::vector<PreparedCase> cases = {pc};
+    auto w = BackendWorker::start("float-test", makeBackend, cases, 10.0);
+    ASSERT_TRUE(w.ok()) << w.error().message;
+    RenderReply reply = (*w)->renderFloat(0, "cpu", 10.0);
+    ASSERT_EQ(reply.kind, RenderReply::Kind::image) << reply.message;
+    ASSERT_EQ(reply.floatImage.width, 5);
+    ASSERT_EQ(reply.floatImage.height, 3);
+    ASSERT_EQ(reply.floatImage.depth.size(), 15u);
+    EXPECT_EQ(reply.floatImage.depth[7], 0.5f);
+    EXPECT_EQ(reply.floatImage.pixel(4, 2)[0], 0.25f);
+    EXPECT_EQ(reply.floatImage.pixel(4, 2)[2], 0.75f);
+    EXPECT_EQ((*w)->render(0, "cpu", 10.0).kind, RenderReply::Kind::image);  // still in step
+}
+
+// The reference filters by texture.cpp; the probes' exact filter is written independently
+// (probe_measure.cpp): they agree to float precision on every filter probe.
+TEST(ProbeRun, TheReferenceFiltersAsTheProbesExactFilterDoes) {
+    ProbeRun run = runProbes({"reference"}, 30.0);
+    ASSERT_EQ(run.backends.size(), 1u);
+    int filters = 0;
+    for (const ProbeRow& r : run.rows) {
+        if (r.kind != "filter-linear" && r.kind != "filter-nearest") continue;
+        ++filters;
+        ASSERT_EQ(r.status, "measured") << r.probe << ": " << r.message;
+        EXPECT_LT(r.figure.maxError, 1e-3) << r.probe;
+        EXPECT_EQ(r.figure.outsideBand, 0) << r.probe;
+        EXPECT_TRUE(r.figure.covered) << r.probe;
+    }
+    EXPECT_EQ(filters, 7);
+    // The reference keeps no depth image: its depth probes say so.
+    for (const ProbeRow& r : run.rows)
+        if (r.kind == "depth") {
+            EXPECT_EQ(r.status, "error");
+            EXPECT_NE(r.message.find("no depth"), std::string::npos) << r.message;
+        }
+}
+
+TEST(ProbeRun, ACrashIsARowAndTheOtherProbesStillRun) {
+    ProbeRun run = runProbes({"float-test", "no-such-backend"}, 30.0, makeBackend);
+    ASSERT_EQ(run.skipped.size(), 1u);
+    EXPECT_EQ(run.skipped[0].first, "no-such-backend");
+    std::map<std::string, ProbeRow> byProbe;
+    for (const ProbeRow& r : run.rows) byProbe[r.probe] = r;
+    EXPECT_EQ(byProbe["subpixel.edges"].status, "crash");
+    EXPECT_NE(byProbe["subpixel.edges"].message.find("signal 11"), std::string::npos);
+    EXPECT_EQ(byProbe["lighting.pixel"].status, "skip");
+    EXPECT_EQ(byProbe["lighting.pixel"].message, "no per-pixel lighting here");
+    // After the crash the worker came back: the probes after it are measured.
+    EXPECT_EQ(byProbe["depth.constant"].status, "measured");
+    EXPECT_EQ(byProbe["lighting.vertex"].status, "measured");
+    EXPECT_TRUE(byProbe["lighting.vertex"].figure.covered);
+    // A window z of 0.5 everywhere is not the tilted plane's.
+    EXPECT_FALSE(byProbe["depth.plane"].figure.covered);
+    EXPECT_FALSE(probesCovered(run));
+}
+
+TEST(ProbeCommand, WritesProbeJsonAndHtmlAndExitsOneWhenAFigureIsNotCovered) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "shadecheck-probe-command";
+    fs::remove_all(dir);
+    std::ostringstream out, err;
+    // The reference's depth probes are errors (no depth image): exit 1, files written.
+    EXPECT_EQ(probeCommand({"reference"}, dir.string(), 30.0, out, err), 1) << err.str();
+    std::ifstream in(dir / "probe.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["schema"], 1);
+    EXPECT_EQ(j["backends"][0]["name"], "reference");
+    EXPECT_EQ(j["backends"][0]["precision"]["provoking_vertex"], "last");
+    EXPECT_EQ(j["allowances"]["filter_format_quantization_lsb"], kFilterFormatQuantizationLsb);
+    bool sawLinear = false;
+    for (const auto& row : j["probes"])
+        if (row["probe"] == "filter.linear.aligned") {
+            sawLinear = true;
+            EXPECT_EQ(row["status"], "measured");
+            EXPECT_EQ(row["unit"], "LSB");
+            EXPECT_EQ(row["covered"], true);
+        }
+    EXPECT_TRUE(sawLinear);
+    std::ifstream html(dir / "probe.html");
+    std::stringstream page;
+    page << html.rdbuf();
+    EXPECT_NE(page.str().find("Measured precision beside advertised precision"), std::string::npos);
+    EXPECT_NE(page.str().find("filter.linear.aligned"), std::string::npos);
+    EXPECT_NE(out.str().find("reference cpu filter.linear.aligned: max 0"), std::string::npos)
+        << out.str();
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace shadecheck
