@@ -548,7 +548,8 @@ std::string htmlReport(const RunReport& report) {
                "<title>shadecheck run</title><style>") +
            kStyle + "</style></head><body>\n" + header(report, rows.size()) + caseErrors(report) +
            summary(report, backends) + matrix(report, rows, columns) +
-           negativeCasesSection(report) + backendsSection(report) + reading(report) +
+           negativeCasesSection(report) + backendsSection(report) +
+           (report.probes ? probeSectionHtml(*report.probes) : std::string()) + reading(report) +
            cases(report, rows, columns) + "</body></html>\n";
 }
 

@@ -2,11 +2,13 @@
 // junit.xml and index.html are all written from this.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "backend.h"
 #include "judge.h"
+#include "probe_report.h"
 
 namespace shadecheck {
 
@@ -113,6 +115,9 @@ struct RunReport {
     double bandWidthScaleLsb = 0.0;  // the band width image's full scale
     std::vector<InterpolationArtefacts> artefacts;
     std::vector<DriverDifference> driverDifferences;
+    // The probes of the run's backends (probe_report.h), shown in index.html and written as
+    // probe.json; none in a run that --filter or --fraction narrows (a ctest entry per case).
+    std::optional<ProbeRun> probes;
     // The run folder as an absolute path (junit.xml's attachments name their files by it,
     // as the Jenkins plugin asks); empty: the paths stay relative to the run folder.
     std::string runFolder;

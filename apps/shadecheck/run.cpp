@@ -21,6 +21,7 @@
 #include "judge.h"
 #include "junit.h"
 #include "perturbation.h"
+#include "probe.h"
 #include "progress.h"
 #include "raster.h"
 #include "results_json.h"
@@ -120,6 +121,9 @@ class Run {
             }
         workers_.clear();
         extras_.finish(report_);  // variant rows out; artefacts and driver differences in
+        // The probes, when the run is whole: small, one worker per backend after the cases.
+        if (o_.filter.empty() && o_.fraction == 1)
+            report_.probes = runProbes(o_.backends, o_.timeoutSeconds, o_.makeBackend);
         if (!writeOutputs()) return 2;
         return exitCode();
     }
@@ -396,6 +400,7 @@ class Run {
         write("results.json", resultsJson(report_));
         write("junit.xml", junitXml(report_));
         write("index.html", htmlReport(report_));
+        if (report_.probes) write("probe.json", probeJson(*report_.probes));
         return ok;
     }
 

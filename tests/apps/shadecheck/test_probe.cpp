@@ -11,6 +11,7 @@
 
 #include "probe.h"
 #include "raster.h"
+#include "run.h"
 #include "worker.h"
 
 namespace shadecheck {
@@ -142,6 +143,34 @@ TEST(ProbeCommand, WritesProbeJsonAndHtmlAndExitsOneWhenAFigureIsNotCovered) {
     EXPECT_NE(page.str().find("filter.linear.aligned"), std::string::npos);
     EXPECT_NE(out.str().find("reference cpu filter.linear.aligned: max 0"), std::string::npos)
         << out.str();
+    fs::remove_all(dir);
+}
+
+// A whole run shows the probes in index.html and writes probe.json; a run narrowed by
+// --filter (a ctest entry per case) does not spend the time.
+TEST(ProbeRun, AWholeRunShowsTheProbesAndAFilteredOneDoesNot) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "shadecheck-probe-run";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "cases");
+    std::ofstream(dir / "cases" / "quad.toml")
+        << "summary = \"a quad\"\n[image]\nwidth = 4\nheight = 4\n[[objects]]\nshape = \"quad\"\n";
+    for (const std::string filter : {"", "^quad$"}) {
+        RunOptions o;
+        o.casesDir = (dir / "cases").string();
+        o.outDir = (dir / (filter.empty() ? "whole" : "filtered")).string();
+        o.backends = {"float-test"};
+        o.filter = filter;
+        o.makeBackend = makeBackend;
+        std::ostringstream out, err;
+        EXPECT_EQ(runCases(o, out, err), 0) << out.str() << err.str();
+        std::ifstream in(fs::path(o.outDir) / "index.html");
+        std::stringstream page;
+        page << in.rdbuf();
+        const bool shown = page.str().find("<section id=\"probes\">") != std::string::npos;
+        EXPECT_EQ(shown, filter.empty()) << filter;
+        EXPECT_EQ(fs::exists(fs::path(o.outDir) / "probe.json"), filter.empty()) << filter;
+    }
     fs::remove_all(dir);
 }
 
