@@ -100,8 +100,10 @@ ProbeFigure measureColor(const Probe& probe, const SceneGeometry& geometry,
                 f.bandAllows =
                     std::max(f.bandAllows, 255.0 * std::max(hi - exact[ch], exact[ch] - lo));
                 const double slack = kFloatReadbackSlack, wide = f.allowance / 255.0 + slack;
-                if (v < lo - slack || v > hi + slack) ++f.outsideBand;
-                f.beyondBand = std::max(f.beyondBand, 255.0 * std::max(lo - v, v - hi));
+                if (v < lo - slack || v > hi + slack) {
+                    ++f.outsideBand;
+                    f.beyondBand = std::max(f.beyondBand, 255.0 * std::max(lo - v, v - hi));
+                }
                 if (v < lo - wide || v > hi + wide) ++f.outsideAllowed;
             }
         }
@@ -154,8 +156,10 @@ Result<ProbeFigure> measureDepth(const Probe& probe, const SceneGeometry& geomet
             const double d = image.depth[image.index(x, row)];
             errors.add((d - exact) * unit);
             f.bandAllows = std::max(f.bandAllows, allowed * unit);
-            if (std::abs(d - exact) > allowed) ++f.outsideBand;
-            f.beyondBand = std::max(f.beyondBand, (std::abs(d - exact) - allowed) * unit);
+            if (std::abs(d - exact) > allowed) {
+                ++f.outsideBand;
+                f.beyondBand = std::max(f.beyondBand, (std::abs(d - exact) - allowed) * unit);
+            }
         }
     f.outsideAllowed = f.outsideBand;
     f.samples = errors.samples;
