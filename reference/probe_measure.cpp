@@ -110,7 +110,7 @@ ProbeFigure measureColor(const Probe& probe, const SceneGeometry& geometry,
     f.samples = errors.samples;
     f.maxError = errors.max;
     f.rmsError = errors.rms();
-    if (filter && f.samples > 0) f.onGrid = static_cast<double>(onGrid) / f.samples;
+    if (f.samples > 0) f.onGrid = static_cast<double>(onGrid) / f.samples;
     f.covered = f.samples > 0 && f.outsideAllowed == 0;
     return f;
 }

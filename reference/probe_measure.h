@@ -32,7 +32,7 @@ struct ProbeFigure {
     int excluded = 0;       // left out: a NEAREST sample within 1e-3 texel of a boundary, ...
     double maxError = 0.0;  // against the exact value, in `unit`; subpixel: the measured bits
     double rmsError = 0.0;
-    // Filters: the share of values on the 8-bit grid (|255 v - round(255 v)| < 1e-3); -1 n/a.
+    // Colors: the share of values on the 8-bit grid (|255 v - round(255 v)| < 1e-3); -1 n/a.
     double onGrid = -1.0;
     // The largest error the advertised band allows at a measured sample, in `unit`
     // (subpixel: the advertised bits).

@@ -49,6 +49,8 @@ TEST(ProbeDriver, TheBandCoversWhatWasMeasured) {
             EXPECT_LT(f.maxError, 16.0) << where;
         } else if (r.kind == "lighting") {
             EXPECT_LT(f.maxError, 0.5) << where << ": float32 lighting is within half an LSB";
+            // The target really is float: lit values are not all whole 8-bit steps.
+            EXPECT_LT(f.onGrid, 0.5) << where;
         }
     }
     EXPECT_GE(measured, 11) << "every probe measured on at least one path";

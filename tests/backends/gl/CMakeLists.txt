@@ -14,3 +14,9 @@ target_link_libraries(test_gl_glsl PRIVATE shadecheck_gl shadecheck_image_io GTe
 target_compile_definitions(test_gl_glsl PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
 shadecheck_discover_tests(test_gl_glsl LABELS unit gl
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+
+# The float target (renderFloat) on the three drivers and both paths.
+add_executable(test_gl_float_target test_float_target.cpp)
+target_link_libraries(test_gl_float_target PRIVATE shadecheck_gl GTest::gtest_main)
+shadecheck_discover_tests(test_gl_float_target LABELS unit gl
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")

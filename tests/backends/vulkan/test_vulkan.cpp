@@ -132,6 +132,27 @@ TEST_F(VulkanTest, TexturedQuadNearest2x2IsExact) {
         }
 }
 
+// renderFloat: the color as float (not its 8-bit value), depth as window z, row 0 the top.
+TEST_F(VulkanTest, FloatTargetReadsColorAndDepthBack) {
+    Case c = quadCase(8);
+    c.render.depthTest = true;
+    c.objects[0].shape = Quad{{2.0, 1.0}, Diagonal::bottomLeftToTopRight};
+    c.objects[0].transform.translate = {0.0, -0.5, -0.5};  // the lower half, window z 0.75
+    c.objects[0].color = {0.31, 0.12, 0.69, 0.55};         // 79.05, 30.6, 175.95, 140.25 LSB
+    const SceneGeometry g = buildGeometry(c);
+    Result<FloatReadback> image = backend_->renderFloat(c, g, kGlslPath);
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    ASSERT_EQ(image->depth.size(), 64u);
+    const float want[4] = {0.31f, 0.12f, 0.69f, 0.55f};
+    for (int ch = 0; ch < 4; ++ch) {
+        EXPECT_NEAR(image->pixel(3, 7)[ch], want[ch], 1e-6) << ch;
+        EXPECT_EQ(image->pixel(3, 0)[ch], 0.0f) << ch;
+    }
+    EXPECT_NEAR(image->depth[image->index(3, 7)], 0.75f, 1e-7);
+    EXPECT_EQ(image->depth[image->index(3, 0)], 1.0f);
+    expectPixel(render(c, g), 3, 7, 79, 31, 176, 140);  // the RGBA8 target is untouched
+}
+
 TEST(VulkanNames, LavapipeIsListedWhereVulkanWorks) {
     const std::vector<std::string> names = vulkanBackendNames();
     if (names.empty()) GTEST_SKIP() << "no Vulkan instance or device on this machine";
