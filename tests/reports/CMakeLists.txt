@@ -8,6 +8,7 @@ add_executable(test_reports
     test_junit.cpp
     test_markup_escape.cpp
     test_negative_cases.cpp
+    test_probe_report.cpp
     test_results_json.cpp
     test_run_report.cpp
 )
