@@ -31,6 +31,7 @@ add_library(shadecheck_vulkan STATIC
     vulkan_context.cpp
     vulkan_pipeline.cpp
     vulkan_resources.cpp
+    vulkan_target.cpp
     vulkan_backend.cpp
     ${generated_headers})
 target_include_directories(shadecheck_vulkan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -18,6 +18,7 @@
 #include "vulkan_context.h"
 #include "vulkan_pipeline.h"
 #include "vulkan_resources.h"
+#include "vulkan_target.h"
 
 namespace shadecheck {
 namespace {
@@ -114,16 +115,6 @@ struct CaseTexture {
     VkSampler sampler = VK_NULL_HANDLE;
 };
 
-// A render target: the pipelines whose render pass fixes its formats, and its images,
-// framebuffer and readback buffers (depth only for the float target), kept while the case
-// size stays the same.
-struct RenderTarget {
-    std::unique_ptr<VulkanPipelines> pipelines;
-    VulkanImage color, depth;
-    VkFramebuffer framebuffer = VK_NULL_HANDLE;
-    VulkanBuffer readback, depthReadback;
-};
-
 class VulkanBackend final : public Backend {
   public:
     explicit VulkanBackend(std::unique_ptr<VulkanContext> context) : context_(std::move(context)) {}
@@ -146,13 +137,11 @@ class VulkanBackend final : public Backend {
   private:
     Error fail(const std::string& message) const { return Error{info_.name + ": " + message}; }
     std::optional<std::string> invalid(const Case& c, const SceneGeometry& geometry) const;
-    std::optional<Error> ensureTarget(RenderTarget& target, std::uint32_t width,
-                                      std::uint32_t height);
     Result<VkSampler> sampler(const Texture& tex);
     Result<CaseTexture> uploadTexture(const Texture& tex, VkCommandBuffer cmd);
     Result<bool> drawCase(const Case& c, const SceneGeometry& geometry, const std::string& path,
-                          RenderTarget& target);
-    Result<bool> draw(const Case& c, const SceneGeometry& geometry, RenderTarget& target);
+                          VulkanTarget& target);
+    Result<bool> draw(const Case& c, const SceneGeometry& geometry, VulkanTarget& target);
 
     std::unique_ptr<VulkanContext> context_;
     BackendInfo info_;
@@ -163,8 +152,8 @@ class VulkanBackend final : public Backend {
     // The 1x1 texture bound where an object has none (every binding must be valid).
     VulkanImage dummy_;
     bool dummyReady_ = false;
-    RenderTarget unorm_;  // render's: RGBA8
-    RenderTarget float_;  // renderFloat's: RGBA32F and depth, made on its first use
+    VulkanTarget unorm_;  // render's: RGBA8
+    VulkanTarget float_;  // renderFloat's: RGBA32F and depth, started on its first use
     VulkanBuffer vertices_;
 };
 
@@ -172,19 +161,12 @@ VulkanBackend::~VulkanBackend() {
     VkDevice device = context_->device();
     vkDeviceWaitIdle(device);
     for (auto& [key, s] : samplers_) vkDestroySampler(device, s, nullptr);
-    for (RenderTarget* t : {&unorm_, &float_}) {
-        if (t->framebuffer != VK_NULL_HANDLE) vkDestroyFramebuffer(device, t->framebuffer, nullptr);
-        t->color.reset();
-        t->depth.reset();
-        t->readback.reset();
-        t->depthReadback.reset();
-    }
+    unorm_.reset();
+    float_.reset();
     if (fence_ != VK_NULL_HANDLE) vkDestroyFence(device, fence_, nullptr);
     if (pool_ != VK_NULL_HANDLE) vkDestroyCommandPool(device, pool_, nullptr);
     dummy_.reset();
     vertices_.reset();
-    unorm_.pipelines.reset();
-    float_.pipelines.reset();
 }
 
 std::optional<Error> VulkanBackend::start(const std::string& name) {
@@ -198,9 +180,7 @@ std::optional<Error> VulkanBackend::start(const std::string& name) {
     info_.version = describeVersion(*context_);
     info_.precision = precisionOf(*context_);
 
-    Result<std::unique_ptr<VulkanPipelines>> pipelines = VulkanPipelines::create(*context_);
-    if (!pipelines) return fail(pipelines.error().message);
-    unorm_.pipelines = std::move(*pipelines);
+    if (auto error = unorm_.start(*context_, ColorTarget::unorm8)) return fail(error->message);
 
     VkDevice device = context_->device();
     VkCommandPoolCreateInfo poolInfo{};
@@ -223,7 +203,7 @@ std::optional<Error> VulkanBackend::start(const std::string& name) {
 
     // Build the pipelines a case can use now, so that their cost is the start's.
     for (bool depthTest : {false, true})
-        if (Result<VkPipeline> pipeline = unorm_.pipelines->get({depthTest}); !pipeline)
+        if (Result<VkPipeline> pipeline = unorm_.pipelines().get({depthTest}); !pipeline)
             return fail(pipeline.error().message);
     auto messages = context_->takeValidationMessages();
     if (!messages.empty()) return fail("while starting: " + messages.front());
@@ -272,58 +252,6 @@ std::optional<std::string> VulkanBackend::invalid(const Case& c,
                 return which + "holds " + std::to_string(image.texels.size()) + " bytes, not the " +
                        std::to_string(bytes) + " of its size";
         }
-    return std::nullopt;
-}
-
-std::optional<Error> VulkanBackend::ensureTarget(RenderTarget& target, std::uint32_t width,
-                                                 std::uint32_t height) {
-    if (target.framebuffer != VK_NULL_HANDLE && target.color.width() == width &&
-        target.color.height() == height)
-        return std::nullopt;
-    VkDevice device = context_->device();
-    if (target.framebuffer != VK_NULL_HANDLE)
-        vkDestroyFramebuffer(device, target.framebuffer, nullptr);
-    target.framebuffer = VK_NULL_HANDLE;
-    const VulkanPipelines& pipelines = *target.pipelines;
-    const bool keepDepth = pipelines.target() == ColorTarget::float32;
-    const VkDeviceSize pixelBytes = keepDepth ? 16 : 4;
-    Result<VulkanImage> color =
-        VulkanImage::create(*context_, width, height, pipelines.colorFormat(),
-                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                            VK_IMAGE_ASPECT_COLOR_BIT);
-    if (!color) return fail(color.error().message);
-    Result<VulkanImage> depth = VulkanImage::create(
-        *context_, width, height, pipelines.depthFormat(),
-        keepDepth ? VkImageUsageFlags{VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
-                                      VK_IMAGE_USAGE_TRANSFER_SRC_BIT}
-                  : VkImageUsageFlags{VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT},
-        VK_IMAGE_ASPECT_DEPTH_BIT);
-    if (!depth) return fail(depth.error().message);
-    Result<VulkanBuffer> readback = VulkanBuffer::create(
-        *context_, VkDeviceSize{width} * height * pixelBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    if (!readback) return fail(readback.error().message);
-    if (keepDepth) {
-        Result<VulkanBuffer> depthReadback = VulkanBuffer::create(
-            *context_, VkDeviceSize{width} * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-        if (!depthReadback) return fail(depthReadback.error().message);
-        target.depthReadback = std::move(*depthReadback);
-    }
-    target.color = std::move(*color);
-    target.depth = std::move(*depth);
-    target.readback = std::move(*readback);
-
-    const std::array<VkImageView, 2> views{target.color.view(), target.depth.view()};
-    VkFramebufferCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-    info.renderPass = pipelines.renderPass();
-    info.attachmentCount = static_cast<std::uint32_t>(views.size());
-    info.pAttachments = views.data();
-    info.width = width;
-    info.height = height;
-    info.layers = 1;
-    if (VkResult r = vkCreateFramebuffer(device, &info, nullptr, &target.framebuffer);
-        r != VK_SUCCESS)
-        return fail("vkCreateFramebuffer failed: " + vkResultName(r));
     return std::nullopt;
 }
 
@@ -409,7 +337,7 @@ Result<CaseTexture> VulkanBackend::uploadTexture(const Texture& tex, VkCommandBu
 }
 
 Result<bool> VulkanBackend::drawCase(const Case& c, const SceneGeometry& geometry,
-                                     const std::string& path, RenderTarget& target) {
+                                     const std::string& path, VulkanTarget& target) {
     if (path != kGlslPath) return Error{unknownPathReason(info_, path)};
     if (auto reason = invalid(c, geometry)) return fail("case " + c.id + ": " + *reason);
     context_->takeValidationMessages();  // an earlier case's are reported with it
@@ -427,41 +355,25 @@ Result<Image> VulkanBackend::render(const Case& c, const SceneGeometry& geometry
     Result<bool> drawn = drawCase(c, geometry, path, unorm_);
     if (!drawn) return drawn.error();
     // The negative-height viewport put GL's top row in framebuffer row 0, the Image's row 0.
-    Image out(c.width, c.height);
-    std::memcpy(out.rgba.data(), unorm_.readback.data(), out.rgba.size());
-    return out;
+    return unorm_.image();
 }
 
 Result<FloatReadback> VulkanBackend::renderFloat(const Case& c, const SceneGeometry& geometry,
                                                  const std::string& path) {
-    if (!float_.pipelines) {
-        auto pipelines = VulkanPipelines::create(*context_, ColorTarget::float32);
-        if (!pipelines) return fail(pipelines.error().message);
-        float_.pipelines = std::move(*pipelines);
-    }
+    if (!float_.started())
+        if (auto error = float_.start(*context_, ColorTarget::float32)) return fail(error->message);
     Result<bool> drawn = drawCase(c, geometry, path, float_);
     if (!drawn) return drawn.error();
-    FloatReadback out(c.width, c.height);
-    std::memcpy(out.rgba.data(), float_.readback.data(), out.rgba.size() * sizeof(float));
-    // D32_SFLOAT is float already; X8_D24's low 24 bits are the UNORM depth.
-    out.depth.resize(out.rgba.size() / 4);
-    if (float_.pipelines->depthFormat() == VK_FORMAT_D32_SFLOAT) {
-        std::memcpy(out.depth.data(), float_.depthReadback.data(), out.depth.size() * 4);
-    } else {
-        const auto* d = static_cast<const std::uint32_t*>(float_.depthReadback.data());
-        for (std::size_t i = 0; i < out.depth.size(); ++i)
-            out.depth[i] = static_cast<float>((d[i] & 0xFFFFFFu) / 16777215.0);
-    }
-    return out;
+    return float_.floatImage();
 }
 
 Result<bool> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry,
-                                 RenderTarget& target) {
+                                 VulkanTarget& target) {
     VkDevice device = context_->device();
     const auto width = static_cast<std::uint32_t>(c.width);
     const auto height = static_cast<std::uint32_t>(c.height);
-    if (auto error = ensureTarget(target, width, height)) return *error;
-    VulkanPipelines& pipelines = *target.pipelines;
+    if (auto error = target.ensure(*context_, width, height)) return fail(error->message);
+    VulkanPipelines& pipelines = target.pipelines();
 
     // The vertices, unchanged (geometry.h), in one buffer that grows as needed.
     const VkDeviceSize vertexBytes =
@@ -596,7 +508,7 @@ Result<bool> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry,
     VkRenderPassBeginInfo pass{};
     pass.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
     pass.renderPass = pipelines.renderPass();
-    pass.framebuffer = target.framebuffer;
+    pass.framebuffer = target.framebuffer();
     pass.renderArea = {{0, 0}, {width, height}};
     pass.clearValueCount = static_cast<std::uint32_t>(clears.size());
     pass.pClearValues = clears.data();
@@ -625,31 +537,8 @@ Result<bool> VulkanBackend::draw(const Case& c, const SceneGeometry& geometry,
     }
     vkCmdEndRenderPass(cmd_);
 
-    // Color to the readback buffer, tightly packed, row 0 the top.
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {width, height, 1};
-    vkCmdCopyImageToBuffer(cmd_, target.color.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           target.readback.handle(), 1, &region);
-    if (pipelines.target() == ColorTarget::float32) {
-        VkBufferImageCopy depthRegion = region;
-        depthRegion.imageSubresource.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
-        vkCmdCopyImageToBuffer(cmd_, target.depth.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               target.depthReadback.handle(), 1, &depthRegion);
-    }
-    VkBufferMemoryBarrier toHost{};
-    toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
-    toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.buffer = target.readback.handle();
-    toHost.size = VK_WHOLE_SIZE;
-    std::array<VkBufferMemoryBarrier, 2> toHostBoth{toHost, toHost};
-    toHostBoth[1].buffer = target.depthReadback.handle();
-    const std::uint32_t barriers = pipelines.target() == ColorTarget::float32 ? 2 : 1;
-    vkCmdPipelineBarrier(cmd_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0,
-                         nullptr, barriers, toHostBoth.data(), 0, nullptr);
+    // Color (and the float target's depth) to the readback buffers, row 0 the top.
+    target.recordReadback(cmd_);
     if (VkResult r = vkEndCommandBuffer(cmd_); r != VK_SUCCESS)
         return Error{"vkEndCommandBuffer failed: " + vkResultName(r)};
 
