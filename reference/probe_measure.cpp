@@ -170,7 +170,8 @@ Result<ProbeFigure> measureDepth(const Probe& probe, const SceneGeometry& geomet
 }
 
 // The finest step k whose edges all land on the side of the pixel center they were put on.
-ProbeFigure measureSubpixel(const FloatReadback& image, const PrecisionProfile& profile) {
+ProbeFigure measureSubpixel(const Probe& probe, const FloatReadback& image,
+                            const PrecisionProfile& profile) {
     ProbeFigure f;
     f.unit = "bits";
     f.bandAllows = profile.subpixelBits;
@@ -180,8 +181,10 @@ ProbeFigure measureSubpixel(const FloatReadback& image, const PrecisionProfile& 
         bool all = true;
         for (int side = 0; side < 2; ++side)
             for (int r = 0; r < 2; ++r) {
-                const int windowRow = 2 * (2 * (k - 1) + side) + r;
-                const float* p = image.pixel(kSubpixelColumn, image.height - 1 - windowRow);
+                const int across = 2 * (2 * (k - 1) + side) + r;  // the strip's pixel
+                const float* p = probe.horizontalEdges
+                                     ? image.pixel(across, image.height - 1 - kSubpixelColumn)
+                                     : image.pixel(kSubpixelColumn, image.height - 1 - across);
                 const bool covered = p[0] > 0.5f;
                 ++f.samples;
                 if (covered != (side == 0)) {
@@ -259,7 +262,7 @@ Result<ProbeFigure> measureProbe(const Probe& probe, const SceneGeometry& geomet
                      std::to_string(probe.c.width) + "x" + std::to_string(probe.c.height)};
     switch (probe.kind) {
         case ProbeKind::subpixel:
-            return measureSubpixel(image, profile);
+            return measureSubpixel(probe, image, profile);
         case ProbeKind::depth:
             return measureDepth(probe, geometry, image, profile);
         case ProbeKind::filterLinear:

@@ -49,25 +49,32 @@ TexelImage constantTexels(int width, int height, std::array<std::uint8_t, 4> tex
     return image;
 }
 
-// Two strips of two rows per step k = 1 .. kMaxSubpixelStep, in window coordinates (the
-// camera is [0, 64]^2): the left edge at column + 1/2 - 2^-k (the center is inside) and at
-// column + 1/2 + 2^-k (outside); each reaches past the right border. Every coordinate is
-// exact in float32.
-Probe subpixelProbe() {
-    const std::string what = "vertical edges 2^-k pixel left and right of a pixel center, k = 1.." +
-                             std::to_string(kMaxSubpixelStep) +
-                             "; the finest k whose coverage follows";
-    Probe p{"subpixel.edges", ProbeKind::subpixel, what, baseCase("subpixel.edges", what)};
+// Two strips two pixels wide per step k = 1 .. kMaxSubpixelStep, in window coordinates (the
+// camera is [0, 64]^2): the near edge at column + 1/2 - 2^-k (the center is inside) and at
+// column + 1/2 + 2^-k (outside); each reaches past the far border. Vertical edges (left
+// edges, strips stacked by rows) measure x; horizontal ones (bottom edges, strips side by
+// side) measure y. Every coordinate is exact in float32.
+Probe subpixelProbe(bool horizontalEdges) {
+    const std::string id = horizontalEdges ? "subpixel.rows" : "subpixel.edges";
+    const std::string what =
+        std::string(horizontalEdges ? "horizontal edges 2^-k pixel below and above"
+                                    : "vertical edges 2^-k pixel left and right of") +
+        " a pixel center, k = 1.." + std::to_string(kMaxSubpixelStep) +
+        "; the finest k whose coverage follows";
+    Probe p{id, ProbeKind::subpixel, what, baseCase(id, what), horizontalEdges};
     p.c.camera.projection = Orthographic{0.0, 64.0, 0.0, 64.0, -1.0, 1.0};
     for (int k = 1; k <= kMaxSubpixelStep; ++k)
         for (int side = 0; side < 2; ++side) {
             const double step = std::ldexp(1.0, -k);
-            const double left = kSubpixelColumn + 0.5 + (side == 0 ? -step : step);
-            const double right = 80.0;
-            const double bottom = 2.0 * (2 * (k - 1) + side);
+            const double nearEdge = kSubpixelColumn + 0.5 + (side == 0 ? -step : step);
+            const double farEdge = 80.0;
+            const double across = 2.0 * (2 * (k - 1) + side);  // the strip's first pixel
+            const double along = (nearEdge + farEdge) / 2.0, length = farEdge - nearEdge;
             Object strip;
-            strip.shape = Quad{{right - left, 2.0}, Diagonal::bottomLeftToTopRight};
-            strip.transform.translate = {(left + right) / 2.0, bottom + 1.0, 0.0};
+            strip.shape = horizontalEdges ? Quad{{2.0, length}, Diagonal::bottomLeftToTopRight}
+                                          : Quad{{length, 2.0}, Diagonal::bottomLeftToTopRight};
+            strip.transform.translate =
+                horizontalEdges ? Vec3d{across + 1.0, along, 0.0} : Vec3d{along, across + 1.0, 0.0};
             p.c.objects.push_back(strip);
         }
     return p;
@@ -171,7 +178,8 @@ std::vector<Probe> probeCatalogue() {
                     "NEAREST, 8x8 random texels, axis-aligned"),
         filterProbe("filter.nearest.rotated", nearest, randomTexels(8, 8, 6), 3.0, 17.0, 0.37,
                     {0.3, 0.1}, "NEAREST, 8x8 random texels, rotated 17 degrees, scale 0.37"),
-        subpixelProbe(),
+        subpixelProbe(false),
+        subpixelProbe(true),
         depthProbe("depth.plane", 35.0, "a plane tilted 35 degrees, depth read back as float"),
         depthProbe("depth.constant", 0.0, "a plane of constant window z 0.5625"),
         lightingProbe("lighting.vertex", ShadeModel::flat, 7,

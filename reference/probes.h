@@ -28,11 +28,13 @@ struct Probe {
     ProbeKind kind;
     std::string what;  // one line: what is drawn and measured
     Case c;            // c.id is "probe." + id
+    // Subpixel probes: the edges are horizontal (they measure y) instead of vertical (x).
+    bool horizontalEdges = false;
 };
 
 // The finest subpixel step the subpixel probe tries: edges at 2^-1 ... 2^-kMaxSubpixelStep px.
 inline constexpr int kMaxSubpixelStep = 16;
-// Its edges sit either side of the pixel centers of this column.
+// Its edges sit either side of the pixel centers of this column (or row).
 inline constexpr int kSubpixelColumn = 16;
 
 // Every probe, deterministic (texels from a fixed seed).

@@ -119,46 +119,60 @@ TEST(ProbeMeasure, AFilterTwoLsbOffIsNotCovered) {
 }
 
 // Edges followed to 2^-k: white where the strip's left edge is left of the pixel center.
-FloatReadback subpixelImage(int followedTo) {
+FloatReadback subpixelImage(int followedTo, bool horizontalEdges) {
     FloatReadback image(64, 64);
     for (int k = 1; k <= kMaxSubpixelStep; ++k)
         for (int side = 0; side < 2; ++side)
             for (int r = 0; r < 2; ++r) {
                 const bool inside = side == 0;
                 const bool drawn = k <= followedTo ? inside : true;  // coarser: both covered
-                const int row = 63 - (2 * (2 * (k - 1) + side) + r);
-                for (int ch = 0; ch < 4; ++ch)
-                    image.pixel(kSubpixelColumn, row)[ch] = drawn ? 1.0f : 0.0f;
+                const int across = 2 * (2 * (k - 1) + side) + r;
+                float* p = horizontalEdges ? image.pixel(across, 63 - kSubpixelColumn)
+                                           : image.pixel(kSubpixelColumn, 63 - across);
+                for (int ch = 0; ch < 4; ++ch) p[ch] = drawn ? 1.0f : 0.0f;
             }
     return image;
 }
 
 TEST(ProbeMeasure, SubpixelBitsAreTheFinestStepFollowed) {
     const std::vector<Probe> probes = probeCatalogue();
-    const Probe& p = probeNamed(probes, "subpixel.edges");
-    PrecisionProfile eight;
-    eight.subpixelBits = 8;
-    Result<ProbeFigure> f = measureProbe(p, buildGeometry(p.c), subpixelImage(8), eight);
-    ASSERT_TRUE(f.ok()) << f.error().message;
-    EXPECT_EQ(f->maxError, 8.0);
-    EXPECT_TRUE(f->covered);
-    f = measureProbe(p, buildGeometry(p.c), subpixelImage(5), eight);
-    ASSERT_TRUE(f.ok());
-    EXPECT_EQ(f->maxError, 5.0);
-    EXPECT_FALSE(f->covered);  // advertises 8, snaps coarser
+    for (const char* id : {"subpixel.edges", "subpixel.rows"}) {
+        const Probe& p = probeNamed(probes, id);
+        PrecisionProfile eight;
+        eight.subpixelBits = 8;
+        Result<ProbeFigure> f =
+            measureProbe(p, buildGeometry(p.c), subpixelImage(8, p.horizontalEdges), eight);
+        ASSERT_TRUE(f.ok()) << f.error().message;
+        EXPECT_EQ(f->maxError, 8.0) << id;
+        EXPECT_TRUE(f->covered) << id;
+        f = measureProbe(p, buildGeometry(p.c), subpixelImage(5, p.horizontalEdges), eight);
+        ASSERT_TRUE(f.ok());
+        EXPECT_EQ(f->maxError, 5.0) << id;
+        EXPECT_FALSE(f->covered) << id;  // advertises 8, snaps coarser
+        // The other orientation's image: the examined pixels are all background.
+        f = measureProbe(p, buildGeometry(p.c), subpixelImage(16, !p.horizontalEdges), eight);
+        ASSERT_TRUE(f.ok());
+        EXPECT_EQ(f->maxError, 0.0) << id;
+    }
 }
 
-// The subpixel probe's strips, as the reference draws them: the geometry puts each left edge
+// The subpixel probes' strips, as the reference draws them: the geometry puts each near edge
 // where the probe says (exact in float32).
 TEST(ProbeMeasure, TheSubpixelStripsHaveTheirEdgesWhereTheProbeSays) {
     const std::vector<Probe> probes = probeCatalogue();
-    const Probe& p = probeNamed(probes, "subpixel.edges");
-    const std::vector<WindowTriangle> tris = windowTriangles(p.c, buildGeometry(p.c));
-    ASSERT_EQ(tris.size(), 2u * 2 * kMaxSubpixelStep);
-    for (int k = 1; k <= kMaxSubpixelStep; ++k) {
-        const WindowTriangle& t = tris[static_cast<std::size_t>(4 * (k - 1))];  // side 0
-        const double left = std::min({t.x[0], t.x[1], t.x[2]});
-        EXPECT_EQ(left, kSubpixelColumn + 0.5 - std::ldexp(1.0, -k)) << k;
+    for (const char* id : {"subpixel.edges", "subpixel.rows"}) {
+        const Probe& p = probeNamed(probes, id);
+        const std::vector<WindowTriangle> tris = windowTriangles(p.c, buildGeometry(p.c));
+        ASSERT_EQ(tris.size(), 2u * 2 * kMaxSubpixelStep);
+        for (int k = 1; k <= kMaxSubpixelStep; ++k)
+            for (int side = 0; side < 2; ++side) {
+                const WindowTriangle& t = tris[static_cast<std::size_t>(4 * (k - 1) + 2 * side)];
+                const double* c = p.horizontalEdges ? t.y : t.x;
+                const double step = std::ldexp(1.0, -k);
+                EXPECT_EQ(std::min({c[0], c[1], c[2]}),
+                          kSubpixelColumn + 0.5 + (side == 0 ? -step : step))
+                    << id << " k " << k;
+            }
     }
 }
 
