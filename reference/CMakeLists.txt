@@ -10,6 +10,8 @@ add_library(shadecheck_reference STATIC
     judge.cpp
     perturbation.cpp
     precision.cpp
+    probe_measure.cpp
+    probes.cpp
     raster.cpp
     fragment.cpp
     vertex_stage.cpp

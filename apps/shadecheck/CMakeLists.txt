@@ -6,6 +6,7 @@ add_library(shadecheck_harness STATIC
     driver_pairs.cpp
     explain.cpp
     merge.cpp
+    probe.cpp
     progress.cpp
     run.cpp
     run_folder.cpp

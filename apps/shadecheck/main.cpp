@@ -12,6 +12,7 @@
 #include "explain.h"
 #include "image_io.h"
 #include "merge.h"
+#include "probe.h"
 #include "run.h"
 
 namespace {
@@ -200,6 +201,17 @@ int main(int argc, char** argv) {
         ->required();
     explainCmd->add_option("--path", explain.path, "The backend's path (default: its first)");
     explainCmd->add_option("--cases", casesDir, "The folder of cases")->capture_default_str();
+    std::string probeBackends = "all", probeOut = "shadecheck-probe";
+    double probeTimeout = 60.0;
+    CLI::App* probeCmd = app.add_subcommand(
+        "probe", "Measure each driver's filtering, snapping, depth and lighting in float");
+    probeCmd->add_option("--backends", probeBackends, "Backends, comma-separated, or 'all'")
+        ->capture_default_str();
+    probeCmd->add_option("--out", probeOut, "The folder for probe.json and probe.html")
+        ->capture_default_str();
+    probeCmd->add_option("--timeout", probeTimeout, "Seconds a backend may take for one probe")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
 
     try {
         app.parse(argc, argv);
@@ -217,6 +229,14 @@ int main(int argc, char** argv) {
     if (*explainCmd) {
         explain.casesDir = casesDir;
         return explainPixel(explain, std::cout, std::cerr);
+    }
+    if (*probeCmd) {
+        Result<std::vector<std::string>> names = backendList(probeBackends);
+        if (!names) {
+            std::cerr << names.error().message << "\n";
+            return 2;
+        }
+        return probeCommand(*names, probeOut, probeTimeout, std::cout, std::cerr);
     }
     Result<std::vector<std::string>> names = backendList(backends);
     if (!names) {
