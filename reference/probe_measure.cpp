@@ -41,6 +41,14 @@ void pixelCenter(const FloatReadback& image, int x, int row, double& px, double&
     py = image.height - 1 - row + 0.5;
 }
 
+// The triangle whose interior holds window point (px, py), with its barycentric weights w.
+const WindowTriangle* triangleAt(const std::vector<WindowTriangle>& tris, double px, double py,
+                                 double (&w)[3]) {
+    for (const WindowTriangle& t : tris)
+        if (barycentric(t, px, py, w)) return &t;
+    return nullptr;
+}
+
 // The texture-filter and lighting probes: each channel value against `exact`, and against
 // the reference band of the advertised profile.
 ProbeFigure measureColor(const Probe& probe, const SceneGeometry& geometry,
@@ -67,12 +75,7 @@ ProbeFigure measureColor(const Probe& probe, const SceneGeometry& geometry,
             if (filter) {
                 double px, py, w[3];
                 pixelCenter(image, x, row, px, py);
-                const WindowTriangle* hit = nullptr;
-                for (const WindowTriangle& t : tris)
-                    if (barycentric(t, px, py, w)) {
-                        hit = &t;
-                        break;
-                    }
+                const WindowTriangle* hit = triangleAt(tris, px, py, w);
                 if (!hit) {
                     ++f.excluded;
                     continue;
@@ -143,12 +146,7 @@ Result<ProbeFigure> measureDepth(const Probe& probe, const SceneGeometry& geomet
         for (int x = 0; x < image.width; ++x) {
             double px, py, w[3];
             pixelCenter(image, x, row, px, py);
-            const WindowTriangle* hit = nullptr;
-            for (const WindowTriangle& t : tris)
-                if (barycentric(t, px, py, w)) {
-                    hit = &t;
-                    break;
-                }
+            const WindowTriangle* hit = triangleAt(tris, px, py, w);
             if (!hit) {
                 ++f.excluded;
                 continue;
