@@ -471,9 +471,19 @@ Result<std::vector<CaseFile>> findCaseFiles(const std::string& dir) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) return Error{dir + ": not a folder of cases"};
     std::vector<CaseFile> files;
-    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-        if (!it->is_regular_file() || it->path().extension() != ".toml") continue;
-        fs::path rel = fs::relative(it->path(), dir).replace_extension();
+    // Every query here takes an error_code: a name that cannot be examined (a symbolic link
+    // to itself, ELOOP; a dangling link) must not throw out of the walk. Such a *.toml is
+    // still a case file, so that reading it reports the file and the run goes on.
+    const auto options = fs::directory_options::skip_permission_denied;
+    for (fs::recursive_directory_iterator it(dir, options, ec), end; !ec && it != end;
+         it.increment(ec)) {
+        if (it->path().extension() != ".toml") continue;
+        std::error_code entry;
+        const bool regular = it->is_regular_file(entry);
+        const bool brokenLink = entry && it->is_symlink(entry);
+        if (!regular && !brokenLink) continue;
+        // The walk names each entry dir / ...: lexically relative, never resolving a link.
+        fs::path rel = it->path().lexically_relative(dir).replace_extension();
         std::string id;
         for (const fs::path& part : rel) id += (id.empty() ? "" : ".") + part.string();
         files.push_back({id, it->path().string()});

@@ -375,5 +375,31 @@ TEST(CaseParser, CaseIdsAreDottedPaths) {
     EXPECT_FALSE(findCaseFiles(dir.string()).ok());
 }
 
+// A symbolic link to itself (ELOOP) or to nothing is a case file that cannot be read: listed,
+// and its reading fails with its path, while the walk and the other cases go on.
+TEST(CaseParser, ALinkThatCannotBeFollowedIsACaseFileThatCannotBeRead) {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / "shadecheck-test-links";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "x");
+    std::ofstream(dir / "good.toml") << kMinimal;
+    fs::create_symlink("self.toml", dir / "x" / "self.toml");
+    fs::create_symlink("nowhere.toml", dir / "x" / "dangling.toml");
+    fs::create_directory_symlink("..", dir / "x" / "up");  // a folder loop, not followed
+    Result<std::vector<CaseFile>> files = findCaseFiles(dir.string());
+    ASSERT_TRUE(files.ok()) << files.error().message;
+    ASSERT_EQ(files->size(), 3u);
+    EXPECT_EQ((*files)[0].id, "good");
+    EXPECT_EQ((*files)[1].id, "x.dangling");
+    EXPECT_EQ((*files)[2].id, "x.self");
+    EXPECT_TRUE(parseCaseFile((*files)[0].path, (*files)[0].id).ok());
+    for (std::size_t i = 1; i < 3; ++i) {
+        Result<Case> c = parseCaseFile((*files)[i].path, (*files)[i].id);
+        ASSERT_FALSE(c.ok());
+        EXPECT_EQ(c.error().message, (*files)[i].path + ":1:1: cannot open the file");
+    }
+    fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace shadecheck
