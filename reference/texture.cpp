@@ -106,7 +106,7 @@ void takeTexels(const Texture& tex, TextureTaps& out) {
     const TexelImage& image = tex.image;
     const int w = image.width, h = image.height;
     auto tap = [&](int i, int j, double weight) {
-        out.taps.push_back({i, j, weight, texelAt(image, i, j)});
+        out.slots[out.count++] = {i, j, weight, texelAt(image, i, j)};
     };
     // Step 1, NEAREST (equations 3.23, 3.24): i = floor(u), j = floor(v), wrapped.
     if (out.filter == TextureFilter::nearest) {
@@ -425,14 +425,14 @@ TextureTaps textureTaps(const Texture& tex, double s, double t, double rho) {
 }
 
 Rgba sampleTexture(const Texture& tex, double s, double t, double rho) {
-    const TextureTaps taps = textureTaps(tex, s, t, rho);
-    if (taps.taps.empty()) return {0.0, 0.0, 0.0, 1.0};
+    const TextureTaps sample = textureTaps(tex, s, t, rho);
+    const std::span<const TexelTap> taps = sample.taps();
+    if (taps.empty()) return {0.0, 0.0, 0.0, 1.0};
     // The weighted sum in the taps' order (equation 3.26's).
     Rgba out{};
     for (int ch = 0; ch < 4; ++ch) {
-        out[ch] = taps.taps[0].weight * taps.taps[0].texel[ch];
-        for (std::size_t k = 1; k < taps.taps.size(); ++k)
-            out[ch] += taps.taps[k].weight * taps.taps[k].texel[ch];
+        out[ch] = taps[0].weight * taps[0].texel[ch];
+        for (std::size_t k = 1; k < taps.size(); ++k) out[ch] += taps[k].weight * taps[k].texel[ch];
     }
     return out;
 }

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "case.h"
@@ -64,7 +65,11 @@ struct TextureTaps {
     TextureFilter filter = TextureFilter::nearest;  // the one that applies at rho
     double u = 0.0, v = 0.0;         // s W and t H, whole periods of REPEAT removed first
     double alpha = 0.0, beta = 0.0;  // LINEAR: frac(u - 1/2), frac(v - 1/2)
-    std::vector<TexelTap> taps;      // empty for an empty image
+    // At most four texels (LINEAR's), none for an empty image: kept in place, since the
+    // nominal value of every textured fragment takes them.
+    std::array<TexelTap, 4> slots{};
+    std::size_t count = 0;
+    std::span<const TexelTap> taps() const { return {slots.data(), count}; }
 };
 TextureTaps textureTaps(const Texture& tex, double s, double t, double rho);
 

@@ -197,7 +197,7 @@ void textureLines(std::string& out, const std::string& what, const TextureTrace&
         out += ", alpha = frac(u - 1/2) = " + num(t.taps.alpha) +
                ", beta = frac(v - 1/2) = " + num(t.taps.beta) + " (equation 3.26)";
     out += "\n";
-    for (const TexelTap& tap : t.taps.taps) {
+    for (const TexelTap& tap : t.taps.taps()) {
         out += "    texel (" + std::to_string(tap.i) + ", " + std::to_string(tap.j) + ") weight " +
                num(tap.weight) + ": ";
         for (int ch = 0; ch < 4; ++ch)

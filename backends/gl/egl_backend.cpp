@@ -99,6 +99,12 @@ class EglBackend final : public Backend {
 
   private:
     std::optional<Error> resize(int width, int height);
+    // What render and renderFloat share: the path and the case checked, then the context
+    // made current (`check`); the case drawn on the path into what is bound (`draw`).
+    std::optional<Error> check(const Case& c, const SceneGeometry& geometry,
+                               const std::string& path);
+    std::optional<Error> draw(const Case& c, const SceneGeometry& geometry,
+                              const std::string& path);
     Error fail(const std::string& message) const { return Error{info_.name + ": " + message}; }
 
     EGLDisplay display_ = EGL_NO_DISPLAY;
@@ -235,8 +241,8 @@ std::optional<Error> EglBackend::start() {
     return std::nullopt;
 }
 
-Result<Image> EglBackend::render(const Case& c, const SceneGeometry& geometry,
-                                 const std::string& path) {
+std::optional<Error> EglBackend::check(const Case& c, const SceneGeometry& geometry,
+                                       const std::string& path) {
     if (path != kFixedFunctionPath && path != kGlslPath)
         return Error{unknownPathReason(info_, path)};
     if (auto reason = fixedFunctionInvalid(c, geometry, limits_))
@@ -246,10 +252,22 @@ Result<Image> EglBackend::render(const Case& c, const SceneGeometry& geometry,
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
         return fail("eglMakeCurrent failed: " + eglErrorHex());
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    if (auto error = resize(c.width, c.height)) return *error;
+    return std::nullopt;
+}
+
+std::optional<Error> EglBackend::draw(const Case& c, const SceneGeometry& geometry,
+                                      const std::string& path) {
     auto drawn = path == kGlslPath ? glsl_.draw(c, geometry) : drawFixedFunction(c, geometry);
     if (!drawn) return fail("case " + c.id + ": " + drawn.error().message);
+    return std::nullopt;
+}
+
+Result<Image> EglBackend::render(const Case& c, const SceneGeometry& geometry,
+                                 const std::string& path) {
+    if (auto error = check(c, geometry, path)) return *error;
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    if (auto error = resize(c.width, c.height)) return *error;
+    if (auto error = draw(c, geometry, path)) return *error;
 
     // Tightly packed rows from the bottom (GL 4.3.2); the Image's row 0 is the top.
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -274,18 +292,11 @@ Result<Image> EglBackend::render(const Case& c, const SceneGeometry& geometry,
 // The same draw into the float target instead of the RGBA8 framebuffer object.
 Result<FloatReadback> EglBackend::renderFloat(const Case& c, const SceneGeometry& geometry,
                                               const std::string& path) {
-    if (path != kFixedFunctionPath && path != kGlslPath)
-        return Error{unknownPathReason(info_, path)};
-    if (auto reason = fixedFunctionInvalid(c, geometry, limits_))
-        return fail("case " + c.id + ": " + *reason);
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);  // as render()
-    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
-        return fail("eglMakeCurrent failed: " + eglErrorHex());
+    if (auto error = check(c, geometry, path)) return *error;
     if (auto error = float_.bind(c.width, c.height)) return fail("case " + c.id + ": " + *error);
-    auto drawn = path == kGlslPath ? glsl_.draw(c, geometry) : drawFixedFunction(c, geometry);
-    if (!drawn) {
+    if (auto error = draw(c, geometry, path)) {
         GlFloatTarget::unbind();
-        return fail("case " + c.id + ": " + drawn.error().message);
+        return *error;
     }
     Result<FloatReadback> image = float_.read(c.width, c.height);
     if (!image) return fail("case " + c.id + ": " + image.error().message);

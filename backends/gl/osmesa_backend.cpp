@@ -73,13 +73,18 @@ class OsmesaBackend final : public Backend {
 
   private:
     std::optional<Error> bind(int width, int height);
+    // What render and renderFloat share: the path and the case checked, then bound (`check`);
+    // the case drawn on the path into what is bound (`draw`).
+    std::optional<Error> check(const Case& c, const SceneGeometry& geometry,
+                               const std::string& path);
+    std::optional<Error> draw(const Case& c, const SceneGeometry& geometry,
+                              const std::string& path);
     Error fail(const std::string& message) const { return Error{info_.name + ": " + message}; }
 
     OSMesaContext context_;
     BackendInfo info_;
-    GlLimits limits_;
-    GlslPath glsl_;  // its program lives as long as the context                        // GL 2.1's
-                     // minimums until start() queries them
+    GlLimits limits_;                        // GL 2.1's minimums until start() queries them
+    GlslPath glsl_;                          // its program lives as long as the context
     std::vector<std::uint8_t> framebuffer_;  // OSMesa's color buffer, row 0 at the bottom
     GlFloatTarget float_;                    // renderFloat's framebuffer object
 };
@@ -126,15 +131,26 @@ std::optional<Error> OsmesaBackend::start(const std::string& driver) {
     return std::nullopt;
 }
 
-Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry,
-                                    const std::string& path) {
+std::optional<Error> OsmesaBackend::check(const Case& c, const SceneGeometry& geometry,
+                                          const std::string& path) {
     if (path != kFixedFunctionPath && path != kGlslPath)
         return Error{unknownPathReason(info_, path)};
     if (auto reason = fixedFunctionInvalid(c, geometry, limits_))
         return fail("case " + c.id + ": " + *reason);
-    if (auto error = bind(c.width, c.height)) return *error;
+    return bind(c.width, c.height);
+}
+
+std::optional<Error> OsmesaBackend::draw(const Case& c, const SceneGeometry& geometry,
+                                         const std::string& path) {
     auto drawn = path == kGlslPath ? glsl_.draw(c, geometry) : drawFixedFunction(c, geometry);
     if (!drawn) return fail("case " + c.id + ": " + drawn.error().message);
+    return std::nullopt;
+}
+
+Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry,
+                                    const std::string& path) {
+    if (auto error = check(c, geometry, path)) return *error;
+    if (auto error = draw(c, geometry, path)) return *error;
 
     // OSMesa's row 0 is the bottom row (OSMESA_Y_UP); the Image's row 0 is the top.
     Image image(c.width, c.height);
@@ -149,16 +165,11 @@ Result<Image> OsmesaBackend::render(const Case& c, const SceneGeometry& geometry
 // The same draw into the float target, over OSMesa's buffer (which makes the context current).
 Result<FloatReadback> OsmesaBackend::renderFloat(const Case& c, const SceneGeometry& geometry,
                                                  const std::string& path) {
-    if (path != kFixedFunctionPath && path != kGlslPath)
-        return Error{unknownPathReason(info_, path)};
-    if (auto reason = fixedFunctionInvalid(c, geometry, limits_))
-        return fail("case " + c.id + ": " + *reason);
-    if (auto error = bind(c.width, c.height)) return *error;
+    if (auto error = check(c, geometry, path)) return *error;
     if (auto error = float_.bind(c.width, c.height)) return fail("case " + c.id + ": " + *error);
-    auto drawn = path == kGlslPath ? glsl_.draw(c, geometry) : drawFixedFunction(c, geometry);
-    if (!drawn) {
+    if (auto error = draw(c, geometry, path)) {
         GlFloatTarget::unbind();
-        return fail("case " + c.id + ": " + drawn.error().message);
+        return *error;
     }
     Result<FloatReadback> image = float_.read(c.width, c.height);
     if (!image) return fail("case " + c.id + ": " + image.error().message);

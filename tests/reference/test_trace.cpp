@@ -139,13 +139,13 @@ TEST(Trace, TexturedQuadLinearTexelsAndWeights) {
     const double a = 0.1875, b = 0.6875;
     EXPECT_NEAR(tr.taps.alpha, a, 1e-12);
     EXPECT_NEAR(tr.taps.beta, b, 1e-12);
-    ASSERT_EQ(tr.taps.taps.size(), 4u);
+    ASSERT_EQ(tr.taps.taps().size(), 4u);
     const int ij[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
     const double w[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
     for (std::size_t k = 0; k < 4; ++k) {
-        EXPECT_EQ(tr.taps.taps[k].i, ij[k][0]);
-        EXPECT_EQ(tr.taps.taps[k].j, ij[k][1]);
-        EXPECT_NEAR(tr.taps.taps[k].weight, w[k], 1e-12);
+        EXPECT_EQ(tr.taps.taps()[k].i, ij[k][0]);
+        EXPECT_EQ(tr.taps.taps()[k].j, ij[k][1]);
+        EXPECT_NEAR(tr.taps.taps()[k].weight, w[k], 1e-12);
     }
     // R is 1 at i = 1, G at j = 1, B only at (1, 1): the sample is (alpha, beta, alpha beta).
     const double expected[3] = {a, b, a * b};
