@@ -40,7 +40,7 @@ namespace {
 
 // Writes `pixels` (laid out as `spec` says) to `path` whole or not at all: to a temporary
 // file first, renamed when complete. The format is chosen by the final name.
-Result<bool> writeWhole(const std::string& path, const OIIO::ImageSpec& spec, const void* pixels) {
+Result<void> writeWhole(const std::string& path, const OIIO::ImageSpec& spec, const void* pixels) {
     std::string tmp = path + ".tmp";
     {
         auto out = OIIO::ImageOutput::create(path);
@@ -54,18 +54,18 @@ Result<bool> writeWhole(const std::string& path, const OIIO::ImageSpec& spec, co
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
     if (ec) return Error{path + ": " + ec.message()};
-    return true;
+    return {};
 }
 
 }  // namespace
 
-Result<bool> writePng(const std::string& path, const Image& image) {
+Result<void> writePng(const std::string& path, const Image& image) {
     OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:UnassociatedAlpha", 1);
     return writeWhole(path, spec, image.rgba.data());
 }
 
-Result<bool> writeExr(const std::string& path, int width, int height,
+Result<void> writeExr(const std::string& path, int width, int height,
                       const std::vector<std::string>& channels, const std::vector<float>& values) {
     const auto n = static_cast<int>(channels.size());
     if (width < 1 || height < 1 || n < 1 ||
@@ -137,7 +137,7 @@ std::optional<Error> loadTexture(Texture& tex, const std::filesystem::path& case
 
 }  // namespace
 
-Result<bool> loadTextures(Case& c) {
+Result<void> loadTextures(Case& c) {
     const std::filesystem::path caseDir = std::filesystem::path(c.path).parent_path();
     for (std::size_t i = 0; i < c.objects.size(); ++i) {
         Object& object = c.objects[i];
@@ -149,13 +149,13 @@ Result<bool> loadTextures(Case& c) {
             if (auto error = loadTexture(*object.normalMap, caseDir, which + " normal map"))
                 return *error;
     }
-    return true;
+    return {};
 }
 
 Result<Case> loadCase(const std::string& path, const std::string& id) {
     Result<Case> c = parseCaseFile(path, id);
     if (!c) return c;
-    Result<bool> textures = loadTextures(*c);
+    Result<void> textures = loadTextures(*c);
     if (!textures) return textures.error();
     return c;
 }

@@ -14,13 +14,13 @@ namespace shadecheck {
 
 Result<Image> readPng(const std::string& path);
 // Writes the file whole or not at all (a temporary file renamed into place).
-Result<bool> writePng(const std::string& path, const Image& image);
+Result<void> writePng(const std::string& path, const Image& image);
 
 // A float image as OpenEXR (32-bit float, ZIP-compressed scanlines):
 // `channels` names the channels, `values` holds width * height * channels.size() floats,
 // pixel after pixel, row 0 at the top. Whole or not at all, like writePng. OpenEXR keeps
 // channels sorted by name (readers give them back in that order): name them in that order.
-Result<bool> writeExr(const std::string& path, int width, int height,
+Result<void> writeExr(const std::string& path, int width, int height,
                       const std::vector<std::string>& channels, const std::vector<float>& values);
 
 // What writeExr wrote: the channel names and the values, as floats.
@@ -39,7 +39,7 @@ Result<FloatImage> readExr(const std::string& path);
 // receives, which GL draws at the bottom; a PNG stores its top row first, so the file's rows
 // are reversed: the picture appears upright on a quad whose t grows upward. An Error names
 // the object and the file.
-Result<bool> loadTextures(Case& c);
+Result<void> loadTextures(Case& c);
 
 // A case as the harness uses it: parsed (case_parser.h), its textures loaded or generated.
 // Problems with either come back as file:line:col or file-naming messages.

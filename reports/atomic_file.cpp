@@ -42,7 +42,7 @@ bool writeAll(int fd, std::string_view contents, int& error) {
 
 }  // namespace
 
-Result<bool> writeFileAtomically(const std::string& path, std::string_view contents) {
+Result<void> writeFileAtomically(const std::string& path, std::string_view contents) {
     std::filesystem::path target(path);
     if (target.filename().empty()) return Error{path + ": not a file name"};
 
@@ -94,7 +94,7 @@ Result<bool> writeFileAtomically(const std::string& path, std::string_view conte
         ::fsync(folderFd);
         ::close(folderFd);
     }
-    return true;
+    return {};
 }
 
 }  // namespace shadecheck

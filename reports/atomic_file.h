@@ -12,6 +12,6 @@ namespace shadecheck {
 // renames it over `path` (POSIX rename is atomic within a file system). On any error the
 // temporary file is removed, `path` keeps what it held before, and nothing is created; a
 // folder that does not exist is an error, not created.
-Result<bool> writeFileAtomically(const std::string& path, std::string_view contents);
+Result<void> writeFileAtomically(const std::string& path, std::string_view contents);
 
 }  // namespace shadecheck

@@ -131,7 +131,7 @@ std::string ReportExtras::writePng(const std::string& caseId, const std::string&
     fs::path full = fs::path(outDir_) / rel;
     std::error_code ec;
     fs::create_directories(full.parent_path(), ec);
-    Result<bool> w = shadecheck::writePng(full.string(), img);
+    Result<void> w = shadecheck::writePng(full.string(), img);
     if (!w) {
         err_ << w.error().message << "\n";
         return "";
@@ -145,7 +145,7 @@ std::string ReportExtras::writeExr(const std::string& caseId, const std::string&
     fs::path full = fs::path(outDir_) / rel;
     std::error_code ec;
     fs::create_directories(full.parent_path(), ec);
-    Result<bool> w = shadecheck::writeExr(full.string(), width, height,
+    Result<void> w = shadecheck::writeExr(full.string(), width, height,
                                           {"bandwidth", "error", "excess"}, values);
     if (!w) {
         err_ << w.error().message << "\n";

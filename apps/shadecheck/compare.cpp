@@ -198,7 +198,7 @@ int compareRuns(const std::string& dirA, const std::string& dirB, const std::str
     for (const auto& [name, text] :
          {std::pair<const char*, std::string>{"compare.json", compareJson(c, dirA, dirB)},
           {"index.html", compareHtml(c, dirA, dirB, link(dirA), link(dirB))}}) {
-        Result<bool> w = writeFileAtomically((fs::path(outDir) / name).string(), text);
+        Result<void> w = writeFileAtomically((fs::path(outDir) / name).string(), text);
         if (!w) {
             err << w.error().message << "\n";
             return 2;

@@ -114,7 +114,7 @@ int renderCase(const std::string& path, const std::string& backendName, const st
         std::cerr << backendName << ": " << image.error().message << "\n";
         return 1;
     }
-    Result<bool> written = writePng(out, *image);
+    Result<void> written = writePng(out, *image);
     if (!written) {
         std::cerr << written.error().message << "\n";
         return 2;

@@ -81,7 +81,7 @@ int mergeRuns(const std::vector<std::string>& shardDirs, const std::string& outD
         err << merged.error().message << "\n";
         return 2;
     }
-    Result<bool> written = writeRunFiles(outDir, *merged);
+    Result<void> written = writeRunFiles(outDir, *merged);
     if (!written) {
         err << written.error().message << "\n";
         return 2;

@@ -101,7 +101,7 @@ int probeCommand(const std::vector<std::string>& backends, const std::string& ou
     for (const auto& [file, text] :
          {std::pair<std::string, std::string>{"probe.json", probeJson(run)},
           {"probe.html", probePageHtml(run)}}) {
-        Result<bool> written =
+        Result<void> written =
             writeFileAtomically((std::filesystem::path(outDir) / file).string(), text);
         if (!written) {
             err << written.error().message << "\n";

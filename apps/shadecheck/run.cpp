@@ -223,7 +223,7 @@ class Run {
         fs::path full = fs::path(o_.outDir) / rel;
         std::error_code ec;
         fs::create_directories(full.parent_path(), ec);
-        Result<bool> w = writePng(full.string(), img);
+        Result<void> w = writePng(full.string(), img);
         if (!w) {
             std::lock_guard<std::mutex> lock(errMutex_);  // backends judge in parallel
             err_ << w.error().message << "\n";
@@ -406,7 +406,7 @@ class Run {
     bool writeOutputs() {
         bool ok = true;
         auto write = [&](const char* name, const std::string& text) {
-            Result<bool> w = writeFileAtomically((fs::path(o_.outDir) / name).string(), text);
+            Result<void> w = writeFileAtomically((fs::path(o_.outDir) / name).string(), text);
             if (!w) {
                 err_ << w.error().message << "\n";
                 ok = false;

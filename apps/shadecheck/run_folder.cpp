@@ -33,7 +33,7 @@ Result<RunReport> readRunFolder(const std::string& dir) {
     return r;
 }
 
-Result<bool> writeRunFiles(const std::string& dir, const RunReport& report) {
+Result<void> writeRunFiles(const std::string& dir, const RunReport& report) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) return Error{dir + ": " + ec.message()};
@@ -41,10 +41,10 @@ Result<bool> writeRunFiles(const std::string& dir, const RunReport& report) {
          {std::pair<const char*, std::string>{"results.json", resultsJson(report)},
           {"junit.xml", junitXml(report)},
           {"index.html", htmlReport(report)}}) {
-        Result<bool> w = writeFileAtomically((fs::path(dir) / name).string(), text);
+        Result<void> w = writeFileAtomically((fs::path(dir) / name).string(), text);
         if (!w) return w;
     }
-    return true;
+    return {};
 }
 
 }  // namespace shadecheck

@@ -18,6 +18,6 @@ Result<RunReport> readRunFolder(const std::string& dir);
 
 // DIR/results.json, DIR/junit.xml and DIR/index.html, each written whole (the folder is
 // created). The images are the caller's.
-Result<bool> writeRunFiles(const std::string& dir, const RunReport& report);
+Result<void> writeRunFiles(const std::string& dir, const RunReport& report);
 
 }  // namespace shadecheck

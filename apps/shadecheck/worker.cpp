@@ -158,7 +158,7 @@ Result<std::unique_ptr<BackendWorker>> BackendWorker::start(const std::string& b
                                                             const std::vector<PreparedCase>& cases,
                                                             double startTimeoutSeconds) {
     std::unique_ptr<BackendWorker> w(new BackendWorker(backendName, factory, cases));
-    Result<bool> ok = w->spawn(startTimeoutSeconds);
+    Result<void> ok = w->spawn(startTimeoutSeconds);
     if (!ok) return ok.error();
     return w;
 }
@@ -167,7 +167,7 @@ BackendWorker::~BackendWorker() {
     stop(false);
 }
 
-Result<bool> BackendWorker::spawn(double startTimeoutSeconds) {
+Result<void> BackendWorker::spawn(double startTimeoutSeconds) {
     int fds[2];
     if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
         return Error{std::string("socketpair: ") + std::strerror(errno)};
@@ -228,7 +228,7 @@ Result<bool> BackendWorker::spawn(double startTimeoutSeconds) {
         stop(false);
         return Error{name_ + " lists no paths to draw on (BackendInfo::paths)"};
     }
-    return true;
+    return {};
 }
 
 void BackendWorker::stop(bool kill) {
@@ -270,7 +270,7 @@ RenderReply BackendWorker::request(std::size_t index, const std::string& path, b
                                    double timeoutSeconds) {
     RenderReply reply;
     if (fd_ < 0) {
-        Result<bool> restarted = spawn(timeoutSeconds);
+        Result<void> restarted = spawn(timeoutSeconds);
         if (!restarted) {
             reply.kind = RenderReply::Kind::crash;
             reply.message = "the backend could not be restarted: " + restarted.error().message;

@@ -55,7 +55,7 @@ class BackendWorker {
   private:
     BackendWorker(std::string name, BackendFactory factory, const std::vector<PreparedCase>& cases)
         : name_(std::move(name)), factory_(std::move(factory)), cases_(cases) {}
-    Result<bool> spawn(double startTimeoutSeconds);
+    Result<void> spawn(double startTimeoutSeconds);
     RenderReply request(std::size_t index, const std::string& path, bool asFloat,
                         double timeoutSeconds);
     void stop(bool kill);

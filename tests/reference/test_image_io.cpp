@@ -42,7 +42,7 @@ TEST(ImageIo, ExrRoundTripKeepsTheChannelNamesAndTheFloats) {
     EXPECT_EQ(back->values, values);
     std::filesystem::remove(path);
     // A size that does not match the values is an error, and writes nothing.
-    Result<bool> bad = writeExr(path, 2, 2, {"error"}, values);
+    Result<void> bad = writeExr(path, 2, 2, {"error"}, values);
     EXPECT_FALSE(bad.ok());
     EXPECT_FALSE(std::filesystem::exists(path));
 }

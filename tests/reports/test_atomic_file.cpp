@@ -45,7 +45,7 @@ class AtomicFile : public ::testing::Test {
 
 TEST_F(AtomicFile, CreatesTheFileAndNothingElse) {
     fs::path path = folder_ / "results.json";
-    Result<bool> written = writeFileAtomically(path.string(), "{\"schema\": 1}\n");
+    Result<void> written = writeFileAtomically(path.string(), "{\"schema\": 1}\n");
     ASSERT_TRUE(written.ok()) << written.error().message;
     EXPECT_EQ(read(path), "{\"schema\": 1}\n");
     EXPECT_EQ(entries(), std::vector<std::string>{"results.json"});
@@ -71,7 +71,7 @@ TEST_F(AtomicFile, WritesBinaryContentUnchanged) {
 
 TEST_F(AtomicFile, AMissingFolderIsAnErrorAndCreatesNothing) {
     fs::path missing = folder_ / "no" / "such" / "folder";
-    Result<bool> written = writeFileAtomically((missing / "junit.xml").string(), "x");
+    Result<void> written = writeFileAtomically((missing / "junit.xml").string(), "x");
     ASSERT_FALSE(written.ok());
     EXPECT_NE(written.error().message.find("junit.xml"), std::string::npos);
     EXPECT_FALSE(fs::exists(folder_ / "no"));
@@ -82,7 +82,7 @@ TEST_F(AtomicFile, AFailedRenameKeepsTheOldAndLeavesNoTemporaryFile) {
     // A non-empty folder cannot be replaced by a file: the rename fails.
     fs::path path = folder_ / "report";
     fs::create_directories(path / "inside");
-    Result<bool> written = writeFileAtomically(path.string(), "x");
+    Result<void> written = writeFileAtomically(path.string(), "x");
     ASSERT_FALSE(written.ok());
     EXPECT_TRUE(fs::is_directory(path / "inside"));
     EXPECT_EQ(entries(), std::vector<std::string>{"report"});
