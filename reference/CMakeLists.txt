@@ -25,5 +25,5 @@ target_include_directories(shadecheck_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 find_package(Threads REQUIRED)
 target_link_libraries(shadecheck_reference PUBLIC PkgConfig::TOMLPP Threads::Threads)
 
-add_library(shadecheck_image_io STATIC image_io.cpp)
+add_library(shadecheck_image_io STATIC image_io.cpp case_loader.cpp)
 target_link_libraries(shadecheck_image_io PUBLIC shadecheck_reference PRIVATE PkgConfig::OIIO)

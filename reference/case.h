@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "result.h"
 #include "vec.h"
 
 namespace shadecheck {
@@ -223,7 +224,7 @@ struct Perturbation {
     std::string key;  // "objects.0.material.shininess", "provoking_vertex"
     // A number, a name ("nearest", "first"), a truth value, or numbers (a color, a vector).
     std::variant<double, std::string, bool, std::vector<double>> value;
-    std::string where;  // "file:line:col" of the entry, for messages
+    SourceLocation where;  // the entry in its file, for messages
 };
 
 struct Case {

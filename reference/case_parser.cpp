@@ -286,7 +286,7 @@ std::optional<std::vector<double>> numbersOf(const toml::array& a) {
 // A negative case's [perturb] table: each key names a parameter (perturbation.h), each
 // value is what the reference renders it with. Checked against the parsed case, so that a
 // bad key or value is reported where it is written.
-void readPerturbations(TableReader& r, Case& c, std::vector<std::string>& errors) {
+void readPerturbations(TableReader& r, Case& c, std::vector<Error>& errors) {
     const toml::table* t = r.table("perturb");
     if (!t) return;
     if (c.expect != Expectation::fail) {
@@ -298,9 +298,7 @@ void readPerturbations(TableReader& r, Case& c, std::vector<std::string>& errors
     Case scratch = c;
     PrecisionProfile profile;
     for (const auto& [key, node] : *t) {
-        std::ostringstream where;
-        where << r.path() << ":" << key.source().begin.line << ":" << key.source().begin.column;
-        Perturbation p{std::string(key.str()), 0.0, where.str()};
+        Perturbation p{std::string(key.str()), 0.0, r.location(key.source())};
         if (node.is_integer())
             p.value = static_cast<double>(*node.value<std::int64_t>());
         else if (node.is_floating_point())
@@ -312,17 +310,18 @@ void readPerturbations(TableReader& r, Case& c, std::vector<std::string>& errors
         else if (const toml::array* a = node.as_array(); a && numbersOf(*a))
             p.value = *numbersOf(*a);
         else {
-            errors.push_back(p.where + ": 'perturb." + p.key +
-                             "' must be a number, a string, true or false, or an array of "
-                             "numbers" +
-                             (node.is_table() ? " (write a dotted key in quotes: \"" + p.key +
-                                                    ".<key>\" = value)"
-                                              : ""));
+            errors.push_back(Error{"'perturb." + p.key +
+                                       "' must be a number, a string, true or false, or an "
+                                       "array of numbers" +
+                                       (node.is_table() ? " (write a dotted key in quotes: \"" +
+                                                              p.key + ".<key>\" = value)"
+                                                        : ""),
+                                   p.where});
             continue;
         }
         Result<std::string> applied = applyPerturbation(p, scratch, profile);
         if (!applied) {
-            errors.push_back(p.where + ": perturb: " + applied.error().message);
+            errors.push_back(Error{"perturb: " + applied.error().message, p.where});
             continue;
         }
         c.perturbations.push_back(p);
@@ -330,7 +329,7 @@ void readPerturbations(TableReader& r, Case& c, std::vector<std::string>& errors
 }
 
 Case readCase(const toml::table& root, const std::string& path, const std::string& id,
-              std::vector<std::string>& errors) {
+              std::vector<Error>& errors) {
     Case c;
     c.id = id;
     c.path = path;
@@ -432,10 +431,12 @@ Case readCase(const toml::table& root, const std::string& path, const std::strin
     return c;
 }
 
-std::string joinLines(const std::vector<std::string>& lines) {
-    std::string s;
-    for (const std::string& l : lines) s += (s.empty() ? "" : "\n") + l;
-    return s;
+// The first problem, carrying the others.
+Error firstOf(std::vector<Error> errors) {
+    Error first = std::move(errors.front());
+    first.further.assign(std::make_move_iterator(errors.begin() + 1),
+                         std::make_move_iterator(errors.end()));
+    return first;
 }
 
 }  // namespace
@@ -447,20 +448,19 @@ Result<Case> parseCaseText(const std::string& text, const std::string& path,
     try {
         root = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
-        std::ostringstream s;
-        s << path << ":" << e.source().begin.line << ":" << e.source().begin.column
-          << ": TOML syntax error: " << e.description();
-        return Error{s.str()};
+        return Error{"TOML syntax error: " + std::string(e.description()),
+                     {path, static_cast<int>(e.source().begin.line),
+                      static_cast<int>(e.source().begin.column)}};
     }
-    std::vector<std::string> errors;
+    std::vector<Error> errors;
     Case c = readCase(root, path, id, errors);
-    if (!errors.empty()) return Error{joinLines(errors)};
+    if (!errors.empty()) return firstOf(std::move(errors));
     return c;
 }
 
 Result<Case> parseCaseFile(const std::string& path, const std::string& id) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{path + ":1:1: cannot open the file"};
+    if (!in) return Error{"cannot open the file", {path, 1, 1}};
     std::ostringstream text;
     text << in.rdbuf();
     return parseCaseText(text.str(), path, id);
@@ -469,7 +469,7 @@ Result<Case> parseCaseFile(const std::string& path, const std::string& id) {
 Result<std::vector<CaseFile>> findCaseFiles(const std::string& dir) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) return Error{dir + ": not a folder of cases"};
+    if (!fs::is_directory(dir, ec)) return Error{"not a folder of cases", {dir}};
     std::vector<CaseFile> files;
     // Every query here takes an error_code: a name that cannot be examined (a symbolic link
     // to itself, ELOOP; a dangling link) must not throw out of the walk. Such a *.toml is
@@ -488,7 +488,7 @@ Result<std::vector<CaseFile>> findCaseFiles(const std::string& dir) {
         for (const fs::path& part : rel) id += (id.empty() ? "" : ".") + part.string();
         files.push_back({id, it->path().string()});
     }
-    if (ec) return Error{dir + ": " + ec.message()};
+    if (ec) return Error{ec.message(), {dir}};
     std::sort(files.begin(), files.end(),
               [](const CaseFile& a, const CaseFile& b) { return a.id < b.id; });
     return files;

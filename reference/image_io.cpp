@@ -4,10 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <optional>
 #include <utility>
-
-#include "texture.h"
 
 namespace shadecheck {
 
@@ -17,15 +14,15 @@ Result<Image> readPng(const std::string& path) {
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     auto in = OIIO::ImageInput::open(path, &config);
-    if (!in) return Error{path + ": " + OIIO::geterror()};
+    if (!in) return Error{OIIO::geterror(), {path}};
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
-        return Error{path + ": the image is empty"};
+        return Error{"the image is empty", {path}};
     Image image(spec.width, spec.height);
     const auto n = static_cast<std::size_t>(spec.nchannels);
     std::vector<std::uint8_t> raw(image.rgba.size() / 4 * n);
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
-        return Error{path + ": " + in->geterror()};
+        return Error{in->geterror(), {path}};
     // Grey, grey + alpha, RGB or RGBA: grey is replicated, a missing alpha is opaque.
     for (std::size_t p = 0; p < image.rgba.size() / 4; ++p) {
         const std::uint8_t* src = &raw[p * n];
@@ -44,16 +41,16 @@ Result<void> writeWhole(const std::string& path, const OIIO::ImageSpec& spec, co
     std::string tmp = path + ".tmp";
     {
         auto out = OIIO::ImageOutput::create(path);
-        if (!out) return Error{path + ": " + OIIO::geterror()};
-        if (!out->open(tmp, spec)) return Error{path + ": " + out->geterror()};
+        if (!out) return Error{OIIO::geterror(), {path}};
+        if (!out->open(tmp, spec)) return Error{out->geterror(), {path}};
         if (!out->write_image(spec.format, pixels) || !out->close()) {
             std::filesystem::remove(tmp);
-            return Error{path + ": " + out->geterror()};
+            return Error{out->geterror(), {path}};
         }
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec) return Error{path + ": " + ec.message()};
+    if (ec) return Error{ec.message(), {path}};
     return {};
 }
 
@@ -71,9 +68,9 @@ Result<void> writeExr(const std::string& path, int width, int height,
     if (width < 1 || height < 1 || n < 1 ||
         values.size() !=
             static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * channels.size())
-        return Error{path + ": " + std::to_string(values.size()) + " values for a " +
-                     std::to_string(width) + "x" + std::to_string(height) + "x" +
-                     std::to_string(n) + " image"};
+        return Error{std::to_string(values.size()) + " values for a " + std::to_string(width) +
+                         "x" + std::to_string(height) + "x" + std::to_string(n) + " image",
+                     {path}};
     OIIO::ImageSpec spec(width, height, n, OIIO::TypeDesc::FLOAT);
     spec.channelnames = channels;
     spec.alpha_channel = -1;  // no channel is alpha, whatever its name
@@ -83,7 +80,7 @@ Result<void> writeExr(const std::string& path, int width, int height,
 
 Result<FloatImage> readExr(const std::string& path) {
     auto in = OIIO::ImageInput::open(path);
-    if (!in) return Error{path + ": " + OIIO::geterror()};
+    if (!in) return Error{OIIO::geterror(), {path}};
     const OIIO::ImageSpec& spec = in->spec();
     FloatImage image;
     image.width = spec.width;
@@ -93,71 +90,8 @@ Result<FloatImage> readExr(const std::string& path) {
                         static_cast<std::size_t>(spec.height) *
                         static_cast<std::size_t>(spec.nchannels));
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.values.data()))
-        return Error{path + ": " + in->geterror()};
+        return Error{in->geterror(), {path}};
     return image;
-}
-
-namespace {
-
-// A PNG as texels in `format` (RGB drops alpha); row 0 of the result is the picture's
-// bottom row (t = 0), since images store the top row first.
-Result<TexelImage> readTexels(const std::string& path, TexelFormat format) {
-    Result<Image> image = readPng(path);
-    if (!image) return image.error();
-    TexelImage texels;
-    texels.width = image->width;
-    texels.height = image->height;
-    texels.format = format;
-    const auto channels = static_cast<std::size_t>(texels.channels());
-    texels.texels.resize(static_cast<std::size_t>(texels.width) * texels.height * channels);
-    for (int j = 0; j < texels.height; ++j)
-        for (int i = 0; i < texels.width; ++i) {
-            const std::uint8_t* src = image->pixel(i, texels.height - 1 - j);
-            std::uint8_t* dst =
-                &texels.texels[(static_cast<std::size_t>(j) * texels.width + i) * channels];
-            std::copy(src, src + channels, dst);
-        }
-    return texels;
-}
-
-std::optional<Error> loadTexture(Texture& tex, const std::filesystem::path& caseDir,
-                                 const std::string& what) {
-    if (const auto* file = std::get_if<FileImage>(&tex.source)) {
-        auto texels = readTexels((caseDir / file->path).string(), tex.format);
-        if (!texels) return Error{what + ": " + texels.error().message};
-        tex.image = std::move(texels.value());
-        return std::nullopt;
-    }
-    if (tex.width < 1 || tex.height < 1)
-        return Error{what + ": size " + std::to_string(tex.width) + "x" +
-                     std::to_string(tex.height) + " is below 1x1"};
-    tex.image = generateTexels(tex);
-    return std::nullopt;
-}
-
-}  // namespace
-
-Result<void> loadTextures(Case& c) {
-    const std::filesystem::path caseDir = std::filesystem::path(c.path).parent_path();
-    for (std::size_t i = 0; i < c.objects.size(); ++i) {
-        Object& object = c.objects[i];
-        const std::string which = c.path + ": object " + std::to_string(i);
-        if (object.texture)
-            if (auto error = loadTexture(*object.texture, caseDir, which + " texture"))
-                return *error;
-        if (object.normalMap)
-            if (auto error = loadTexture(*object.normalMap, caseDir, which + " normal map"))
-                return *error;
-    }
-    return {};
-}
-
-Result<Case> loadCase(const std::string& path, const std::string& id) {
-    Result<Case> c = parseCaseFile(path, id);
-    if (!c) return c;
-    Result<void> textures = loadTextures(*c);
-    if (!textures) return textures.error();
-    return c;
 }
 
 }  // namespace shadecheck

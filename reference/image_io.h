@@ -5,8 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "case.h"
-#include "case_parser.h"
 #include "image.h"
 #include "result.h"
 
@@ -31,18 +29,5 @@ struct FloatImage {
     std::vector<float> values;  // width * height * channels.size(), row 0 at the top
 };
 Result<FloatImage> readExr(const std::string& path);
-
-// Fills Texture::image of every object's texture and normal map: a FileImage is read from its
-// PNG (the path relative to the directory of c.path) and converted to the texture's format
-// (grey is replicated, a missing alpha is opaque, RGB drops alpha); a procedural source is
-// generateTexels (texture.h). Row 0 of a TexelImage is t = 0, the first row glTexImage2D
-// receives, which GL draws at the bottom; a PNG stores its top row first, so the file's rows
-// are reversed: the picture appears upright on a quad whose t grows upward. An Error names
-// the object and the file.
-Result<void> loadTextures(Case& c);
-
-// A case as the harness uses it: parsed (case_parser.h), its textures loaded or generated.
-// Problems with either come back as file:line:col or file-naming messages.
-Result<Case> loadCase(const std::string& path, const std::string& id);
 
 }  // namespace shadecheck

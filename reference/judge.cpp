@@ -5,15 +5,16 @@
 
 namespace shadecheck {
 
-Result<Judgement> judge(const BandImage& band, const Image& driver, JudgeMode mode) {
+Result<PixelJudgement> judge(const BandImage& band, const Image& driver, JudgeMode mode) {
     if (band.width != driver.width || band.height != driver.height)
         return Error{"the driver's image is " + std::to_string(driver.width) + "x" +
                      std::to_string(driver.height) + ", the reference's " +
                      std::to_string(band.width) + "x" + std::to_string(band.height)};
-    Judgement j;
+    PixelJudgement j;
     j.width = band.width;
     j.height = band.height;
     j.pixels = band.size();
+    j.exact = true;  // until a pixel says otherwise
     j.errorLsb.assign(j.pixels, 0.f);
     j.excessLsb.assign(j.pixels, 0.f);
     j.cause.assign(j.pixels, Cause::none);

@@ -25,21 +25,26 @@ struct WorstPixel {
     Cause cause = Cause::none;
 };
 
+// What the judge says of a whole image: what a result row keeps.
 struct Judgement {
-    int width = 0, height = 0;
-    std::vector<float> errorLsb;   // per pixel: max over RGBA of |driver - 255 * nominal|
-    std::vector<float> excessLsb;  // per pixel: how far (LSB) the value lies beyond the band
-    std::vector<Cause> cause;      // per pixel: none inside the band, else the bound broken
-
     std::size_t pixels = 0;
     std::size_t pixelsOutsideBand = 0;
     double maxErrorLsb = 0.0;  // against the nominal value, all pixels
     double meanErrorLsb = 0.0;
-    // Every pixel that is not coverage-ambiguous is the correctly rounded nominal value.
-    bool exact = true;
+    // Every pixel that is not coverage-ambiguous is the correctly rounded nominal value
+    // (false where there is no image to judge).
+    bool exact = false;
     WorstPixel worst;  // the pixel furthest outside its band, or the largest error if none is
 
     bool pass() const { return pixelsOutsideBand == 0; }
+};
+
+// The judgement with the per-pixel maps it was drawn from: what the error images show.
+struct PixelJudgement : Judgement {
+    int width = 0, height = 0;
+    std::vector<float> errorLsb;   // per pixel: max over RGBA of |driver - 255 * nominal|
+    std::vector<float> excessLsb;  // per pixel: how far (LSB) the value lies beyond the band
+    std::vector<Cause> cause;      // per pixel: none inside the band, else the bound broken
 };
 
 // How far (in LSB) an 8-bit driver value lies beyond the band [lo, hi] (in [0, 1]); 0
@@ -55,6 +60,6 @@ inline bool withinBand(int driver, float lo, float hi) {
 }
 
 // An error when the sizes differ.
-Result<Judgement> judge(const BandImage& band, const Image& driver, JudgeMode mode);
+Result<PixelJudgement> judge(const BandImage& band, const Image& driver, JudgeMode mode);
 
 }  // namespace shadecheck

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 #include <variant>
+#include <vector>
 
 namespace shadecheck {
 
@@ -24,18 +25,24 @@ struct Error {
 
     std::string message;                     // what is wrong, without the place
     std::optional<SourceLocation> location;  // the file (and line, column) it is about
+    // The other problems found in the same pass (a case file reports every bad key at once).
+    std::vector<Error> further;
 };
 
-// "file:line:col: message", "file: message" or "message": how the terminal and the report
-// show an Error.
+// "file:line:col: message", "file: message" or "message" (one line each for the further
+// problems): how the terminal and the report show an Error.
 inline std::string formatError(const Error& e) {
-    if (!e.location) return e.message;
-    std::string where = e.location->file;
-    if (e.location->line > 0) {
-        where += ":" + std::to_string(e.location->line);
-        if (e.location->column > 0) where += ":" + std::to_string(e.location->column);
+    std::string text = e.message;
+    if (e.location) {
+        std::string where = e.location->file;
+        if (e.location->line > 0) {
+            where += ":" + std::to_string(e.location->line);
+            if (e.location->column > 0) where += ":" + std::to_string(e.location->column);
+        }
+        text = where + ": " + text;
     }
-    return where + ": " + e.message;
+    for (const Error& f : e.further) text += "\n" + formatError(f);
+    return text;
 }
 
 // A value or the reason there is none.

@@ -1,5 +1,5 @@
-// Reading one TOML table against a schema, with every problem reported as
-// "file:line:col: message": the parser's vocabulary for cases (case_parser.cpp).
+// Reading one TOML table against a schema, with every problem reported as an Error at its
+// file, line and column: the parser's vocabulary for cases (case_parser.cpp).
 #pragma once
 
 #include <cmath>
@@ -13,6 +13,7 @@
 
 #include <toml++/toml.h>
 
+#include "result.h"
 #include "vec.h"
 
 namespace shadecheck {
@@ -21,7 +22,7 @@ namespace shadecheck {
 // unknown (or as unused, where the schema knows why).
 class TableReader {
   public:
-    TableReader(const toml::table& table, std::string context, std::vector<std::string>& errors,
+    TableReader(const toml::table& table, std::string context, std::vector<Error>& errors,
                 const std::string& path)
         : table_(table), context_(std::move(context)), errors_(errors), path_(path) {}
 
@@ -35,10 +36,11 @@ class TableReader {
         return table_.get(key);
     }
 
+    SourceLocation location(const toml::source_region& where) const {
+        return {path_, static_cast<int>(where.begin.line), static_cast<int>(where.begin.column)};
+    }
     void error(const toml::source_region& where, const std::string& message) {
-        std::ostringstream s;
-        s << path_ << ":" << where.begin.line << ":" << where.begin.column << ": " << message;
-        errors_.push_back(s.str());
+        errors_.push_back(Error{message, location(where)});
     }
     void error(const std::string& key, const std::string& message) {
         const toml::node* n = table_.get(key);
@@ -183,7 +185,7 @@ class TableReader {
     }
 
     const std::string& path() const { return path_; }
-    std::vector<std::string>& errors() { return errors_; }
+    std::vector<Error>& errors() { return errors_; }
 
   private:
     static std::string format(double v) {
@@ -194,7 +196,7 @@ class TableReader {
 
     const toml::table& table_;
     std::string context_;
-    std::vector<std::string>& errors_;
+    std::vector<Error>& errors_;
     const std::string& path_;
     std::set<std::string> used_;
 };

@@ -69,7 +69,7 @@ Rgb8 magmaColor(double t) {
     return rgb;
 }
 
-Image errorHeatmap(const Judgement& judgement, double scaleLsb) {
+Image errorHeatmap(const PixelJudgement& judgement, double scaleLsb) {
     return lsbHeatmap(judgement.errorLsb, judgement.width, judgement.height, scaleLsb);
 }
 
@@ -162,7 +162,7 @@ Rgb8 causeColor(Cause cause) {
     return {255, 255, 255};
 }
 
-Image causeMask(const Judgement& judgement, const Image& driver) {
+Image causeMask(const PixelJudgement& judgement, const Image& driver) {
     Image image(judgement.width, judgement.height);
     for (int y = 0; y < judgement.height; ++y) {
         for (int x = 0; x < judgement.width; ++x) {

@@ -25,7 +25,7 @@ Rgb8 magmaColor(double t);
 // fixed scale [0, scaleLsb]: the same error is the same color in every case and run. Errors
 // at or above the scale saturate to the last color; with a scale that is not positive,
 // every nonzero error does. Opaque, judgement.width x judgement.height.
-Image errorHeatmap(const Judgement& judgement, double scaleLsb);
+Image errorHeatmap(const PixelJudgement& judgement, double scaleLsb);
 
 // Any per-pixel quantity in LSB (perPixelLsb[y * width + x]) through magma on the fixed
 // scale [0, scaleLsb], as errorHeatmap does; missing entries read as 0.
@@ -59,7 +59,7 @@ Rgb8 causeColor(Cause cause);
 // so that the scene stays recognizable; pixels outside it: causeColor. Opaque,
 // judgement.width x judgement.height; where the driver image is smaller, its missing
 // pixels read as black.
-Image causeMask(const Judgement& judgement, const Image& driver);
+Image causeMask(const PixelJudgement& judgement, const Image& driver);
 
 // An inline SVG (no external references): a horizontal bar of magma's gradient over
 // [0, scaleLsb] with five tick labels in LSB, the last one "≥". `gradientId` names the

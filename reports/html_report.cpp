@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "driver_pairs_html.h"
 #include "error_images.h"
@@ -159,9 +160,8 @@ std::string caseErrors(const RunReport& report) {
                        std::to_string(report.caseErrors.size()) +
                        " case file(s) could not be read</h2><ul>";
     for (const CaseError& e : report.caseErrors) {
-        // The message is "file:line:col: message"; name the file where it does not.
-        bool named = e.message.compare(0, e.path.size(), e.path) == 0 && !e.path.empty();
-        html += "<li>" + esc(named ? e.message : e.path + ": " + e.message) + "</li>";
+        std::istringstream lines(formatError(e));  // a line per problem
+        for (std::string line; std::getline(lines, line);) html += "<li>" + esc(line) + "</li>";
     }
     return html + "</ul></section>\n";
 }
@@ -178,7 +178,7 @@ std::string driverCounts(const RunReport& report, const std::vector<Column>& col
         for (const CaseResult& r : report.results) {
             if (r.backend != c.backend || r.path != c.path) continue;
             if (r.status == Status::pass) {
-                ++(r.exact && r.pixels > 0 ? exact : conformant);
+                ++(r.judgement.exact && r.judgement.pixels > 0 ? exact : conformant);
             } else if (isUnexpected(r.status)) {
                 ++failing;
             } else {
@@ -254,7 +254,7 @@ std::string matrix(const RunReport& report, const std::vector<CaseRow>& rows,
                     "<a href=\"#" + esc(rowAnchor(caseAnchor, columns[b], b)) + "\">" +
                     badge(r->status);
             if (!r->baseline.empty()) html += "<small class=\"known\">known</small>";
-            if (r->pixels > 0) html += "<small>" + lsb(r->maxErrorLsb) + "</small>";
+            if (r->judgement.pixels > 0) html += "<small>" + lsb(r->judgement.maxErrorLsb) + "</small>";
             html += "</a></td>";
         }
         html += "</tr>";
@@ -361,17 +361,17 @@ std::string resultRow(const CaseResult& r, const std::string& id, std::size_t le
     if (!r.perturbation.empty())
         html += "<span class=\"pre\">reference drawn with " + esc(r.perturbation) + "</span>";
     html += "</div>";
-    if (r.pixels > 0) {
+    if (r.judgement.pixels > 0) {
         double outsidePercent =
-            100.0 * static_cast<double>(r.pixelsOutsideBand) / static_cast<double>(r.pixels);
+            100.0 * static_cast<double>(r.judgement.pixelsOutsideBand) / static_cast<double>(r.judgement.pixels);
         html +=
             "<table><thead><tr><th>pixels</th><th>outside band</th><th>max error</th>"
             "<th>mean error</th><th>exact</th><th>time</th></tr></thead><tbody><tr>"
             "<td class=\"n\">" +
-            std::to_string(r.pixels) + "</td><td class=\"n\">" +
-            std::to_string(r.pixelsOutsideBand) + " (" + formatShort(outsidePercent, 2) +
-            "%)</td><td class=\"n\">" + lsb(r.maxErrorLsb) + " LSB</td><td class=\"n\">" +
-            lsb(r.meanErrorLsb) + " LSB</td><td>" + (r.exact ? "yes" : "no") +
+            std::to_string(r.judgement.pixels) + "</td><td class=\"n\">" +
+            std::to_string(r.judgement.pixelsOutsideBand) + " (" + formatShort(outsidePercent, 2) +
+            "%)</td><td class=\"n\">" + lsb(r.judgement.maxErrorLsb) + " LSB</td><td class=\"n\">" +
+            lsb(r.judgement.meanErrorLsb) + " LSB</td><td>" + (r.judgement.exact ? "yes" : "no") +
             "</td><td class=\"n\">" + formatFixed(r.timeMs, 1) + " ms</td></tr></tbody></table>";
     } else if (r.timeMs > 0.0) {
         html += "<p class=\"muted\">" + formatFixed(r.timeMs, 1) + " ms</p>";
@@ -390,7 +390,7 @@ std::string resultRow(const CaseResult& r, const std::string& id, std::size_t le
     std::string zoom = zoomFigure(r.zoomReferenceImage, "reference, worst region") +
                        zoomFigure(r.zoomDriverImage, "driver, worst region") +
                        zoomFigure(r.zoomHeatmapImage, "heatmap, worst region");
-    std::string worst = worstPixelBox(r.worst, r.worstTrace);
+    std::string worst = worstPixelBox(r.judgement.worst, r.worstTrace);
     if (!zoom.empty() || !worst.empty())
         html += "<div class=\"zoomrow worst-region\">" + zoom + "<div>" + worst + "</div></div>";
     if (!r.errorExr.empty())

@@ -40,14 +40,14 @@ std::string details(const CaseResult& r) {
     if (!r.baseline.empty()) text += "known, in the baseline: " + r.baseline + "\n";
     if (!r.perturbation.empty()) text += "reference drawn with: " + r.perturbation + "\n";
     if (!r.casePath.empty()) text += "case file: " + r.casePath + "\n";
-    if (r.pixels > 0) {
-        text += "pixels: " + std::to_string(r.pixels) + "\n";
-        text += "pixels outside band: " + std::to_string(r.pixelsOutsideBand) + "\n";
-        text += "max error: " + formatShort(r.maxErrorLsb, 3) + " LSB\n";
-        text += "mean error: " + formatShort(r.meanErrorLsb, 3) + " LSB\n";
-        text += std::string("exact: ") + (r.exact ? "yes" : "no") + "\n";
+    if (r.judgement.pixels > 0) {
+        text += "pixels: " + std::to_string(r.judgement.pixels) + "\n";
+        text += "pixels outside band: " + std::to_string(r.judgement.pixelsOutsideBand) + "\n";
+        text += "max error: " + formatShort(r.judgement.maxErrorLsb, 3) + " LSB\n";
+        text += "mean error: " + formatShort(r.judgement.meanErrorLsb, 3) + " LSB\n";
+        text += std::string("exact: ") + (r.judgement.exact ? "yes" : "no") + "\n";
     }
-    const WorstPixel& w = r.worst;
+    const WorstPixel& w = r.judgement.worst;
     if (w.x >= 0 && w.y >= 0) {
         text += "worst pixel: (" + std::to_string(w.x) + ", " + std::to_string(w.y) + "), cause " +
                 causeName(w.cause) + ", error " + formatShort(w.errorLsb, 3) + " LSB\n";
@@ -152,9 +152,10 @@ std::string junitXml(const RunReport& report) {
         for (const CaseError& e : report.caseErrors) {
             ++counts.tests, ++counts.failures;
             cases += "    <testcase" + attribute("classname", "case-files") +
-                     attribute("name", e.path) + attribute("time", "0") + ">\n      <failure" +
-                     attribute("message", e.message) + attribute("type", "case-error") + ">" +
-                     escapeXml(e.message) + "</failure>\n    </testcase>\n";
+                     attribute("name", caseFileOf(e)) + attribute("time", "0") +
+                     ">\n      <failure" + attribute("message", formatError(e)) +
+                     attribute("type", "case-error") + ">" + escapeXml(formatError(e)) +
+                     "</failure>\n    </testcase>\n";
         }
         suites += "  <testsuite" + attribute("name", "case-files") + countAttributes(counts) +
                   ">\n" + cases + "  </testsuite>\n";

@@ -61,6 +61,32 @@ Json floats(const std::array<T, N>& values) {
     return array;
 }
 
+// An Error as results.json keeps it: its place (path, and line and column where known),
+// its message, and the further problems found with it.
+Json errorJson(const Error& e) {
+    Json j = Json::object();
+    if (e.location) {
+        j["path"] = e.location->file;
+        if (e.location->line > 0) j["line"] = e.location->line;
+        if (e.location->column > 0) j["column"] = e.location->column;
+    }
+    j["message"] = e.message;
+    if (!e.further.empty()) {
+        j["further"] = Json::array();
+        for (const Error& f : e.further) j["further"].push_back(errorJson(f));
+    }
+    return j;
+}
+
+Error errorFromJson(const Json& j) {
+    Error e{j.value("message", "")};
+    if (j.contains("path"))
+        e.location = SourceLocation{j.at("path").get<std::string>(), j.value("line", 0),
+                                    j.value("column", 0)};
+    for (const Json& f : j.value("further", Json::array())) e.further.push_back(errorFromJson(f));
+    return e;
+}
+
 Json resultJson(const CaseResult& r) {
     Json j;
     j["case"] = r.caseId;
@@ -68,11 +94,11 @@ Json resultJson(const CaseResult& r) {
     j["path"] = r.path;
     j["status"] = statusName(r.status);
     j["reason"] = r.reason;
-    j["pixels"] = r.pixels;
-    j["pixels_outside_band"] = r.pixelsOutsideBand;
-    j["max_error_lsb"] = number(r.maxErrorLsb);
-    j["mean_error_lsb"] = number(r.meanErrorLsb);
-    j["exact"] = r.exact;
+    j["pixels"] = r.judgement.pixels;
+    j["pixels_outside_band"] = r.judgement.pixelsOutsideBand;
+    j["max_error_lsb"] = number(r.judgement.maxErrorLsb);
+    j["mean_error_lsb"] = number(r.judgement.meanErrorLsb);
+    j["exact"] = r.judgement.exact;
     j["time_ms"] = number(r.timeMs);
     j["case_path"] = r.casePath;
     j["summary"] = r.summary;
@@ -85,7 +111,7 @@ Json resultJson(const CaseResult& r) {
         if (!(r.*member).empty()) images[key] = r.*member;
     if (!images.empty()) j["images"] = std::move(images);
 
-    const WorstPixel& w = r.worst;
+    const WorstPixel& w = r.judgement.worst;
     if (w.x >= 0 && w.y >= 0) {
         j["worst_pixel"] = {{"x", w.x},
                             {"y", w.y},
@@ -176,11 +202,11 @@ CaseResult readResult(const Json& j) {
     }
     if (!known) throw std::runtime_error("unknown status \"" + status + "\"");
     r.reason = j.value("reason", "");
-    r.pixels = j.value("pixels", std::size_t{0});
-    r.pixelsOutsideBand = j.value("pixels_outside_band", std::size_t{0});
-    r.maxErrorLsb = readNumber(j, "max_error_lsb");
-    r.meanErrorLsb = readNumber(j, "mean_error_lsb");
-    r.exact = j.value("exact", false);
+    r.judgement.pixels = j.value("pixels", std::size_t{0});
+    r.judgement.pixelsOutsideBand = j.value("pixels_outside_band", std::size_t{0});
+    r.judgement.maxErrorLsb = readNumber(j, "max_error_lsb");
+    r.judgement.meanErrorLsb = readNumber(j, "mean_error_lsb");
+    r.judgement.exact = j.value("exact", false);
     r.timeMs = readNumber(j, "time_ms");
     r.casePath = j.value("case_path", "");
     r.summary = j.value("summary", "");
@@ -189,14 +215,14 @@ CaseResult readResult(const Json& j) {
     if (auto images = j.find("images"); images != j.end())
         for (const auto& [key, member] : kImages) r.*member = images->value(key, "");
     if (auto w = j.find("worst_pixel"); w != j.end()) {
-        r.worst.x = w->at("x").get<int>();
-        r.worst.y = w->at("y").get<int>();
-        readArray(w->at("nominal"), r.worst.nominal);
-        readArray(w->at("lo"), r.worst.lo);
-        readArray(w->at("hi"), r.worst.hi);
-        readArray(w->at("driver"), r.worst.driver);
-        r.worst.errorLsb = static_cast<float>(readNumber(*w, "error_lsb"));
-        r.worst.cause = readCause(w->value("cause", causeName(Cause::none)));
+        r.judgement.worst.x = w->at("x").get<int>();
+        r.judgement.worst.y = w->at("y").get<int>();
+        readArray(w->at("nominal"), r.judgement.worst.nominal);
+        readArray(w->at("lo"), r.judgement.worst.lo);
+        readArray(w->at("hi"), r.judgement.worst.hi);
+        readArray(w->at("driver"), r.judgement.worst.driver);
+        r.judgement.worst.errorLsb = static_cast<float>(readNumber(*w, "error_lsb"));
+        r.judgement.worst.cause = readCause(w->value("cause", causeName(Cause::none)));
         r.worstTrace = w->value("trace", "");
     }
     return r;
@@ -264,9 +290,7 @@ std::string resultsJson(const RunReport& report) {
         doc["skipped_backends"].push_back({{"name", s.name}, {"reason", s.reason}});
     }
     doc["case_errors"] = Json::array();
-    for (const CaseError& e : report.caseErrors) {
-        doc["case_errors"].push_back({{"path", e.path}, {"message", e.message}});
-    }
+    for (const CaseError& e : report.caseErrors) doc["case_errors"].push_back(errorJson(e));
     doc["results"] = Json::array();
     for (const CaseResult& r : report.results) doc["results"].push_back(resultJson(r));
     doc["artefacts"] = Json::array();
@@ -300,7 +324,7 @@ Result<RunReport> parseResultsJson(std::string_view text) {
                 {s.at("name").get<std::string>(), s.value("reason", "")});
         }
         for (const Json& e : doc.value("case_errors", Json::array())) {
-            report.caseErrors.push_back({e.at("path").get<std::string>(), e.value("message", "")});
+            report.caseErrors.push_back(errorFromJson(e));
         }
         std::size_t index = 0;
         for (const Json& r : doc.at("results")) {

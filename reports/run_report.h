@@ -36,18 +36,14 @@ struct CaseResult {
     // For a negative case (expect = "fail"): the change the reference was rendered with,
     // e.g. "material.shininess 32 -> 33"; empty otherwise.
     std::string perturbation;
-    std::size_t pixels = 0;
-    std::size_t pixelsOutsideBand = 0;
-    double maxErrorLsb = 0.0;
-    double meanErrorLsb = 0.0;
-    bool exact = false;
+    // What the judge said of the image (judge.h); nothing where there was no image.
+    Judgement judgement;
     double timeMs = 0.0;
     // Images, relative to the run's folder; empty where there is none.
     std::string referenceImage;
     std::string driverImage;
     std::string heatmapImage;  // error against the nominal value, on a fixed LSB scale
     std::string maskImage;     // pixels outside the band, colored by cause
-    WorstPixel worst;
     // How the reference arrives at the worst pixel, stage by stage (reference/trace_text.h),
     // with the driver's value: failing rows only; empty otherwise.
     std::string worstTrace;
@@ -66,11 +62,15 @@ struct CaseResult {
 // "case backend path": what identifies a row across runs (compare, merge, baselines).
 std::string resultKey(const CaseResult& r);
 
-// A case file that could not be read: "file:line:col: message".
-struct CaseError {
-    std::string path;
-    std::string message;
-};
+// A case file that could not be read: an Error located in the file (its further problems
+// with it), shown by formatError as "file:line:col: message".
+using CaseError = Error;
+
+// The case file a CaseError is about ("" if it names none).
+inline const std::string& caseFileOf(const CaseError& e) {
+    static const std::string none;
+    return e.location ? e.location->file : none;
+}
 
 // A backend that could not start on this machine: all its cases are skipped, with the reason.
 struct SkippedBackend {

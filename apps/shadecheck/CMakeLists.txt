@@ -2,14 +2,19 @@
 add_library(shadecheck_harness STATIC
     artefacts.cpp
     baseline.cpp
+    case_run.cpp
     compare.cpp
     driver_pairs.cpp
     explain.cpp
+    image_store.cpp
     merge.cpp
+    plan.cpp
     probe.cpp
     progress.cpp
+    row_images.cpp
     run.cpp
     run_folder.cpp
+    variant.cpp
     worker.cpp
 )
 target_include_directories(shadecheck_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

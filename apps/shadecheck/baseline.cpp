@@ -55,8 +55,7 @@ Result<Baseline> Baseline::parse(std::string_view text, const std::string& file)
     bool lastWasComment = false;
     int lineNo = 0;
     auto error = [&](int column, const std::string& message) {
-        return Error{file + ":" + std::to_string(lineNo) + ":" + std::to_string(column) + ": " +
-                     message};
+        return Error{message, {file, lineNo, column}};
     };
     std::istringstream in{std::string(text)};
     for (std::string line; std::getline(in, line);) {
@@ -119,7 +118,7 @@ Result<Baseline> Baseline::parse(std::string_view text, const std::string& file)
 
 Result<Baseline> Baseline::load(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{path + ": cannot open the baseline file"};
+    if (!in) return Error{"cannot open the baseline file", {path}};
     std::stringstream s;
     s << in.rdbuf();
     return parse(s.str(), path);

@@ -20,16 +20,16 @@ namespace fs = std::filesystem;
 // precision the reports print).
 bool sameOutcome(const CaseResult& a, const CaseResult& b) {
     return a.status == b.status && a.reason == b.reason &&
-           a.pixelsOutsideBand == b.pixelsOutsideBand &&
-           formatFixed(a.maxErrorLsb, 3) == formatFixed(b.maxErrorLsb, 3);
+           a.judgement.pixelsOutsideBand == b.judgement.pixelsOutsideBand &&
+           formatFixed(a.judgement.maxErrorLsb, 3) == formatFixed(b.judgement.maxErrorLsb, 3);
 }
 
 nlohmann::json sideJson(const CaseResult& r) {
     nlohmann::json j;
     j["status"] = statusName(r.status);
     j["reason"] = validUtf8(r.reason);
-    j["pixels_outside_band"] = r.pixelsOutsideBand;
-    j["max_error_lsb"] = r.maxErrorLsb;
+    j["pixels_outside_band"] = r.judgement.pixelsOutsideBand;
+    j["max_error_lsb"] = r.judgement.maxErrorLsb;
     j["baseline"] = validUtf8(r.baseline);
     return j;
 }
@@ -78,7 +78,7 @@ std::string statusCell(const RowChange& row, bool sideA) {
     if (!r.baseline.empty())
         reason += "<br><span class=\"muted\">baseline " + escapeHtml(r.baseline) + "</span>";
     return "<td><span class=\"st st-" + name + "\">" + name + "</span></td><td class=\"n\">" +
-           formatShort(r.maxErrorLsb, 3) + "</td><td>" + reason + "</td>";
+           formatShort(r.judgement.maxErrorLsb, 3) + "</td><td>" + reason + "</td>";
 }
 
 }  // namespace
@@ -181,7 +181,7 @@ int compareRuns(const std::string& dirA, const std::string& dirB, const std::str
     Result<RunReport> b = readRunFolder(dirB);
     for (const Result<RunReport>* r : {&a, &b})
         if (!*r) {
-            err << r->error().message << "\n";
+            err << formatError(r->error()) << "\n";
             return 2;
         }
     Comparison c = compareReports(*a, *b);
@@ -200,7 +200,7 @@ int compareRuns(const std::string& dirA, const std::string& dirB, const std::str
           {"index.html", compareHtml(c, dirA, dirB, link(dirA), link(dirB))}}) {
         Result<void> w = writeFileAtomically((fs::path(outDir) / name).string(), text);
         if (!w) {
-            err << w.error().message << "\n";
+            err << formatError(w.error()) << "\n";
             return 2;
         }
     }

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <ostream>
 
+#include "case_loader.h"
 #include "case_parser.h"
-#include "image_io.h"
 #include "judge.h"
 #include "perturbation.h"
 #include "trace_text.h"
@@ -41,7 +41,7 @@ DriverSample driverSample(const ExplainOptions& o, BackendWorker& worker, const 
                           const BandImage& band, int x, int y) {
     DriverSample d;
     d.source = worker.info().name + " " + path;
-    RenderReply reply = worker.render(0, path, o.timeoutSeconds);
+    RenderReply reply = worker.render({0, path}, o.timeoutSeconds);
     switch (reply.kind) {
         case RenderReply::Kind::image:
             break;
@@ -58,9 +58,9 @@ DriverSample driverSample(const ExplainOptions& o, BackendWorker& worker, const 
             d.problem = "timeout: " + reply.message;
             return d;
     }
-    Result<Judgement> j = judge(band, reply.image, JudgeMode::band);
+    Result<PixelJudgement> j = judge(band, reply.image, JudgeMode::band);
     if (!j) {
-        d.problem = j.error().message;
+        d.problem = formatError(j.error());
         return d;
     }
     const std::size_t p = band.index(x, y);
@@ -89,7 +89,7 @@ Result<std::pair<int, int>> parsePixel(const std::string& text) {
 int explainPixel(const ExplainOptions& o, std::ostream& out, std::ostream& err) {
     Result<std::pair<int, int>> pixel = parsePixel(o.pixel);
     if (!pixel) {
-        err << pixel.error().message << "\n";
+        err << formatError(pixel.error()) << "\n";
         return 2;
     }
     const std::vector<std::string>& known = o.backendNames;
@@ -101,12 +101,12 @@ int explainPixel(const ExplainOptions& o, std::ostream& out, std::ostream& err) 
     }
     Result<CaseFile> file = findCase(o.caseArg, o.casesDir);
     if (!file) {
-        err << file.error().message << "\n";
+        err << formatError(file.error()) << "\n";
         return 2;
     }
     Result<Case> c = loadCase(file->path, file->id);
     if (!c) {
-        err << c.error().message << "\n";
+        err << formatError(c.error()) << "\n";
         return 2;
     }
     const auto [x, y] = *pixel;
@@ -136,13 +136,13 @@ int explainPixel(const ExplainOptions& o, std::ostream& out, std::ostream& err) 
     }
     Result<PixelTrace> trace = tracePixel(*c, geometry, precision, x, y);
     if (!trace) {
-        err << trace.error().message << "\n";
+        err << formatError(trace.error()) << "\n";
         return 2;
     }
     DriverSample driver;
     if (!worker) {
         driver.source = o.backend;
-        driver.problem = "the backend could not start: " + worker.error().message +
+        driver.problem = "the backend could not start: " + formatError(worker.error()) +
                          " (the trace uses the default precision profile)";
     } else {
         BandImage band = renderPerturbedReference(*c, geometry, precision);

@@ -1,12 +1,13 @@
 // shadecheck: the command line (DESIGN.md fixes its subcommands and options).
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
-#include <unistd.h>
-
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
 #include "backend.h"
+#include "case_loader.h"
 #include "case_parser.h"
 #include "compare.h"
 #include "explain.h"
@@ -77,14 +78,14 @@ Result<std::vector<std::string>> backendList(const std::string& arg) {
 int listCases(const std::string& dir) {
     Result<std::vector<CaseFile>> files = findCaseFiles(dir);
     if (!files) {
-        std::cerr << files.error().message << "\n";
+        std::cerr << formatError(files.error()) << "\n";
         return 2;
     }
     int code = 0;
     for (const CaseFile& f : *files) {
         Result<Case> c = loadCase(f.path, f.id);
         if (!c) {
-            std::cerr << c.error().message << "\n";
+            std::cerr << formatError(c.error()) << "\n";
             code = 2;
             continue;
         }
@@ -93,30 +94,42 @@ int listCases(const std::string& dir) {
     return code;
 }
 
-int renderCase(const std::string& path, const std::string& backendName, const std::string& out) {
+// The case at `path` drawn by the backend on `renderPath` (its first path where empty).
+int renderCase(const std::string& path, const std::string& backendName, std::string renderPath,
+               const std::string& out) {
     std::string id = std::filesystem::path(path).stem().string();
     Result<Case> c = loadCase(path, id);
     if (!c) {
-        std::cerr << c.error().message << "\n";
+        std::cerr << formatError(c.error()) << "\n";
         return 2;
     }
     Result<std::unique_ptr<Backend>> backend = createBackend(backendName);
     if (!backend) {
-        std::cerr << backendName << ": " << backend.error().message << "\n";
+        std::cerr << backendName << ": " << formatError(backend.error()) << "\n";
         return 2;
     }
-    if (auto why = (*backend)->unsupportedReason(*c)) {
-        std::cerr << backendName << " cannot render " << path << ": " << *why << "\n";
+    const std::vector<std::string>& paths = (*backend)->describe().paths;
+    if (renderPath.empty() && !paths.empty()) renderPath = paths.front();
+    if (std::find(paths.begin(), paths.end(), renderPath) == paths.end()) {
+        std::string known;
+        for (const std::string& p : paths) known += (known.empty() ? "" : ", ") + p;
+        std::cerr << "--path " << renderPath << ": " << backendName << " draws on " << known
+                  << "\n";
+        return 2;
+    }
+    if (auto why = (*backend)->unsupportedReason(*c, renderPath)) {
+        std::cerr << backendName << " cannot render " << path << " on " << renderPath << ": "
+                  << *why << "\n";
         return 1;
     }
-    Result<Image> image = (*backend)->render(*c, buildGeometry(*c));
+    Result<Image> image = (*backend)->render(*c, buildGeometry(*c), renderPath);
     if (!image) {
-        std::cerr << backendName << ": " << image.error().message << "\n";
+        std::cerr << backendName << ": " << formatError(image.error()) << "\n";
         return 1;
     }
     Result<void> written = writePng(out, *image);
     if (!written) {
-        std::cerr << written.error().message << "\n";
+        std::cerr << formatError(written.error()) << "\n";
         return 2;
     }
     return 0;
@@ -133,11 +146,14 @@ int main(int argc, char** argv) {
     CLI::App* list = app.add_subcommand("list", "Print the case ids, one a line");
     list->add_option("--cases", casesDir, "The folder of cases")->capture_default_str();
 
-    std::string casePath, backendName, imagePath;
+    std::string casePath, backendName, renderPath, imagePath;
     CLI::App* render = app.add_subcommand("render", "Render one case with one backend to a PNG");
     render->add_option("--case", casePath, "The case file")->required();
     render->add_option("--backend", backendName, "The backend: reference, gl-llvmpipe, ...")
         ->required();
+    render->add_option(
+        "--path", renderPath,
+        "The backend's path: fixed-function or glsl for OpenGL (default: its first)");
     render->add_option("--out", imagePath, "The PNG file to write")->required();
 
     RunOptions run;
@@ -222,7 +238,7 @@ int main(int argc, char** argv) {
     }
 
     if (*list) return listCases(casesDir);
-    if (*render) return renderCase(casePath, backendName, imagePath);
+    if (*render) return renderCase(casePath, backendName, renderPath, imagePath);
     if (*compareCmd)
         return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, std::cerr);
     if (*mergeCmd) return mergeRuns(shardDirs, mergeOut, std::cout, std::cerr);
@@ -233,14 +249,14 @@ int main(int argc, char** argv) {
     if (*probeCmd) {
         Result<std::vector<std::string>> names = backendList(probeBackends);
         if (!names) {
-            std::cerr << names.error().message << "\n";
+            std::cerr << formatError(names.error()) << "\n";
             return 2;
         }
         return probeCommand(*names, probeOut, probeTimeout, std::cout, std::cerr);
     }
     Result<std::vector<std::string>> names = backendList(backends);
     if (!names) {
-        std::cerr << names.error().message << "\n";
+        std::cerr << formatError(names.error()) << "\n";
         return 2;
     }
     run.backends = *names;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <map>
 #include <ostream>
 #include <set>
 
@@ -35,29 +34,13 @@ Result<RunReport> mergeReports(const std::vector<RunReport>& shards) {
         merged.driverDifferences.insert(merged.driverDifferences.end(), s.driverDifferences.begin(),
                                         s.driverDifferences.end());
     }
-    // A run writes its rows case by case, the started backends in order within a case,
-    // then the skipped backends' rows, backend by backend; a stable sort keeps each
-    // backend's own order of paths.
-    std::map<std::string, std::size_t> startedOrder, skippedOrder;
-    for (const BackendInfo& b : merged.backends) startedOrder.emplace(b.name, startedOrder.size());
-    for (const SkippedBackend& b : merged.skippedBackends)
-        skippedOrder.emplace(b.name, skippedOrder.size());
-    auto rank = [&](const CaseResult& r) {
-        auto s = startedOrder.find(r.backend);
-        if (s != startedOrder.end()) return std::make_tuple(0, std::string(r.caseId), s->second);
-        auto k = skippedOrder.find(r.backend);
-        std::size_t order = k == skippedOrder.end() ? skippedOrder.size() : k->second;
-        return std::make_tuple(1, std::string(), order);
-    };
+    // A run writes its rows case by case, in --backends order within a case (a backend
+    // that could not start included); a case lies in one shard, which keeps that order.
     std::stable_sort(merged.results.begin(), merged.results.end(),
-                     [&](const CaseResult& a, const CaseResult& b) {
-                         auto ra = rank(a), rb = rank(b);
-                         if (ra != rb) return ra < rb;
-                         // Skipped backends: case by case within each backend.
-                         return std::get<0>(ra) == 1 && a.caseId < b.caseId;
-                     });
-    std::stable_sort(merged.caseErrors.begin(), merged.caseErrors.end(),
-                     [](const CaseError& a, const CaseError& b) { return a.path < b.path; });
+                     [](const CaseResult& a, const CaseResult& b) { return a.caseId < b.caseId; });
+    std::stable_sort(
+        merged.caseErrors.begin(), merged.caseErrors.end(),
+        [](const CaseError& a, const CaseError& b) { return caseFileOf(a) < caseFileOf(b); });
     // The artefacts and driver differences, case by case as a run writes them.
     auto byCase = [](const auto& a, const auto& b) { return a.caseId < b.caseId; };
     std::stable_sort(merged.artefacts.begin(), merged.artefacts.end(), byCase);
@@ -71,19 +54,19 @@ int mergeRuns(const std::vector<std::string>& shardDirs, const std::string& outD
     for (const std::string& dir : shardDirs) {
         Result<RunReport> r = readRunFolder(dir);
         if (!r) {
-            err << r.error().message << "\n";
+            err << formatError(r.error()) << "\n";
             return 2;
         }
         shards.push_back(std::move(*r));
     }
     Result<RunReport> merged = mergeReports(shards);
     if (!merged) {
-        err << merged.error().message << "\n";
+        err << formatError(merged.error()) << "\n";
         return 2;
     }
     Result<void> written = writeRunFiles(outDir, *merged);
     if (!written) {
-        err << written.error().message << "\n";
+        err << formatError(written.error()) << "\n";
         return 2;
     }
     // The images keep their paths relative to the run folder.

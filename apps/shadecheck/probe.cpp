@@ -40,7 +40,7 @@ ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSecon
         Result<std::unique_ptr<BackendWorker>> worker =
             BackendWorker::start(name, makeBackend, cases, kStartTimeoutSeconds);
         if (!worker) {
-            run.skipped.emplace_back(name, worker.error().message);
+            run.skipped.emplace_back(name, formatError(worker.error()));
             continue;
         }
         const BackendInfo info = (*worker)->info();
@@ -49,7 +49,7 @@ ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSecon
             for (std::size_t i = 0; i < probes.size(); ++i) {
                 const Probe& p = probes[i];
                 ProbeRow row{p.id, probeKindName(p.kind), p.what, info.name, path, "", "", {}};
-                RenderReply reply = (*worker)->renderFloat(i, path, timeoutSeconds);
+                RenderReply reply = (*worker)->renderFloat({i, path}, timeoutSeconds);
                 if (reply.kind != RenderReply::Kind::image) {
                     row.status = failureStatus(reply.kind);
                     row.message = reply.message;
@@ -57,7 +57,7 @@ ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSecon
                                measureProbe(p, cases[i].geometry, reply.floatImage, info.precision);
                            !f) {
                     row.status = "error";
-                    row.message = f.error().message;
+                    row.message = formatError(f.error());
                 } else {
                     row.status = "measured";
                     row.figure = *f;
@@ -104,7 +104,7 @@ int probeCommand(const std::vector<std::string>& backends, const std::string& ou
         Result<void> written =
             writeFileAtomically((std::filesystem::path(outDir) / file).string(), text);
         if (!written) {
-            err << written.error().message << "\n";
+            err << formatError(written.error()) << "\n";
             return 2;
         }
     }

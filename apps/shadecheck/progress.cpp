@@ -22,16 +22,16 @@ std::string resultLine(const CaseResult& r) {
 }
 
 std::string Progress::prefix() const {
-    return "[" + std::to_string(number_) + "/" + std::to_string(total_) + "] ";
+    return "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] ";
 }
 
-void Progress::caseStarted(std::size_t number, const std::string& caseId) {
-    number_ = number;
+void Progress::caseStarted(const std::string& caseId) {
     caseId_ = caseId;
     if (updatingLine_) redraw();
 }
 
 void Progress::result(const CaseResult& r) {
+    ++done_;
     if (isUnexpected(r.status)) ++failures_;
     if (!updatingLine_) {
         out_ << prefix() << resultLine(r) << std::endl;
@@ -47,7 +47,7 @@ void Progress::result(const CaseResult& r) {
 void Progress::note(const std::string& line) {
     clear();
     out_ << line << std::endl;
-    if (updatingLine_ && number_ > 0) redraw();
+    if (updatingLine_ && !caseId_.empty()) redraw();
 }
 
 void Progress::finish() {

@@ -1,4 +1,4 @@
-// What a run prints while it runs. On a terminal: one line that updates in place (cases done
+// What a run prints while it runs. On a terminal: one line that updates in place (rows done
 // of the total, the current case, the failures so far), with every result other than a pass
 // printed above it. Elsewhere (a log, a pipe, ctest): one plain line per result.
 #pragma once
@@ -13,13 +13,13 @@ namespace shadecheck {
 
 class Progress {
   public:
-    // `total` cases; `updatingLine` for a terminal.
-    Progress(std::ostream& out, bool updatingLine, std::size_t total)
-        : out_(out), updatingLine_(updatingLine), total_(total) {}
+    // `totalRows` rows (results) in all; `updatingLine` for a terminal.
+    Progress(std::ostream& out, bool updatingLine, std::size_t totalRows)
+        : out_(out), updatingLine_(updatingLine), total_(totalRows) {}
 
-    // Case number `number` (1-based) begins.
-    void caseStarted(std::size_t number, const std::string& caseId);
-    // One result of the current case, after the baseline has judged it.
+    // A case begins.
+    void caseStarted(const std::string& caseId);
+    // One finished row of the current case: counted, and printed.
     void result(const CaseResult& r);
     // A line that is no result (a rerun, a measurement tag): printed whole, above the
     // updating line.
@@ -37,7 +37,7 @@ class Progress {
     std::ostream& out_;
     bool updatingLine_;
     std::size_t total_;
-    std::size_t number_ = 0;
+    std::size_t done_ = 0;  // rows
     std::string caseId_;
     std::size_t failures_ = 0;
     bool lineShown_ = false;

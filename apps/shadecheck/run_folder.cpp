@@ -25,18 +25,18 @@ namespace fs = std::filesystem;
 Result<RunReport> readRunFolder(const std::string& dir) {
     fs::path file = fs::path(dir) / "results.json";
     std::ifstream in(file, std::ios::binary);
-    if (!in) return Error{file.string() + ": cannot open (is " + dir + " a run folder?)"};
+    if (!in) return Error{"cannot open (is " + dir + " a run folder?)", {file.string()}};
     std::stringstream s;
     s << in.rdbuf();
     Result<RunReport> r = parseResultsJson(s.str());
-    if (!r) return Error{file.string() + ": " + r.error().message};
+    if (!r) return Error{formatError(r.error()), {file.string()}};
     return r;
 }
 
 Result<void> writeRunFiles(const std::string& dir, const RunReport& report) {
     std::error_code ec;
     fs::create_directories(dir, ec);
-    if (ec) return Error{dir + ": " + ec.message()};
+    if (ec) return Error{ec.message(), {dir}};
     for (const auto& [name, text] :
          {std::pair<const char*, std::string>{"results.json", resultsJson(report)},
           {"junit.xml", junitXml(report)},

@@ -16,14 +16,15 @@ namespace shadecheck {
 
 namespace {
 
-// A request: the case's index, the path's length and the target (RGBA8 or float), then the
-// path's bytes. A reply: a fixed header, then `textLength` bytes of text, then the pixels:
-// width * height * 4 bytes (image), or width * height * 4 floats of color and
+// A request: the case's index, the path's length, the target (RGBA8 or float) and the
+// variant, then the path's bytes. A reply: a fixed header, then `textLength` bytes of text, then
+// the pixels: width * height * 4 bytes (image), or width * height * 4 floats of color and
 // `depthLength` floats of depth (floatImage).
 struct Request {
     std::uint32_t index = 0;
     std::uint32_t pathLength = 0;
     std::uint32_t asFloat = 0;
+    std::uint32_t variant = 0;  // a Variant
 };
 
 enum class MessageKind : std::uint32_t {
@@ -112,7 +113,7 @@ std::string describeAsJson(const Backend& backend) {
                             const std::vector<PreparedCase>& cases) {
     Result<std::unique_ptr<Backend>> backend = factory(name);
     if (!backend) {
-        sendMessage(fd, MessageKind::startFailed, backend.error().message);
+        sendMessage(fd, MessageKind::startFailed, formatError(backend.error()));
         _exit(0);
     }
     if (!sendMessage(fd, MessageKind::ready, describeAsJson(**backend))) _exit(0);
@@ -121,12 +122,17 @@ std::string describeAsJson(const Backend& backend) {
         bool timedOut = false;
         const auto never = std::chrono::steady_clock::time_point::max();
         if (!readAll(fd, &request, sizeof request, never, timedOut) ||
-            request.index >= cases.size())
+            request.index >= cases.size() || request.variant > std::uint32_t(Variant::phong))
             _exit(0);
         std::string path(request.pathLength, '\0');
         if (!readAll(fd, path.data(), path.size(), never, timedOut)) _exit(0);
         const PreparedCase& pc = cases[request.index];
-        if (auto why = (*backend)->unsupportedReason(pc.c, path)) {
+        const auto variant = static_cast<Variant>(request.variant);
+        // A copy only for another variant: the case as written is drawn as it is.
+        const Case variantCase =
+            variant == Variant::asWritten ? Case{} : caseForVariant(pc.c, variant);
+        const Case& drawn = variant == Variant::asWritten ? pc.c : variantCase;
+        if (auto why = (*backend)->unsupportedReason(drawn, path)) {
             sendMessage(fd, MessageKind::unsupported, *why);
             continue;
         }
@@ -137,15 +143,17 @@ std::string describeAsJson(const Backend& backend) {
         };
         bool sent = false;
         if (request.asFloat != 0) {
-            Result<FloatReadback> image = (*backend)->renderFloat(pc.c, pc.geometry, path);
+            Result<FloatReadback> image = (*backend)->renderFloat(drawn, pc.geometry, path);
             double ms = elapsedMs();
             sent = image ? sendFloatImage(fd, *image, ms)
-                         : sendMessage(fd, MessageKind::error, image.error().message, nullptr, ms);
+                         : sendMessage(fd, MessageKind::error, formatError(image.error()), nullptr,
+                                       ms);
         } else {
-            Result<Image> image = (*backend)->render(pc.c, pc.geometry, path);
+            Result<Image> image = (*backend)->render(drawn, pc.geometry, path);
             double ms = elapsedMs();
             sent = image ? sendMessage(fd, MessageKind::image, "", &*image, ms)
-                         : sendMessage(fd, MessageKind::error, image.error().message, nullptr, ms);
+                         : sendMessage(fd, MessageKind::error, formatError(image.error()), nullptr,
+                                       ms);
         }
         if (!sent) _exit(0);
     }
@@ -219,8 +227,8 @@ Result<void> BackendWorker::spawn(double startTimeoutSeconds) {
         nlohmann::ordered_json::parse(text, nullptr, /*allow_exceptions=*/false));
     if (!info) {
         stop(false);
-        return Error{name_ +
-                     " described itself in a form the parent cannot read: " + info.error().message};
+        return Error{name_ + " described itself in a form the parent cannot read: " +
+                     formatError(info.error())};
     }
     info_ = std::move(*info);
     // Each path is a row of the results: a backend without one would vanish from them.
@@ -252,36 +260,31 @@ std::string BackendWorker::reapReason() {
     return "";
 }
 
-RenderReply BackendWorker::render(std::size_t index, double timeoutSeconds) {
-    return render(index, info_.paths.empty() ? std::string() : info_.paths.front(), timeoutSeconds);
+RenderReply BackendWorker::render(const RenderRequest& r, double timeoutSeconds) {
+    return request(r, false, timeoutSeconds);
 }
 
-RenderReply BackendWorker::render(std::size_t index, const std::string& path,
-                                  double timeoutSeconds) {
-    return request(index, path, false, timeoutSeconds);
+RenderReply BackendWorker::renderFloat(const RenderRequest& r, double timeoutSeconds) {
+    return request(r, true, timeoutSeconds);
 }
 
-RenderReply BackendWorker::renderFloat(std::size_t index, const std::string& path,
-                                       double timeoutSeconds) {
-    return request(index, path, true, timeoutSeconds);
-}
-
-RenderReply BackendWorker::request(std::size_t index, const std::string& path, bool asFloat,
-                                   double timeoutSeconds) {
+RenderReply BackendWorker::request(const RenderRequest& r, bool asFloat, double timeoutSeconds) {
     RenderReply reply;
     if (fd_ < 0) {
         Result<void> restarted = spawn(timeoutSeconds);
         if (!restarted) {
             reply.kind = RenderReply::Kind::crash;
-            reply.message = "the backend could not be restarted: " + restarted.error().message;
+            reply.message = "the backend could not be restarted: " + formatError(restarted.error());
             return reply;
         }
     }
     auto t0 = std::chrono::steady_clock::now();
     auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(timeoutSeconds));
-    const Request request{static_cast<std::uint32_t>(index),
-                          static_cast<std::uint32_t>(path.size()), asFloat ? 1u : 0u};
+    const std::string& path = r.path;
+    const Request request{static_cast<std::uint32_t>(r.caseIndex),
+                          static_cast<std::uint32_t>(path.size()), asFloat ? 1u : 0u,
+                          static_cast<std::uint32_t>(r.variant)};
     Header h{};
     bool timedOut = false;
     bool got = writeAll(fd_, &request, sizeof request) && writeAll(fd_, path.data(), path.size()) &&

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "backend.h"
+#include "variant.h"
 
 namespace shadecheck {
 
@@ -21,6 +22,14 @@ struct PreparedCase {
 
 // Starts a backend by name: createBackend, or a test's own.
 using BackendFactory = std::function<Result<std::unique_ptr<Backend>>(const std::string& name)>;
+
+// One drawing asked of a worker: case `caseIndex` on `path` (one of BackendInfo::paths), as
+// `variant`.
+struct RenderRequest {
+    std::size_t caseIndex = 0;
+    std::string path;
+    Variant variant = Variant::asWritten;
+};
 
 struct RenderReply {
     enum class Kind { image, unsupported, error, crash, timeout };
@@ -44,20 +53,17 @@ class BackendWorker {
 
     const BackendInfo& info() const { return info_; }
 
-    // Renders case `index` on `path` (one of info().paths) within the time limit. After a
-    // crash or a timeout the child is gone; the next call starts a fresh one.
-    RenderReply render(std::size_t index, const std::string& path, double timeoutSeconds);
-    // The same on the backend's first path.
-    RenderReply render(std::size_t index, double timeoutSeconds);
+    // Renders what `request` asks within the time limit. After a crash or a timeout the
+    // child is gone; the next call starts a fresh one.
+    RenderReply render(const RenderRequest& request, double timeoutSeconds);
     // The same through Backend::renderFloat: the reply's floatImage instead of its image.
-    RenderReply renderFloat(std::size_t index, const std::string& path, double timeoutSeconds);
+    RenderReply renderFloat(const RenderRequest& request, double timeoutSeconds);
 
   private:
     BackendWorker(std::string name, BackendFactory factory, const std::vector<PreparedCase>& cases)
         : name_(std::move(name)), factory_(std::move(factory)), cases_(cases) {}
     Result<void> spawn(double startTimeoutSeconds);
-    RenderReply request(std::size_t index, const std::string& path, bool asFloat,
-                        double timeoutSeconds);
+    RenderReply request(const RenderRequest& request, bool asFloat, double timeoutSeconds);
     void stop(bool kill);
     std::string reapReason();
 

@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <string>
 
+#include "case_loader.h"
 #include "case_parser.h"
 #include "geometry.h"
-#include "image_io.h"
 #include "raster.h"
 
 namespace shadecheck {
@@ -40,7 +40,7 @@ bool sampled(const Case& c) {
 TEST(BandWidth, FilteredValueTermOverTheCatalogue) {
     Result<std::vector<CaseFile>> files =
         findCaseFiles(std::string(SHADECHECK_SOURCE_DIR) + "/cases");
-    ASSERT_TRUE(files.ok()) << files.error().message;
+    ASSERT_TRUE(files.ok()) << formatError(files.error());
     // All pixels; those no edge may cover or uncover (an edge pixel's band is anything from
     // the background to the surface, 255 LSB wide, whatever the texture does); the textured
     // cases' pixels of that kind; and the growth there.
@@ -49,7 +49,7 @@ TEST(BandWidth, FilteredValueTermOverTheCatalogue) {
     std::size_t cases = 0;
     for (const CaseFile& f : *files) {
         Result<Case> c = loadCase(f.path, f.id);
-        ASSERT_TRUE(c.ok()) << c.error().message;
+        ASSERT_TRUE(c.ok()) << formatError(c.error());
         ++cases;
         PrecisionProfile unrounded;  // the default profile: llvmpipe's and lavapipe's numbers
         unrounded.filteredValueBits = 0;

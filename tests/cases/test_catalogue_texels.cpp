@@ -52,12 +52,12 @@ long double tieDistance(long double v) {
 
 TEST(CatalogueTexels, NoProceduralTexelIsNearARoundingTie) {
     Result<std::vector<CaseFile>> files = findCaseFiles(kCases);
-    ASSERT_TRUE(files.ok()) << files.error().message;
+    ASSERT_TRUE(files.ok()) << formatError(files.error());
     int textures = 0;
     std::vector<std::string> ties;
     for (const CaseFile& f : *files) {
         Result<Case> c = parseCaseFile(f.path, f.id);
-        ASSERT_TRUE(c.ok()) << c.error().message;
+        ASSERT_TRUE(c.ok()) << formatError(c.error());
         for (std::size_t o = 0; o < c->objects.size(); ++o)
             for (const auto* tex : {&c->objects[o].texture, &c->objects[o].normalMap}) {
                 if (!*tex || std::holds_alternative<FileImage>((*tex)->source)) continue;
@@ -86,7 +86,7 @@ TEST(CatalogueTexels, NoProceduralTexelIsNearARoundingTie) {
 TEST(CatalogueTexels, NormalMapConstantLinearIsOneTexel) {
     Result<Case> c = parseCaseFile(kCases + "/shading/normal_map_constant_linear.toml",
                                    "shading.normal_map_constant_linear");
-    ASSERT_TRUE(c.ok()) << c.error().message;
+    ASSERT_TRUE(c.ok()) << formatError(c.error());
     ASSERT_EQ(c->objects.size(), 1u);
     ASSERT_TRUE(c->objects[0].normalMap);
     const TexelImage map = generateTexels(*c->objects[0].normalMap);

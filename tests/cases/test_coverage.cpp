@@ -79,7 +79,7 @@ TEST(Coverage, SectionsAreTheLecturesInOrder) {
 
 TEST(Coverage, EverySectionHasCasesThatExist) {
     Result<std::vector<CaseFile>> files = findCaseFiles((kSource / "cases").string());
-    ASSERT_TRUE(files.ok()) << files.error().message;
+    ASSERT_TRUE(files.ok()) << formatError(files.error());
     std::set<std::string> ids;
     for (const CaseFile& f : *files) ids.insert(f.id);
     std::vector<Row> rows = coverageRows(readLines(kSource / "docs" / "coverage.md"));
@@ -97,11 +97,11 @@ TEST(Coverage, EveryNegativeCaseChangesItsReference) {
     // A negative case without a [perturb] table compares the driver against its own scene:
     // it could only show that conformant drivers pass. The catalogue's all perturb.
     Result<std::vector<CaseFile>> files = findCaseFiles((kSource / "cases").string());
-    ASSERT_TRUE(files.ok()) << files.error().message;
+    ASSERT_TRUE(files.ok()) << formatError(files.error());
     std::size_t negatives = 0;
     for (const CaseFile& f : *files) {
         Result<Case> c = parseCaseFile(f.path, f.id);
-        ASSERT_TRUE(c.ok()) << c.error().message;
+        ASSERT_TRUE(c.ok()) << formatError(c.error());
         if (c->expect != Expectation::fail) continue;
         ++negatives;
         EXPECT_FALSE(c->perturbations.empty()) << f.path << ": expect = \"fail\" without [perturb]";

@@ -3,9 +3,9 @@
 // the case's own band, and outside the band of the perturbed reference.
 #include <gtest/gtest.h>
 
+#include "case_loader.h"
 #include "case_parser.h"
 #include "geometry.h"
-#include "image_io.h"
 #include "judge.h"
 #include "perturbation.h"
 #include "raster.h"
@@ -16,18 +16,18 @@ namespace {
 TEST(NegativeCases, EachIsDetectedAgainstTheReferencesOwnImage) {
     Result<std::vector<CaseFile>> files =
         findCaseFiles(std::string(SHADECHECK_SOURCE_DIR) + "/cases");
-    ASSERT_TRUE(files.ok()) << files.error().message;
+    ASSERT_TRUE(files.ok()) << formatError(files.error());
     std::size_t negatives = 0;
     for (const CaseFile& f : *files) {
         Result<Case> c = loadCase(f.path, f.id);
-        ASSERT_TRUE(c.ok()) << c.error().message;
+        ASSERT_TRUE(c.ok()) << formatError(c.error());
         if (c->expect != Expectation::fail || c->perturbations.empty()) continue;
         ++negatives;
         const PrecisionProfile profile;
         SceneGeometry g = buildGeometry(*c);
         Image asWritten = renderReference(*c, g, profile).nominalImage();
-        Result<Judgement> own = judge(renderReference(*c, g, profile), asWritten, JudgeMode::band);
-        Result<Judgement> perturbed =
+        Result<PixelJudgement> own = judge(renderReference(*c, g, profile), asWritten, JudgeMode::band);
+        Result<PixelJudgement> perturbed =
             judge(renderPerturbedReference(*c, g, profile), asWritten, JudgeMode::band);
         ASSERT_TRUE(own.ok() && perturbed.ok()) << f.id;
         EXPECT_TRUE(own->pass()) << f.id << ": the unperturbed image is outside its own band";

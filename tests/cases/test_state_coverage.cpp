@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "case_loader.h"
 #include "case_parser.h"
 #include "geometry.h"
-#include "image_io.h"
 #include "judge.h"
 #include "perturbation.h"
 #include "raster.h"
@@ -103,7 +103,7 @@ TEST(StateCoverage, EveryAlternativeIsOutsideItsCasesBand) {
         std::string text =
             "expect = \"fail\"\n" + readText(path) + "\n[perturb]\n" + row.alternative + "\n";
         Result<Case> c = parseCaseText(text, path, row.caseId);
-        ASSERT_TRUE(c.ok()) << where << c.error().message;
+        ASSERT_TRUE(c.ok()) << where << formatError(c.error());
         ASSERT_EQ(c->perturbations.size(), 1u) << where;
         // The perturbation's key is the row's.
         const std::string key = keyPattern(c->perturbations[0].key);
@@ -113,9 +113,9 @@ TEST(StateCoverage, EveryAlternativeIsOutsideItsCasesBand) {
         std::string counts;
         for (const PrecisionProfile& profile : {narrow, wide}) {
             BandImage band = renderReference(*c, g, profile);
-            Result<Judgement> own = judge(band, band.nominalImage(), JudgeMode::band);
+            Result<PixelJudgement> own = judge(band, band.nominalImage(), JudgeMode::band);
             Image alternative = renderPerturbedReference(*c, g, profile).nominalImage();
-            Result<Judgement> other = judge(band, alternative, JudgeMode::band);
+            Result<PixelJudgement> other = judge(band, alternative, JudgeMode::band);
             ASSERT_TRUE(own.ok() && other.ok()) << where;
             EXPECT_TRUE(own->pass()) << where << row.caseId << " is outside its own band";
             EXPECT_FALSE(other->pass())

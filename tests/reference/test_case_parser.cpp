@@ -15,7 +15,7 @@ Result<Case> parse(const std::string& text) {
 std::string errorOf(const std::string& text) {
     Result<Case> r = parse(text);
     EXPECT_FALSE(r.ok()) << "expected an error for:\n" << text;
-    return r.ok() ? "" : r.error().message;
+    return r.ok() ? "" : formatError(r.error());
 }
 
 const char* kMinimal = R"([[objects]]
@@ -31,7 +31,7 @@ lighting = true
 [[objects]]
 shape = "torus"
 )");
-    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_TRUE(r.ok()) << formatError(r.error());
     const Case& c = *r;
     EXPECT_FALSE(c.render.depthTest);
     EXPECT_EQ(c.render.shadeModel, ShadeModel::smooth);
@@ -86,7 +86,7 @@ specular = [1, 1, 1, 0.5]
 [objects.back_material]
 diffuse = [1, 0, 0]
 )");
-    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_TRUE(r.ok()) << formatError(r.error());
     const Case& c = *r;
     EXPECT_EQ(c.summary, "a torus");
     EXPECT_EQ(c.expect, Expectation::fail);
@@ -208,7 +208,7 @@ env_mode = "replace"
 source = "file"
 path = "bumps.png"
 )");
-    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_TRUE(r.ok()) << formatError(r.error());
     const Case& c = *r;
     EXPECT_EQ(c.render.shadeModel, ShadeModel::phong);
     EXPECT_EQ(c.render.texcoordInterpolation, TexcoordInterpolation::affine);
@@ -294,12 +294,12 @@ shape = "quad"
 TEST(CaseParser, DepthFunctionAndFrontFace) {
     // GL's initial values: GL_LESS, GL_CCW.
     Result<Case> r = parse(kMinimal);
-    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_TRUE(r.ok()) << formatError(r.error());
     EXPECT_EQ(r->render.depthFunc, DepthFunc::less);
     EXPECT_EQ(r->render.frontFace, FrontFace::ccw);
     for (const auto& [name, f] : depthFuncNames()) {
         r = parse("[render]\ndepth_test = true\ndepth_func = \"" + name + "\"\n" + kMinimal);
-        ASSERT_TRUE(r.ok()) << r.error().message;
+        ASSERT_TRUE(r.ok()) << formatError(r.error());
         EXPECT_EQ(r->render.depthFunc, f) << name;
     }
     r = parse(R"([render]
@@ -310,7 +310,7 @@ two_side = true
 [[objects]]
 shape = "quad"
 )");
-    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_TRUE(r.ok()) << formatError(r.error());
     EXPECT_EQ(r->render.frontFace, FrontFace::cw);
     std::string e = errorOf("[render]\ndepth_func = \"lequal\"\n" + std::string(kMinimal));
     EXPECT_NE(e.find("cases/t.toml:2:14: 'render.depth_func' is unused: the depth test is off"),
@@ -342,7 +342,7 @@ front_face = "cw"
 "objects.0.back_material.emission" = [0.1, 0.2, 0.3, 1]
 viewport_flip_y = true
 )");
-    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_TRUE(r.ok()) << formatError(r.error());
     ASSERT_EQ(r->perturbations.size(), 6u);
     std::string e = errorOf(R"(expect = "fail"
 [render]
@@ -387,7 +387,7 @@ TEST(CaseParser, ALinkThatCannotBeFollowedIsACaseFileThatCannotBeRead) {
     fs::create_symlink("nowhere.toml", dir / "x" / "dangling.toml");
     fs::create_directory_symlink("..", dir / "x" / "up");  // a folder loop, not followed
     Result<std::vector<CaseFile>> files = findCaseFiles(dir.string());
-    ASSERT_TRUE(files.ok()) << files.error().message;
+    ASSERT_TRUE(files.ok()) << formatError(files.error());
     ASSERT_EQ(files->size(), 3u);
     EXPECT_EQ((*files)[0].id, "good");
     EXPECT_EQ((*files)[1].id, "x.dangling");
@@ -396,7 +396,7 @@ TEST(CaseParser, ALinkThatCannotBeFollowedIsACaseFileThatCannotBeRead) {
     for (std::size_t i = 1; i < 3; ++i) {
         Result<Case> c = parseCaseFile((*files)[i].path, (*files)[i].id);
         ASSERT_FALSE(c.ok());
-        EXPECT_EQ(c.error().message, (*files)[i].path + ":1:1: cannot open the file");
+        EXPECT_EQ(formatError(c.error()), (*files)[i].path + ":1:1: cannot open the file");
     }
     fs::remove_all(dir);
 }

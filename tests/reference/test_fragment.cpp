@@ -248,7 +248,7 @@ TEST(Fragment, APixelOnATexelBoundaryHasTheTextureCause) {
     // (color: the texture was not ambiguous there), next to it passes.
     Image driver = band.nominalImage();
     driver.pixel(3, 0)[0] = driver.pixel(3, 0)[1] = driver.pixel(3, 0)[2] = 255;
-    Judgement j = *judge(band, driver, JudgeMode::band);
+    PixelJudgement j = *judge(band, driver, JudgeMode::band);
     EXPECT_TRUE(j.pass());
     driver.pixel(1, 0)[0] = 255;
     j = *judge(band, driver, JudgeMode::band);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "case_loader.h"
 #include "image_io.h"
 
 namespace shadecheck {
@@ -21,7 +22,7 @@ TEST(ImageIo, PngRoundTripKeepsUnassociatedAlpha) {
         (std::filesystem::temp_directory_path() / "shadecheck-roundtrip.png").string();
     ASSERT_TRUE(writePng(path, img).ok());
     Result<Image> back = readPng(path);
-    ASSERT_TRUE(back.ok()) << back.error().message;
+    ASSERT_TRUE(back.ok()) << formatError(back.error());
     EXPECT_EQ(back->width, 3);
     EXPECT_EQ(back->rgba, img.rgba);
     std::filesystem::remove(path);
@@ -35,7 +36,7 @@ TEST(ImageIo, ExrRoundTripKeepsTheChannelNamesAndTheFloats) {
         (std::filesystem::temp_directory_path() / "shadecheck-roundtrip.exr").string();
     ASSERT_TRUE(writeExr(path, 1, 2, {"bandwidth", "error", "excess"}, values).ok());
     Result<FloatImage> back = readExr(path);
-    ASSERT_TRUE(back.ok()) << back.error().message;
+    ASSERT_TRUE(back.ok()) << formatError(back.error());
     EXPECT_EQ(back->width, 1);
     EXPECT_EQ(back->height, 2);
     EXPECT_EQ(back->channels, (std::vector<std::string>{"bandwidth", "error", "excess"}));
@@ -50,7 +51,7 @@ TEST(ImageIo, ExrRoundTripKeepsTheChannelNamesAndTheFloats) {
 TEST(ImageIo, MissingFileIsAnErrorNamingIt) {
     Result<Image> r = readPng("/nonexistent/shadecheck.png");
     ASSERT_FALSE(r.ok());
-    EXPECT_NE(r.error().message.find("/nonexistent/shadecheck.png"), std::string::npos);
+    EXPECT_NE(formatError(r.error()).find("/nonexistent/shadecheck.png"), std::string::npos);
 }
 
 TEST(ImageIo, FileTexturesHaveTheirBottomRowFirst) {
@@ -82,12 +83,12 @@ TEST(ImageIo, LoadCaseParsesAndLoadsTexturesOrSaysWhichFileIsMissing) {
                                         "source = \"file\"\npath = \"missing.png\"\n";
     Result<Case> missing = loadCase((dir / "case.toml").string(), "case");
     ASSERT_FALSE(missing.ok());
-    EXPECT_NE(missing.error().message.find("missing.png"), std::string::npos)
-        << missing.error().message;
+    EXPECT_NE(formatError(missing.error()).find("missing.png"), std::string::npos)
+        << formatError(missing.error());
     std::ofstream(dir / "checker.toml")
         << "[[objects]]\nshape = \"quad\"\n[objects.texture]\nwidth = 4\n";
     Result<Case> checker = loadCase((dir / "checker.toml").string(), "checker");
-    ASSERT_TRUE(checker.ok()) << checker.error().message;
+    ASSERT_TRUE(checker.ok()) << formatError(checker.error());
     EXPECT_EQ(checker->objects[0].texture->image.texels.size(), 4u * 8u * 4u);  // 4 x 8 RGBA
     std::filesystem::remove_all(dir);
 }

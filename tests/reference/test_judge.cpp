@@ -32,33 +32,33 @@ Image driverImage(int p0, int p1) {
 
 TEST(Judge, NeighbouringIntegersOfTheBandPass) {
     for (int v : {99, 100, 101}) {
-        Judgement j = *judge(twoPixels(), driverImage(v, 200), JudgeMode::band);
+        PixelJudgement j = *judge(twoPixels(), driverImage(v, 200), JudgeMode::band);
         EXPECT_TRUE(j.pass()) << v;
     }
 }
 
 TEST(Judge, OneLsbBeyondTheBandFailsWithTheCause) {
-    Judgement low = *judge(twoPixels(), driverImage(98, 0), JudgeMode::band);
+    PixelJudgement low = *judge(twoPixels(), driverImage(98, 0), JudgeMode::band);
     EXPECT_EQ(low.pixelsOutsideBand, 1u);
     EXPECT_EQ(low.cause[0], Cause::color);
     EXPECT_EQ(low.worst.x, 0);
     EXPECT_NEAR(low.excessLsb[0], 1.9f, 1e-3);
-    Judgement high = *judge(twoPixels(), driverImage(102, 0), JudgeMode::band);
+    PixelJudgement high = *judge(twoPixels(), driverImage(102, 0), JudgeMode::band);
     EXPECT_EQ(high.pixelsOutsideBand, 1u);
 }
 
 TEST(Judge, ExactMeansCorrectlyRoundedOutsideAmbiguousPixels) {
-    Judgement j = *judge(twoPixels(), driverImage(100, 77), JudgeMode::band);
+    PixelJudgement j = *judge(twoPixels(), driverImage(100, 77), JudgeMode::band);
     EXPECT_TRUE(j.exact);
     EXPECT_NEAR(j.maxErrorLsb, 77.0, 1e-4);
-    Judgement off = *judge(twoPixels(), driverImage(101, 0), JudgeMode::band);
+    PixelJudgement off = *judge(twoPixels(), driverImage(101, 0), JudgeMode::band);
     EXPECT_TRUE(off.pass());
     EXPECT_FALSE(off.exact);
 }
 
 TEST(Judge, StrictAcceptsOnlyTheRoundedNominalValue) {
     EXPECT_TRUE(judge(twoPixels(), driverImage(100, 0), JudgeMode::strict)->pass());
-    Judgement j = *judge(twoPixels(), driverImage(101, 0), JudgeMode::strict);
+    PixelJudgement j = *judge(twoPixels(), driverImage(101, 0), JudgeMode::strict);
     EXPECT_EQ(j.pixelsOutsideBand, 1u);
     EXPECT_FALSE(judge(twoPixels(), driverImage(100, 1), JudgeMode::strict)->pass());
 }

@@ -202,13 +202,20 @@ shininess = 32
 provoking_vertex = "first"
 )",
                                    "cases/n.toml", "n");
-    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_TRUE(r.ok()) << formatError(r.error());
     ASSERT_EQ(r->perturbations.size(), 3u);
     EXPECT_NE(perturbationDescription(*r).find("objects.0.material.shininess 32 -> 33"),
               std::string::npos);
     EXPECT_NE(perturbationDescription(*r).find("lights.0.spot_cutoff 30 -> 31.5"),
               std::string::npos);
-    EXPECT_EQ(r->perturbations[0].where.rfind("cases/n.toml:", 0), 0u);
+    // Each entry keeps its place in the file, for messages: line 11, column 1 here.
+    for (const Perturbation& p : r->perturbations) {
+        EXPECT_EQ(p.where.file, "cases/n.toml");
+        if (p.key == "objects.0.material.shininess") {
+            EXPECT_EQ(p.where.line, 11);
+            EXPECT_EQ(p.where.column, 1);
+        }
+    }
 }
 
 }  // namespace

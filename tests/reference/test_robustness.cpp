@@ -73,7 +73,7 @@ shape = "quad"
 )",
                                    "t.toml", "t");
     ASSERT_FALSE(r.ok());
-    EXPECT_NE(r.error().message.find("t.toml:5:24: the attenuation coefficients"),
+    EXPECT_NE(formatError(r.error()).find("t.toml:5:24: the attenuation coefficients"),
               std::string::npos)
         << r.error().message;
 }

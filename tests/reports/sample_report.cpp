@@ -20,11 +20,11 @@ CaseResult result(const std::string& caseId, const std::string& backend, Status 
 CaseResult compared(const std::string& caseId, const std::string& backend, Status status,
                     const std::string& reason, std::size_t outside, double maxError) {
     CaseResult r = result(caseId, backend, status, reason);
-    r.pixels = 4096;
-    r.pixelsOutsideBand = outside;
-    r.maxErrorLsb = maxError;
-    r.meanErrorLsb = 0.25;
-    r.exact = outside == 0 && maxError <= 0.5;
+    r.judgement.pixels = 4096;
+    r.judgement.pixelsOutsideBand = outside;
+    r.judgement.maxErrorLsb = maxError;
+    r.judgement.meanErrorLsb = 0.25;
+    r.judgement.exact = outside == 0 && maxError <= 0.5;
     r.timeMs = 12.5;
     std::string stem = caseId + "/" + backend;
     r.referenceImage = caseId + "/reference.png";
@@ -37,14 +37,14 @@ CaseResult compared(const std::string& caseId, const std::string& backend, Statu
     r.zoomDriverImage = stem + ".zoom-driver.png";
     r.zoomHeatmapImage = stem + ".zoom-heatmap.png";
     r.errorExr = stem + ".error.exr";
-    r.worst.x = 10;
-    r.worst.y = 20;
-    r.worst.nominal = {0.5f, 0.25f, 0.125f, 1.0f};
-    r.worst.lo = {0.49f, 0.24f, 0.12f, 1.0f};
-    r.worst.hi = {0.51f, 0.26f, 0.13f, 1.0f};
-    r.worst.driver = {128, 64, outside > 0 ? 40 : 32, 255};
-    r.worst.errorLsb = static_cast<float>(maxError);
-    r.worst.cause = outside > 0 ? Cause::color : Cause::none;
+    r.judgement.worst.x = 10;
+    r.judgement.worst.y = 20;
+    r.judgement.worst.nominal = {0.5f, 0.25f, 0.125f, 1.0f};
+    r.judgement.worst.lo = {0.49f, 0.24f, 0.12f, 1.0f};
+    r.judgement.worst.hi = {0.51f, 0.26f, 0.13f, 1.0f};
+    r.judgement.worst.driver = {128, 64, outside > 0 ? 40 : 32, 255};
+    r.judgement.worst.errorLsb = static_cast<float>(maxError);
+    r.judgement.worst.cause = outside > 0 ? Cause::color : Cause::none;
     return r;
 }
 
@@ -79,8 +79,8 @@ RunReport sampleReport() {
     vk.precision.reasons.subpixel = "VkPhysicalDeviceLimits";
     report.backends = {gl, vk};
     report.skippedBackends = {{"gl-zink", "EGL: no device with \"zink\" <here>"}};
-    report.caseErrors = {{"cases/bad/oops.toml", "cases/bad/oops.toml:3:7: unknown key 'colour'"},
-                         {"cases/bad/<b>.toml", "expected a table & got a string"}};
+    report.caseErrors = {Error{"unknown key 'colour'", {"cases/bad/oops.toml", 3, 7}},
+                         Error{"expected a table & got a string", {"cases/bad/<b>.toml"}}};
 
     report.results = {
         compared("lighting.spot.cutoff", "gl-llvmpipe", Status::pass, "", 0, 0.49),

@@ -286,9 +286,9 @@ TEST_F(BrowserReport, AWrongDriverShowsHeatmapMaskAndWorstPixelWithNoErrorsOrNet
         if (r.backend == "wrong-driver") wrong = &r;
     ASSERT_NE(wrong, nullptr);
     EXPECT_EQ(wrong->status, Status::fail);
-    EXPECT_EQ(wrong->worst.cause, Cause::color);
-    EXPECT_GE(wrong->worst.x, 22);
-    EXPECT_LE(wrong->worst.x, 25);
+    EXPECT_EQ(wrong->judgement.worst.cause, Cause::color);
+    EXPECT_GE(wrong->judgement.worst.x, 22);
+    EXPECT_LE(wrong->judgement.worst.x, 25);
 
     Browser browser;
     std::string started = browser.start(*chromium, dir_ / "profile");

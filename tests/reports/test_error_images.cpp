@@ -18,8 +18,8 @@ using shadecheck::testing::occurrences;
 constexpr Rgb8 kMagmaFirst = {0, 0, 4};
 constexpr Rgb8 kMagmaLast = {252, 253, 191};
 
-Judgement judgementWithErrors(const std::vector<float>& errors) {
-    Judgement j;
+PixelJudgement judgementWithErrors(const std::vector<float>& errors) {
+    PixelJudgement j;
     j.width = static_cast<int>(errors.size());
     j.height = 1;
     j.errorLsb = errors;
@@ -77,7 +77,7 @@ TEST(ErrorHeatmap, ANonPositiveScaleShowsAnyErrorAsTheLastColor) {
 }
 
 TEST(CauseMask, InsideIsADimmedGreyDriverOutsideTheCausesColor) {
-    Judgement j = judgementWithErrors({0.f, 9.f, 9.f, 9.f, 9.f, 0.f});
+    PixelJudgement j = judgementWithErrors({0.f, 9.f, 9.f, 9.f, 9.f, 0.f});
     j.cause = {Cause::none,  Cause::coverage, Cause::color,
                Cause::depth, Cause::texture,  Cause::none};
     Image driver(6, 1);
@@ -112,7 +112,7 @@ TEST(CauseMask, EveryCauseHasItsOwnColorAndNoneIsGrey) {
 }
 
 TEST(CauseMask, ASmallerDriverImageReadsAsBlack) {
-    Judgement j = judgementWithErrors({0.f, 0.f});
+    PixelJudgement j = judgementWithErrors({0.f, 0.f});
     Image mask = causeMask(j, Image(1, 1));
     EXPECT_EQ(rgbAt(mask, 1, 0), rgbAt(mask, 0, 0));
 }

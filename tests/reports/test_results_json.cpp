@@ -104,8 +104,11 @@ TEST(ResultsJson, SkippedBackendsAndCaseErrorsAreListed) {
     EXPECT_EQ(doc["skipped_backends"][0],
               (Json{{"name", "gl-zink"}, {"reason", "EGL: no device with \"zink\" <here>"}}));
     ASSERT_EQ(doc["case_errors"].size(), 2u);
-    EXPECT_EQ(doc["case_errors"][0]["path"], "cases/bad/oops.toml");
-    EXPECT_EQ(doc["case_errors"][0]["message"], "cases/bad/oops.toml:3:7: unknown key 'colour'");
+    EXPECT_EQ(doc["case_errors"][0], (Json{{"path", "cases/bad/oops.toml"},
+                                           {"line", 3},
+                                           {"column", 7},
+                                           {"message", "unknown key 'colour'"}}));
+    // No line or column where the problem is the whole file.
     EXPECT_EQ(keys(doc["case_errors"][1]), (std::set<std::string>{"path", "message"}));
 }
 
@@ -189,8 +192,8 @@ TEST(ResultsJson, OnlyTheImagesThatExistAreNamed) {
 
 TEST(ResultsJson, NumbersThatAreNotFiniteAreNull) {
     RunReport report = sampleReport();
-    report.results[0].maxErrorLsb = std::numeric_limits<double>::infinity();
-    report.results[0].worst.errorLsb = std::nanf("");
+    report.results[0].judgement.maxErrorLsb = std::numeric_limits<double>::infinity();
+    report.results[0].judgement.worst.errorLsb = std::nanf("");
     Json doc = parsed(report);
     EXPECT_TRUE(doc["results"][0]["max_error_lsb"].is_null());
     EXPECT_TRUE(doc["results"][0]["worst_pixel"]["error_lsb"].is_null());
@@ -219,8 +222,8 @@ TEST(ResultsJson, ReadsBackWhatItWrote) {
     EXPECT_EQ(resultsJson(*read), resultsJson(report));
     ASSERT_EQ(read->results.size(), report.results.size());
     EXPECT_EQ(read->results[1].status, Status::fail);
-    EXPECT_EQ(read->results[1].worst.cause, Cause::color);
-    EXPECT_EQ(read->results[1].worst.lo[0], 0.49f);
+    EXPECT_EQ(read->results[1].judgement.worst.cause, Cause::color);
+    EXPECT_EQ(read->results[1].judgement.worst.lo[0], 0.49f);
     EXPECT_EQ(read->backends, report.backends);  // every field, by BackendInfo's ==
     EXPECT_EQ(read->backends[1].precision.filteredValueBits, 0);
     EXPECT_EQ(read->backends[1].precision.reasons.subpixel, "VkPhysicalDeviceLimits");

@@ -43,7 +43,7 @@ TEST(WorstPixelBox, NoTraceNoBlockAndNoPixelNoBox) {
 TEST(WorstPixelBox, TheTraceSurvivesResultsJson) {
     RunReport report = testing::sampleReport();
     ASSERT_FALSE(report.results.empty());
-    report.results[0].worst = worstPixel();
+    report.results[0].judgement.worst = worstPixel();
     report.results[0].worstTrace = "Pixel (3, 1)\n  c_pri";
     Result<RunReport> back = parseResultsJson(resultsJson(report));
     ASSERT_TRUE(back.ok()) << back.error().message;

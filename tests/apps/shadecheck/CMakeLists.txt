@@ -1,7 +1,7 @@
 add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test_baseline.cpp
                             test_provoking_vertex.cpp test_driver_pairs.cpp test_explain.cpp
                             test_compare.cpp test_merge.cpp test_progress.cpp
-                            test_worker_profile.cpp test_probe.cpp)
+                            test_worker_profile.cpp test_probe.cpp test_plan.cpp)
 target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
                                            nlohmann_json::nlohmann_json)
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
@@ -26,3 +26,22 @@ foreach(backend IN ITEMS gl-llvmpipe gl-softpipe gl-zink vk-lavapipe)
         LABELS "probe;${backend};${api}" ENVIRONMENT "${environment}" TIMEOUT 300
         SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
+
+# `shadecheck render --path`: the path chosen draws the case (Phong shading needs GLSL),
+# fixed function vetoes it with its reason, and a path the backend lacks is bad input.
+set(phong_case "${PROJECT_SOURCE_DIR}/cases/lighting/variant_classic_phong_specular.toml")
+add_test(NAME cli.render_path_glsl
+         COMMAND shadecheck render --case "${phong_case}" --backend gl-llvmpipe --path glsl
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/render-path-glsl.png")
+add_test(NAME cli.render_path_fixed_function_vetoes
+         COMMAND shadecheck render --case "${phong_case}" --backend gl-llvmpipe
+                 --path fixed-function --out "${CMAKE_CURRENT_BINARY_DIR}/render-path-ff.png")
+set_tests_properties(cli.render_path_fixed_function_vetoes PROPERTIES
+    PASS_REGULAR_EXPRESSION "gl-llvmpipe cannot render .* on fixed-function: ")
+add_test(NAME cli.render_path_unknown
+         COMMAND shadecheck render --case "${phong_case}" --backend gl-llvmpipe --path nope
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/render-path-nope.png")
+set_tests_properties(cli.render_path_unknown PROPERTIES
+    PASS_REGULAR_EXPRESSION "--path nope: gl-llvmpipe draws on fixed-function, glsl")
+set_tests_properties(cli.render_path_glsl cli.render_path_fixed_function_vetoes
+                     cli.render_path_unknown PROPERTIES LABELS "unit;gl")

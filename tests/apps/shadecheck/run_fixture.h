@@ -57,6 +57,33 @@ inline std::string quadCase(const std::string& summary,
            color + "]\n";
 }
 
+// A lit, tessellated sphere: a case with Gouraud and Phong variants and an analytic truth.
+inline constexpr const char* kLitSphere = R"(summary = "a lit sphere"
+[image]
+width = 32
+height = 32
+[camera]
+projection = "perspective"
+fovy = 35
+near = 1
+far = 10
+eye = [0, 0, 4]
+center = [0, 0, 0]
+[render]
+lighting = true
+depth_test = true
+[[lights]]
+space = "world"
+position = [1, 1, 1, 0]
+specular = [1, 1, 1, 1]
+[[objects]]
+shape = "sphere"
+radius = 1
+[objects.material]
+specular = [1, 1, 1, 1]
+shininess = 40
+)";
+
 class RunFixture : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -98,7 +125,7 @@ class RunFixture : public ::testing::Test {
         std::stringstream s;
         s << in.rdbuf();
         Result<RunReport> r = parseResultsJson(s.str());
-        EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
+        EXPECT_TRUE(r.ok()) << (r.ok() ? "" : formatError(r.error()));
         return r.ok() ? *r : RunReport{};
     }
     const CaseResult* row(const RunReport& r, const std::string& caseId,

@@ -1,5 +1,5 @@
-// The report's extras: the numbers of the interpolation artefacts, which cases get
-// variants, and a real run (reference and llvmpipe) that draws them but never reports them.
+// The report's extras: the numbers of the interpolation artefacts, and a real run
+// (reference and llvmpipe) that draws the variants but reports only the cases.
 #include "artefacts.h"
 
 #include <gtest/gtest.h>
@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "case_parser.h"
 #include "results_json.h"
 #include "run.h"
+#include "run_fixture.h"
 
 namespace shadecheck {
 namespace {
@@ -49,60 +49,6 @@ TEST(HighlightEnergy, IsThePositivePartOfPhongMinusGouraudRelativeToPhong) {
     EXPECT_EQ(highlightEnergyLost(grey(4, 1, 10), grey(4, 1, 0)), 0.0);  // black Phong
 }
 
-Case parsed(const std::string& text) {
-    Result<Case> c = parseCaseText(text, "inline.toml", "inline");
-    EXPECT_TRUE(c.ok()) << (c.ok() ? "" : c.error().message);
-    return c.ok() ? *c : Case{};
-}
-
-const char* kLitSphere = R"(summary = "a lit sphere"
-[image]
-width = 32
-height = 32
-[camera]
-projection = "perspective"
-fovy = 35
-near = 1
-far = 10
-eye = [0, 0, 4]
-center = [0, 0, 0]
-[render]
-lighting = true
-depth_test = true
-[[lights]]
-space = "world"
-position = [1, 1, 1, 0]
-specular = [1, 1, 1, 1]
-[[objects]]
-shape = "sphere"
-radius = 1
-[objects.material]
-specular = [1, 1, 1, 1]
-shininess = 40
-)";
-
-TEST(InterpolationVariants, OnlyForPositiveCasesWithALitMesh) {
-    EXPECT_TRUE(hasInterpolationVariants(parsed(kLitSphere)));
-    Case unlit = parsed(kLitSphere);
-    unlit.render.lighting = false;
-    EXPECT_FALSE(hasInterpolationVariants(unlit));
-    Case negative = parsed(kLitSphere);
-    negative.expect = Expectation::fail;
-    EXPECT_FALSE(hasInterpolationVariants(negative));
-    Case quad = parsed(kLitSphere);
-    quad.objects[0].shape = Quad{};
-    EXPECT_FALSE(hasInterpolationVariants(quad));
-    // A textured mesh has variants, but no analytic truth (the ray caster applies none).
-    Case textured = parsed(kLitSphere);
-    textured.objects[0].texture = Texture{};
-    EXPECT_TRUE(hasInterpolationVariants(textured));
-    EXPECT_FALSE(hasAnalyticTruth(textured));
-    EXPECT_TRUE(hasAnalyticTruth(parsed(kLitSphere)));
-    EXPECT_TRUE(isVariantId("lit.sphere~gouraud"));
-    EXPECT_TRUE(isVariantId("lit.sphere~phong"));
-    EXPECT_FALSE(isVariantId("lit.sphere"));
-}
-
 std::string readFile(const fs::path& p) {
     std::ifstream in(p);
     std::stringstream s;
@@ -114,7 +60,7 @@ TEST(Artefacts, ARunDrawsTheVariantsButReportsOnlyTheCases) {
     fs::path dir = fs::temp_directory_path() / "shadecheck-artefacts-run";
     fs::remove_all(dir);
     fs::create_directories(dir / "cases" / "lit");
-    std::ofstream(dir / "cases" / "lit" / "sphere.toml") << kLitSphere;
+    std::ofstream(dir / "cases" / "lit" / "sphere.toml") << harness_test::kLitSphere;
     RunOptions o;
     o.casesDir = (dir / "cases").string();
     o.outDir = (dir / "out").string();
@@ -149,8 +95,12 @@ TEST(Artefacts, ARunDrawsTheVariantsButReportsOnlyTheCases) {
     EXPECT_EQ(html.substr(glsl, html.find("</tr>", glsl) - glsl).find("not expressible"),
               std::string::npos);
     EXPECT_EQ(r->artefacts.size(), 4u);  // reference, reference cpu, and GL's two paths
-    EXPECT_TRUE(
-        fs::exists(dir / "out" / "images" / "lit.sphere" / "reference-gouraud-vs-phong.png"));
+    for (const char* f : {"reference-gouraud-vs-phong.png", "reference-gouraud.png",
+                          "gl-llvmpipe-glsl-gouraud.png", "gl-llvmpipe-glsl-phong.png"})
+        EXPECT_TRUE(fs::exists(dir / "out" / "images" / "lit.sphere" / f)) << f;
+    // The variants are fields of the requests, never case ids: no folder of their own.
+    for (const fs::directory_entry& e : fs::directory_iterator(dir / "out" / "images"))
+        EXPECT_EQ(e.path().filename().string().find('~'), std::string::npos) << e.path();
     EXPECT_NE(html.find("Driver against driver"), std::string::npos);
     // Every row passes, so every pixel where two of them differ is one both bands allow.
     ASSERT_FALSE(r->driverDifferences.empty());

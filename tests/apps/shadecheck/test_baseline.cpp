@@ -26,7 +26,7 @@ TEST(BaselineFile, EntriesCarryTheReasonAboveThemAndTheirLine) {
         "fail shading.b vk-lavapipe\n\n# a race in zink\nflake ^lighting\\.[^ ]* gl-zink\n"
         "# not on softpipe\nskip gl-softpipe\n",
         "base.txt");
-    ASSERT_TRUE(b.ok()) << b.error().message;
+    ASSERT_TRUE(b.ok()) << formatError(b.error());
     ASSERT_EQ(b->entries().size(), 4u);
     EXPECT_EQ(b->entries()[0].citation(),
               "base.txt:3: lavapipe rounds the filtered texel to 8 bits.");
@@ -47,7 +47,7 @@ TEST(BaselineFile, EntriesCarryTheReasonAboveThemAndTheirLine) {
 TEST(BaselineFile, MalformedLinesSayFileLineAndColumn) {
     auto error = [](const std::string& text) {
         Result<Baseline> b = Baseline::parse(text, "b.txt");
-        return b.ok() ? std::string("parsed") : b.error().message;
+        return b.ok() ? std::string("parsed") : formatError(b.error());
     };
     EXPECT_EQ(error("fail a gl-llvmpipe\n"),
               "b.txt:1:1: the entry has no reason: write it in a comment line above");
@@ -67,12 +67,12 @@ TEST(BaselineFile, MalformedLinesSayFileLineAndColumn) {
 TEST(BaselineFile, AFileThatCannotBeReadIsAnError) {
     Result<Baseline> b = Baseline::load("/nonexistent/baseline.txt");
     ASSERT_FALSE(b.ok());
-    EXPECT_NE(b.error().message.find("/nonexistent/baseline.txt"), std::string::npos);
+    EXPECT_NE(formatError(b.error()).find("/nonexistent/baseline.txt"), std::string::npos);
 }
 
 TEST(BaselineFile, AppliedToARow) {
     Result<Baseline> b = Baseline::parse("# known\nfail k x\n# flaky\nflake ^f x\n", "b");
-    ASSERT_TRUE(b.ok()) << b.error().message;
+    ASSERT_TRUE(b.ok()) << formatError(b.error());
     CaseResult known = row("k", "x", "cpu", Status::crash);
     EXPECT_FALSE(applyBaseline(*b, known));
     EXPECT_EQ(known.status, Status::expectedFail);
@@ -110,7 +110,7 @@ TEST_F(BaselineRun, AKnownFailureDoesNotCountAndShowsAsKnown) {
     const CaseResult* bad = row(r, "bad", "provoking");
     ASSERT_NE(bad, nullptr);
     EXPECT_EQ(bad->status, Status::expectedFail);
-    EXPECT_EQ(bad->pixelsOutsideBand, 64u);  // still judged, still shown with its numbers
+    EXPECT_EQ(bad->judgement.pixelsOutsideBand, 64u);  // still judged, still shown with its numbers
     EXPECT_EQ(row(r, "good", "provoking")->status, Status::pass);
     std::string citation = o.baselineFile + ":2: the provoking backend inverts this case's image";
     EXPECT_NE(out_.str().find("expected-fail provoking (cpu) bad: 64 of 64 pixels"),

@@ -82,16 +82,16 @@ TEST_F(CompareTest, AFailureWithADifferentErrorIsAChange) {
     r.backend = "x";
     r.status = Status::fail;
     r.reason = "3 of 64 pixels outside the band";
-    r.pixelsOutsideBand = 3;
+    r.judgement.pixelsOutsideBand = 3;
     a.results.push_back(r);
     r.reason = "<script> 5 of 64 pixels outside the band";
-    r.pixelsOutsideBand = 5;
+    r.judgement.pixelsOutsideBand = 5;
     b.results.push_back(r);
     Comparison c = compareReports(a, b);
     ASSERT_EQ(c.changes.size(), 1u);
     EXPECT_TRUE(c.regressions.empty());
-    EXPECT_EQ(c.changes[0].a.pixelsOutsideBand, 3u);
-    EXPECT_EQ(c.changes[0].b.pixelsOutsideBand, 5u);
+    EXPECT_EQ(c.changes[0].a.judgement.pixelsOutsideBand, 3u);
+    EXPECT_EQ(c.changes[0].b.judgement.pixelsOutsideBand, 5u);
     std::string html = compareHtml(c, "A", "B", "a/index.html", "b/index.html");
     EXPECT_EQ(html.find("<script>"), std::string::npos);  // escaped
     EXPECT_NE(html.find("&lt;script&gt; 5 of 64"), std::string::npos);

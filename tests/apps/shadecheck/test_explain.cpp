@@ -90,8 +90,8 @@ TEST_F(Explain, AFailingRowOfARunCarriesTheTraceOfItsWorstPixel) {
     const CaseResult* good = row(r, "t.good", "provoking");
     ASSERT_TRUE(bad && good);
     EXPECT_EQ(bad->status, Status::fail);
-    EXPECT_NE(bad->worstTrace.find("Pixel (" + std::to_string(bad->worst.x) + ", " +
-                                   std::to_string(bad->worst.y) + ") of t.bad"),
+    EXPECT_NE(bad->worstTrace.find("Pixel (" + std::to_string(bad->judgement.worst.x) + ", " +
+                                   std::to_string(bad->judgement.worst.y) + ") of t.bad"),
               std::string::npos)
         << bad->worstTrace;
     EXPECT_NE(bad->worstTrace.find("OUTSIDE the band"), std::string::npos);

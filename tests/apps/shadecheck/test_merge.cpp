@@ -92,7 +92,7 @@ TEST(Merge, ARowInTwoShardsIsAnError) {
     a.results.push_back(r);
     Result<RunReport> m = mergeReports({a, a});
     ASSERT_FALSE(m.ok());
-    EXPECT_NE(m.error().message.find("in two shards"), std::string::npos);
+    EXPECT_NE(formatError(m.error()).find("in two shards"), std::string::npos);
 }
 
 }  // namespace

@@ -60,8 +60,8 @@ TEST(ProbeWorker, CarriesTheFloatImageAndItsDepth) {
     pc.c.background = {0.25, 0.5, 0.75, 1.0};
     std::vector<PreparedCase> cases = {pc};
     auto w = BackendWorker::start("float-test", makeBackend, cases, 10.0);
-    ASSERT_TRUE(w.ok()) << w.error().message;
-    RenderReply reply = (*w)->renderFloat(0, "cpu", 10.0);
+    ASSERT_TRUE(w.ok()) << formatError(w.error());
+    RenderReply reply = (*w)->renderFloat({0, "cpu"}, 10.0);
     ASSERT_EQ(reply.kind, RenderReply::Kind::image) << reply.message;
     ASSERT_EQ(reply.floatImage.width, 5);
     ASSERT_EQ(reply.floatImage.height, 3);
@@ -69,7 +69,7 @@ TEST(ProbeWorker, CarriesTheFloatImageAndItsDepth) {
     EXPECT_EQ(reply.floatImage.depth[7], 0.5f);
     EXPECT_EQ(reply.floatImage.pixel(4, 2)[0], 0.25f);
     EXPECT_EQ(reply.floatImage.pixel(4, 2)[2], 0.75f);
-    EXPECT_EQ((*w)->render(0, "cpu", 10.0).kind, RenderReply::Kind::image);  // still in step
+    EXPECT_EQ((*w)->render({0, "cpu"}, 10.0).kind, RenderReply::Kind::image);  // still in step
 }
 
 // The reference filters by texture.cpp; the probes' exact filter is written independently

@@ -21,30 +21,33 @@ CaseResult result(const std::string& caseId, Status status) {
     return r;
 }
 
-TEST(Progress, PlainLinesWhenNotATerminal) {
+TEST(Progress, PlainLinesCountRowsNotCases) {
     std::ostringstream out;
-    Progress p(out, false, 2);
-    p.caseStarted(1, "a");
+    Progress p(out, false, 3);
+    p.caseStarted("a");
     p.result(result("a", Status::pass));
-    p.caseStarted(2, "b");
+    p.result(result("a", Status::skip));
+    p.caseStarted("b");
     p.result(result("b", Status::fail));
     p.finish();
     EXPECT_EQ(out.str(),
-              "[1/2] pass gl-llvmpipe (fixed-function) a\n"
-              "[2/2] fail gl-llvmpipe (fixed-function) b\n");
+              "[1/3] pass gl-llvmpipe (fixed-function) a\n"
+              "[2/3] skip gl-llvmpipe (fixed-function) a\n"
+              "[3/3] fail gl-llvmpipe (fixed-function) b\n");
     EXPECT_EQ(p.failures(), 1u);
 }
 
 TEST(Progress, OneUpdatingLineOnATerminal) {
     std::ostringstream out;
     Progress p(out, true, 2);
-    p.caseStarted(1, "a");
+    p.caseStarted("a");
     p.result(result("a", Status::pass));
-    p.caseStarted(2, "b");
+    p.caseStarted("b");
     p.result(result("b", Status::crash));
     p.finish();
     std::string s = out.str();
     // The line is redrawn in place, never ended by a newline of its own...
+    EXPECT_NE(s.find("\r\033[K[0/2] 0 unexpected  a"), std::string::npos) << s;
     EXPECT_NE(s.find("\r\033[K[1/2] 0 unexpected  a"), std::string::npos) << s;
     EXPECT_NE(s.find("\r\033[K[2/2] 1 unexpected  b"), std::string::npos) << s;
     // ...a pass leaves nothing behind, the crash stays as a line of its own...
@@ -58,7 +61,7 @@ TEST(Progress, OneUpdatingLineOnATerminal) {
 TEST(Progress, TheUpdatingLineNeverWraps) {
     std::ostringstream out;
     Progress p(out, true, 1);
-    p.caseStarted(1, std::string(200, 'x'));
+    p.caseStarted(std::string(200, 'x'));
     std::string s = out.str();
     EXPECT_LE(s.size() - std::string("\r\033[K").size(), 79u);
     EXPECT_TRUE(s.ends_with("...")) << s;

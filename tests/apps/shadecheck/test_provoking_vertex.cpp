@@ -3,7 +3,7 @@
 // is judged against a first-vertex reference.
 #include <gtest/gtest.h>
 
-#include "image_io.h"
+#include "case_loader.h"
 #include "run_fixture.h"
 
 namespace shadecheck::harness_test {
@@ -71,7 +71,7 @@ TEST_F(ProvokingVertexTest, ABackendThatSaysFirstVertexIsJudgedByTheFirstVertex)
     writeCase("flat.toml", kFlatTorus);
     // The test means something only if the two vertices give different images.
     Result<Case> c = loadCase((dir_ / "cases" / "flat.toml").string(), "flat");
-    ASSERT_TRUE(c.ok()) << c.error().message;
+    ASSERT_TRUE(c.ok()) << formatError(c.error());
     SceneGeometry g = buildGeometry(*c);
     PrecisionProfile first, last;
     first.provokingVertex = ProvokingVertex::first;
@@ -97,9 +97,9 @@ TEST_F(ProvokingVertexTest, ABackendThatSaysFirstVertexIsJudgedByTheFirstVertex)
     const CaseResult* wrong = row(r, "flat", "first-draws-last");
     ASSERT_TRUE(honest && wrong);
     EXPECT_EQ(honest->status, Status::pass) << honest->reason;
-    EXPECT_TRUE(honest->exact);
+    EXPECT_TRUE(honest->judgement.exact);
     EXPECT_EQ(wrong->status, Status::fail);
-    EXPECT_GT(wrong->pixelsOutsideBand, 50u);
+    EXPECT_GT(wrong->judgement.pixelsOutsideBand, 50u);
 }
 
 }  // namespace

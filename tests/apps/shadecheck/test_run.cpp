@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "backend.h"
+#include "case_loader.h"
 #include "case_parser.h"
-#include "image_io.h"
 #include "results_json.h"
 #include "run.h"
 
@@ -51,7 +51,7 @@ class RunTest : public ::testing::Test {
         std::stringstream s;
         s << in.rdbuf();
         Result<RunReport> r = parseResultsJson(s.str());
-        EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
+        EXPECT_TRUE(r.ok()) << (r.ok() ? "" : formatError(r.error()));
         return r.ok() ? *r : RunReport{};
     }
 
@@ -72,8 +72,8 @@ TEST_F(RunTest, AGoodCasePassesAndTheThreeFilesAreWritten) {
         EXPECT_EQ(r.results[i].backend, "gl-llvmpipe");
         EXPECT_EQ(r.results[i].path, paths[i]);
         EXPECT_EQ(r.results[i].status, Status::pass) << paths[i];
-        EXPECT_EQ(r.results[i].pixels, 256u);
-        EXPECT_TRUE(r.results[i].exact);
+        EXPECT_EQ(r.results[i].judgement.pixels, 256u);
+        EXPECT_TRUE(r.results[i].judgement.exact);
         EXPECT_TRUE(fs::exists(dir_ / "out" / r.results[i].driverImage));
         EXPECT_TRUE(fs::exists(dir_ / "out" / r.results[i].heatmapImage));
     }
@@ -129,16 +129,16 @@ TEST_F(RunTest, ANegativeCaseThatPassesIsAnUnexpectedPass) {
 
 TEST(EveryCase, RendersOnTheReferenceAndTheAnalyticBackends) {
     Result<std::vector<CaseFile>> files = findCaseFiles(SHADECHECK_SOURCE_CASES);
-    ASSERT_TRUE(files.ok()) << files.error().message;
+    ASSERT_TRUE(files.ok()) << formatError(files.error());
     ASSERT_GT(files->size(), 30u);
     for (const char* name : {"reference", "analytic"}) {
         Result<std::unique_ptr<Backend>> backend = createBackend(name);
-        ASSERT_TRUE(backend.ok()) << backend.error().message;
+        ASSERT_TRUE(backend.ok()) << formatError(backend.error());
         for (const CaseFile& f : *files) {
             Result<Case> c = loadCase(f.path, f.id);
-            ASSERT_TRUE(c.ok()) << c.error().message;
+            ASSERT_TRUE(c.ok()) << formatError(c.error());
             Result<Image> img = (*backend)->render(*c, buildGeometry(*c));
-            ASSERT_TRUE(img.ok()) << name << " " << f.id << ": " << img.error().message;
+            ASSERT_TRUE(img.ok()) << name << " " << f.id << ": " << formatError(img.error());
             EXPECT_EQ(img->width, c->width) << f.id;
             EXPECT_EQ(img->height, c->height) << f.id;
         }

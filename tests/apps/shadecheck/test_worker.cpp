@@ -63,40 +63,41 @@ TEST(Worker, CrashAndTimeoutCostOneCaseAndTheWorkerRestarts) {
     std::vector<PreparedCase> cases = {prepared("fine"), prepared("crash"), prepared("hang"),
                                        prepared("error"), prepared("skip")};
     auto w = BackendWorker::start("misbehaving", makeBackend, cases, 10.0);
-    ASSERT_TRUE(w.ok()) << w.error().message;
+    ASSERT_TRUE(w.ok()) << formatError(w.error());
     BackendWorker& worker = **w;
     EXPECT_EQ(worker.info().name, "misbehaving");
 
-    RenderReply fine = worker.render(0, 10.0);
+    RenderReply fine = worker.render({0, "cpu"}, 10.0);
     ASSERT_EQ(fine.kind, RenderReply::Kind::image);
     EXPECT_EQ(fine.image.width, 4);
 
-    RenderReply crash = worker.render(1, 10.0);
+    RenderReply crash = worker.render({1, "cpu"}, 10.0);
     EXPECT_EQ(crash.kind, RenderReply::Kind::crash);
     EXPECT_NE(crash.message.find("signal 11"), std::string::npos) << crash.message;
 
-    RenderReply hang = worker.render(2, 0.5);
+    RenderReply hang = worker.render({2, "cpu"}, 0.5);
     EXPECT_EQ(hang.kind, RenderReply::Kind::timeout);
     EXPECT_GE(hang.timeMs, 450.0);
 
-    EXPECT_EQ(worker.render(3, 10.0).kind, RenderReply::Kind::error);
-    RenderReply skip = worker.render(4, 10.0);
+    EXPECT_EQ(worker.render({3, "cpu"}, 10.0).kind, RenderReply::Kind::error);
+    RenderReply skip = worker.render({4, "cpu"}, 10.0);
     EXPECT_EQ(skip.kind, RenderReply::Kind::unsupported);
     EXPECT_EQ(skip.message, "this backend cannot draw it");
-    EXPECT_EQ(worker.render(0, 10.0).kind, RenderReply::Kind::image);  // restarted after both
+    EXPECT_EQ(worker.render({0, "cpu"}, 10.0).kind,
+              RenderReply::Kind::image);  // restarted after both
 }
 
 // The request carries the path to the child: the backend answers for the path it was given.
 TEST(Worker, CarriesThePathInEachRequest) {
     std::vector<PreparedCase> cases = {prepared("fine")};
     auto w = BackendWorker::start("misbehaving", makeBackend, cases, 10.0);
-    ASSERT_TRUE(w.ok()) << w.error().message;
+    ASSERT_TRUE(w.ok()) << formatError(w.error());
     EXPECT_EQ((*w)->info().paths, std::vector<std::string>{"cpu"});
-    EXPECT_EQ((*w)->render(0, "cpu", 10.0).kind, RenderReply::Kind::image);
-    RenderReply other = (*w)->render(0, "no-such-path", 10.0);
+    EXPECT_EQ((*w)->render({0, "cpu"}, 10.0).kind, RenderReply::Kind::image);
+    RenderReply other = (*w)->render({0, "no-such-path"}, 10.0);
     EXPECT_EQ(other.kind, RenderReply::Kind::unsupported);
     EXPECT_NE(other.message.find("\"no-such-path\""), std::string::npos) << other.message;
-    EXPECT_EQ((*w)->render(0, "cpu", 10.0).kind, RenderReply::Kind::image);  // still in step
+    EXPECT_EQ((*w)->render({0, "cpu"}, 10.0).kind, RenderReply::Kind::image);  // still in step
 }
 
 // A backend without a path would give no rows at all: it cannot start, and says why.
@@ -104,14 +105,16 @@ TEST(Worker, ABackendWithoutPathsDoesNotStart) {
     std::vector<PreparedCase> cases = {prepared("fine")};
     auto w = BackendWorker::start("pathless", makeBackend, cases, 10.0);
     ASSERT_FALSE(w.ok());
-    EXPECT_NE(w.error().message.find("lists no paths"), std::string::npos) << w.error().message;
+    EXPECT_NE(formatError(w.error()).find("lists no paths"), std::string::npos)
+        << formatError(w.error());
 }
 
 TEST(Worker, ABackendThatCannotStartSaysWhy) {
     std::vector<PreparedCase> cases;
     auto w = BackendWorker::start("no-such-backend", makeBackend, cases, 10.0);
     ASSERT_FALSE(w.ok());
-    EXPECT_NE(w.error().message.find("unknown backend"), std::string::npos) << w.error().message;
+    EXPECT_NE(formatError(w.error()).find("unknown backend"), std::string::npos)
+        << formatError(w.error());
 }
 
 TEST(Worker, ARunWithACrashingCaseStillWritesEveryResult) {
@@ -136,7 +139,7 @@ TEST(Worker, ARunWithACrashingCaseStillWritesEveryResult) {
     std::stringstream text;
     text << in.rdbuf();
     Result<RunReport> r = parseResultsJson(text.str());
-    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_TRUE(r.ok()) << formatError(r.error());
     ASSERT_EQ(r->results.size(), 3u);
     EXPECT_EQ(r->results[0].status, Status::pass);
     EXPECT_EQ(r->results[1].status, Status::crash);

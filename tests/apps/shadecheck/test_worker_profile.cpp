@@ -42,7 +42,7 @@ TEST(WorkerProfile, EveryNumberAndReasonArrives) {
             return std::unique_ptr<Backend>(new ProfiledBackend);
         },
         cases, 10.0);
-    ASSERT_TRUE(w.ok()) << w.error().message;
+    ASSERT_TRUE(w.ok()) << formatError(w.error());
     const PrecisionProfile& p = (*w)->info().precision;
     EXPECT_EQ(p.subpixelBits, 5);
     EXPECT_EQ(p.subtexelBits, 6);

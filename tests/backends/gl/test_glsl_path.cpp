@@ -16,7 +16,7 @@
 
 #include "egl_backend.h"
 #include "glsl_path.h"
-#include "image_io.h"
+#include "case_loader.h"
 #include "judge.h"
 #include "osmesa_backend.h"
 #include "raster.h"
@@ -43,14 +43,14 @@ class GlslDriver : public ::testing::TestWithParam<std::string> {
     // `c` drawn on `path` and judged against the reference's band under the backend's
     // precision profile, as `shadecheck run` judges it; nullopt (with a failure) when the
     // render or the judge fails.
-    std::optional<Judgement> judged(const Case& c, const std::string& path) {
+    std::optional<PixelJudgement> judged(const Case& c, const std::string& path) {
         const SceneGeometry geometry = buildGeometry(c);
         Result<Image> image = backend_->render(c, geometry, path);
         EXPECT_TRUE(image.ok()) << c.id << " on " << path << ": "
                                 << (image ? "" : image.error().message);
         if (!image) return std::nullopt;
         const BandImage band = renderReference(c, geometry, backend_->describe().precision);
-        Result<Judgement> j = judge(band, *image, JudgeMode::band);
+        Result<PixelJudgement> j = judge(band, *image, JudgeMode::band);
         EXPECT_TRUE(j.ok()) << (j ? "" : j.error().message);
         if (!j) return std::nullopt;
         return std::move(*j);
@@ -61,7 +61,7 @@ class GlslDriver : public ::testing::TestWithParam<std::string> {
     void expectGlslPasses(const Case& c) {
         const std::string& id = c.id;
         ASSERT_EQ(backend_->unsupportedReason(c, kGlslPath), std::nullopt) << id;
-        std::optional<Judgement> j = judged(c, kGlslPath);
+        std::optional<PixelJudgement> j = judged(c, kGlslPath);
         ASSERT_TRUE(j.has_value()) << id;
         EXPECT_TRUE(j->pass()) << id << ": " << j->pixelsOutsideBand << " of " << j->pixels
                                << " pixels outside the band, worst at (" << j->worst.x << ", "
@@ -136,8 +136,8 @@ TEST_P(GlslDriver, BothPathsGiveTheSameVerdict) {
           "texture/perspective_receding_plane"}) {
         const Case c = suiteCase(id);
         ASSERT_EQ(backend_->unsupportedReason(c, kFixedFunctionPath), std::nullopt) << id;
-        std::optional<Judgement> fixed = judged(c, kFixedFunctionPath);
-        std::optional<Judgement> glsl = judged(c, kGlslPath);
+        std::optional<PixelJudgement> fixed = judged(c, kFixedFunctionPath);
+        std::optional<PixelJudgement> glsl = judged(c, kGlslPath);
         ASSERT_TRUE(fixed.has_value() && glsl.has_value()) << id;
         EXPECT_TRUE(fixed->pass()) << id << " fixed function: " << fixed->pixelsOutsideBand;
         EXPECT_TRUE(glsl->pass()) << id << " GLSL: " << glsl->pixelsOutsideBand;
@@ -200,7 +200,7 @@ TEST_P(GlslDriver, ProgramsPersistAndCaseObjectsDoNotLeak) {
         EXPECT_EQ(uniformBuffer, 0);
         EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     }
-    std::optional<Judgement> fixed = judged(textured, kFixedFunctionPath);
+    std::optional<PixelJudgement> fixed = judged(textured, kFixedFunctionPath);
     ASSERT_TRUE(fixed.has_value());
     EXPECT_TRUE(fixed->pass()) << fixed->pixelsOutsideBand << " pixels outside the band";
 }

@@ -1,0 +1,276 @@
+#include "case_run.h"
+
+#include <future>
+#include <optional>
+
+#include "analytic.h"
+#include "artefacts.h"
+#include "error_images.h"
+#include "judge.h"
+#include "parallel.h"
+#include "perturbation.h"
+#include "progress.h"
+#include "raster.h"
+#include "trace_text.h"
+
+namespace shadecheck {
+
+namespace {
+
+// The verdict on one rendered image, from the case's expectation.
+Status verdict(const Case& c, bool inBand) {
+    if (c.expect == Expectation::fail)
+        return inBand ? Status::unexpectedPass : Status::expectedFail;
+    return inBand ? Status::pass : Status::fail;
+}
+
+// "backend path": the source of an image in the comparisons.
+std::string sourceOf(const std::string& backend, const std::string& path) {
+    return path.empty() ? backend : backend + " " + path;
+}
+
+// A reply that is no image, as a row's status and reason.
+void setFailure(const RenderReply& reply, CaseResult& r) {
+    switch (reply.kind) {
+        case RenderReply::Kind::unsupported:
+            r.status = Status::skip;
+            break;
+        case RenderReply::Kind::error:
+            r.status = Status::fail;
+            break;
+        case RenderReply::Kind::crash:
+            r.status = Status::crash;
+            break;
+        case RenderReply::Kind::timeout:
+            r.status = Status::timeout;
+            break;
+        case RenderReply::Kind::image:
+            return;
+    }
+    r.reason =
+        reply.kind == RenderReply::Kind::error ? "render failed: " + reply.message : reply.message;
+}
+
+class CaseRunner {
+  public:
+    CaseRunner(const CasePlan& plan, const CaseRunContext& cx)
+        : plan_(plan),
+          cx_(cx),
+          pc_(cx.cases[plan.caseIndex]),
+          drawn_(plan.rows.size()),
+          judged_(plan.rows.size()),
+          views_(plan.views.size()) {}
+
+    CaseOutcome run() {
+        startReference();
+        forEachParallel(cx_.backends.size(), cx_.jobs, [&](std::size_t b) { drawBackend(b); });
+        CaseOutcome out;
+        for (std::size_t i = 0; i < plan_.rows.size(); ++i) {
+            out.rows.push_back(std::move(drawn_[i].result));
+            if (!drawn_[i].rerun.empty()) out.reruns.push_back(std::move(drawn_[i].rerun));
+        }
+        views(out);
+        return out;
+    }
+
+  private:
+    struct DrawnRow {
+        CaseResult result;
+        std::string rerun;  // the rerun's line, if there was one
+    };
+
+    // The bands, the reference's image, its variants and the analytic truth, each on a
+    // thread of its own while the drivers draw (in their own processes).
+    void startReference() {
+        for (const PrecisionProfile& p : plan_.bands)
+            bands_.push_back(std::async(std::launch::async, [this, p] {
+                                 return renderPerturbedReference(pc_.c, pc_.geometry, p);
+                             }).share());
+        if (!bands_.empty())
+            referencePath_ = std::async(std::launch::async, [this] {
+                                 return cx_.images.png(pc_.c.id, "reference",
+                                                       bands_.front().get().nominalImage());
+                             }).share();
+        for (Variant v : plan_.variants)
+            referenceVariants_.push_back(std::async(std::launch::async, [this, v] {
+                VariantDrawing d;
+                d.image =
+                    renderReference(caseForVariant(pc_.c, v), pc_.geometry, PrecisionProfile{})
+                        .nominalImage();
+                d.imagePath =
+                    cx_.images.png(pc_.c.id, std::string("reference-") + variantName(v), *d.image);
+                return d;
+            }));
+        if (plan_.analyticTruth)
+            truth_ = std::async(std::launch::async, [this] {
+                         Image truth = renderAnalytic(pc_.c);
+                         std::string path = cx_.images.png(pc_.c.id, "analytic", truth);
+                         return std::pair{std::move(truth), std::move(path)};
+                     }).share();
+    }
+
+    std::string truthPath() { return truth_.valid() ? truth_.get().second : ""; }
+
+    // Backend b's rows, then its views, in the plan's order: one worker, one thread.
+    void drawBackend(std::size_t b) {
+        for (std::size_t i = 0; i < plan_.rows.size(); ++i)
+            if (plan_.rows[i].backend == b) drawn_[i] = drawRow(i);
+        for (std::size_t i = 0; i < plan_.views.size(); ++i)
+            if (plan_.views[i].backend == b) views_[i] = drawView(plan_.views[i]);
+    }
+
+    CaseResult newRow(const PlannedRow& row) const {
+        CaseResult r;
+        r.caseId = pc_.c.id;
+        r.casePath = pc_.c.path;
+        r.summary = pc_.c.summary;
+        r.backend = cx_.backends[row.backend].name;
+        r.path = row.path;
+        return r;
+    }
+
+    DrawnRow drawRow(std::size_t index) {
+        const PlannedRow& row = plan_.rows[index];
+        DrawnRow d;
+        CaseResult& r = d.result = newRow(row);
+        r.analyticImage = truthPath();
+        if (!row.skipReason.empty()) {
+            r.status = Status::skip;
+            r.reason = row.skipReason;
+            r.baseline = row.baseline;
+            return d;
+        }
+        if (std::optional<Drawing> drawing = draw(row, r)) {
+            const BandImage& band = bands_[row.band].get();
+            writeRowImages(cx_.images, cx_.scales, band, drawing->image, drawing->judgement, r);
+            if (plan_.driverPairs)
+                judged_[index] = judgedImage(sourceOf(r.backend, r.path), band, drawing->image);
+            if (r.status == Status::fail) r.worstTrace = worstPixelTrace(row, r);
+        }
+        // A failure the baseline does not explain is drawn once more; one that then passes
+        // was a flake (deqp-runner does the same). Only the rerun's verdict counts; its
+        // images are kept beside the first ones ("-rerun"), to be compared by eye.
+        if (applyBaseline(cx_.baseline, r)) {
+            CaseResult again = newRow(row);
+            if (std::optional<Drawing> drawing = draw(row, again)) {
+                const std::string name = rowImageBase(again) + "-rerun";
+                const std::string& id = again.caseId;
+                cx_.images.png(id, name, drawing->image);
+                cx_.images.png(id, name + "-heatmap",
+                               errorHeatmap(drawing->judgement, cx_.scales.heatmapLsb));
+                cx_.images.png(id, name + "-mask", causeMask(drawing->judgement, drawing->image));
+            }
+            if (again.status == Status::pass) {
+                r.status = Status::flake;
+                r.reason = "failed, then passed on a rerun: " + r.reason;
+            }
+            d.rerun = "rerun " + resultLine(again) + " -> " + statusName(r.status);
+        }
+        return d;
+    }
+
+    // A driver's image with its judgement, pixel by pixel.
+    struct Drawing {
+        Image image;
+        PixelJudgement judgement;
+    };
+
+    // Renders the row and judges the image, setting r's status, reason and judgement;
+    // returns the image, if there is one that could be judged.
+    std::optional<Drawing> draw(const PlannedRow& row, CaseResult& r) {
+        RenderReply reply =
+            cx_.workers[row.backend]->render({plan_.caseIndex, row.path}, cx_.timeoutSeconds);
+        r.timeMs = reply.timeMs;
+        if (reply.kind != RenderReply::Kind::image) {
+            setFailure(reply, r);
+            return std::nullopt;
+        }
+        const BandImage& band = bands_[row.band].get();
+        r.referenceImage = referencePath_.get();
+        r.perturbation = perturbationDescription(pc_.c);
+        Result<PixelJudgement> j =
+            judge(band, reply.image, cx_.strict ? JudgeMode::strict : JudgeMode::band);
+        if (!j) {
+            r.status = Status::fail;
+            r.reason = formatError(j.error());
+            return std::nullopt;
+        }
+        r.judgement = *j;
+        r.status = verdict(pc_.c, j->pass());
+        if (!j->pass())
+            r.reason = std::to_string(j->pixelsOutsideBand) + " of " + std::to_string(j->pixels) +
+                       " pixels outside the band; worst at (" + std::to_string(j->worst.x) + ", " +
+                       std::to_string(j->worst.y) + "), cause " + causeName(j->worst.cause);
+        return Drawing{std::move(reply.image), std::move(*j)};
+    }
+
+    // The worst pixel of a failing row, explained (shadecheck explain's trace).
+    std::string worstPixelTrace(const PlannedRow& row, const CaseResult& r) const {
+        const WorstPixel& w = r.judgement.worst;
+        Result<PixelTrace> trace =
+            tracePixel(pc_.c, pc_.geometry, cx_.backends[row.backend].info->precision, w.x, w.y);
+        if (!trace) return "";
+        DriverSample driver = driverSampleOf(w, r.backend + " " + r.path);
+        return traceText(*trace, &driver);
+    }
+
+    VariantDrawing drawView(const PlannedView& view) {
+        RenderReply reply = cx_.workers[view.backend]->render(
+            {plan_.caseIndex, view.path, view.variant}, cx_.timeoutSeconds);
+        VariantDrawing d;
+        if (reply.kind == RenderReply::Kind::image) {
+            CaseResult names = newRow({view.backend, view.path, "", "", 0});
+            d.imagePath = cx_.images.png(
+                pc_.c.id, rowImageBase(names) + "-" + variantName(view.variant), reply.image);
+            d.image = std::move(reply.image);
+            return d;
+        }
+        CaseResult r;
+        setFailure(reply, r);
+        d.failure = std::string(statusName(r.status)) + (r.reason.empty() ? "" : ", " + r.reason);
+        return d;
+    }
+
+    // The interpolation artefacts (the reference's, then each source's in the plan's order)
+    // and the driver pairs (in the rows' order).
+    void views(CaseOutcome& out) {
+        const Image* truth = truth_.valid() ? &truth_.get().first : nullptr;
+        const std::string& id = pc_.c.id;
+        if (referenceVariants_.size() == 2) {
+            SourceVariants reference{"reference", referenceVariants_[0].get(),
+                                     referenceVariants_[1].get()};
+            out.artefacts.push_back(interpolationArtefacts(cx_.images, cx_.scales.heatmapLsb, id,
+                                                           reference, truth, truthPath()));
+            for (std::size_t i = 0; i + 1 < plan_.views.size(); i += 2) {
+                const PlannedView& v = plan_.views[i];
+                SourceVariants drawn{sourceOf(cx_.backends[v.backend].name, v.path),
+                                     std::move(views_[i]), std::move(views_[i + 1])};
+                out.artefacts.push_back(interpolationArtefacts(cx_.images, cx_.scales.heatmapLsb,
+                                                               id, drawn, truth, truthPath()));
+            }
+        }
+        std::vector<JudgedImage> images;
+        for (std::optional<JudgedImage>& j : judged_)
+            if (j) images.push_back(std::move(*j));
+        out.differences = driverDifferences(cx_.images, cx_.scales.heatmapLsb, id, images);
+    }
+
+    const CasePlan& plan_;
+    const CaseRunContext& cx_;
+    const PreparedCase& pc_;
+    std::vector<std::shared_future<BandImage>> bands_;  // by PlannedRow::band
+    std::shared_future<std::string> referencePath_;
+    std::vector<std::future<VariantDrawing>> referenceVariants_;  // by plan.variants
+    std::shared_future<std::pair<Image, std::string>> truth_;
+    std::vector<DrawnRow> drawn_;                     // by plan row
+    std::vector<std::optional<JudgedImage>> judged_;  // by plan row, for the driver pairs
+    std::vector<VariantDrawing> views_;               // by plan view
+};
+
+}  // namespace
+
+CaseOutcome runCase(const CasePlan& plan, const CaseRunContext& context) {
+    return CaseRunner(plan, context).run();
+}
+
+}  // namespace shadecheck

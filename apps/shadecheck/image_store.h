@@ -1,0 +1,39 @@
+// The images of a run, below its folder: images/<case>/<name>.png (or .exr), named from the
+// case id and the image's name by safeName. Rows of a case are judged on several threads
+// (--jobs): writing is safe from any of them, and a file that cannot be written is reported
+// once on the error stream and leaves its path empty.
+#pragma once
+
+#include <iosfwd>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "image.h"
+
+namespace shadecheck {
+
+class ImageStore {
+  public:
+    ImageStore(std::string runFolder, std::ostream& err)
+        : runFolder_(std::move(runFolder)), err_(err) {}
+
+    // The path relative to the run folder, or "" if the file could not be written.
+    std::string png(const std::string& caseId, const std::string& name, const Image& image);
+    // An OpenEXR file of width * height pixels with `channels` (writeExr, image_io.h).
+    std::string exr(const std::string& caseId, const std::string& name, int width, int height,
+                    const std::vector<std::string>& channels, const std::vector<float>& values);
+
+    const std::string& runFolder() const { return runFolder_; }
+
+  private:
+    // The folder of `rel` made; "" (reported) if it cannot be.
+    std::string prepare(const std::string& caseId, const std::string& file);
+    void report(const std::string& message);
+
+    std::string runFolder_;
+    std::ostream& err_;
+    std::mutex errMutex_;
+};
+
+}  // namespace shadecheck
