@@ -1,3 +1,8 @@
+# The one drawability check of every driver backend, parameterized by its limits.
+add_library(shadecheck_drawability STATIC drawability.cpp)
+target_include_directories(shadecheck_drawability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadecheck_drawability PUBLIC shadecheck_reference)
+
 add_subdirectory(shaders)
 add_subdirectory(gl)
 add_subdirectory(vulkan)

@@ -1,8 +1,10 @@
+// A case's texture as a GL texture object (gl_texture.h).
 #include "gl_texture.h"
 
 #include <GL/gl.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "texture.h"
@@ -28,8 +30,7 @@ GLint glFilter(TextureFilter filter) {
 
 }  // namespace
 
-std::optional<std::string> createTexture2D(const Texture& tex, TextureStorage storage,
-                                           unsigned int& name) {
+Result<void> createTexture2D(const Texture& tex, TextureStorage storage, unsigned int& name) {
     const TexelImage& image = tex.image;
     const std::vector<std::uint8_t> rows = paddedRows(image, tex.unpackAlignment);
     glGenTextures(1, &name);
@@ -53,9 +54,9 @@ std::optional<std::string> createTexture2D(const Texture& tex, TextureStorage st
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_ALPHA_SIZE, &bits[3]);
     for (int ch = 0; ch < image.channels(); ++ch)
         if (bits[ch] < 8)
-            return "the driver stored the texture with " + std::to_string(bits[ch]) +
-                   " bits in channel " + std::to_string(ch) + ", fewer than 8";
-    return std::nullopt;
+            return Error{"the driver stored the texture with " + std::to_string(bits[ch]) +
+                         " bits in channel " + std::to_string(ch) + ", fewer than 8"};
+    return {};
 }
 
 }  // namespace shadecheck

@@ -3,10 +3,8 @@
 // the 8 bits a channel the reference assumes.
 #pragma once
 
-#include <optional>
-#include <string>
-
 #include "case.h"
+#include "result.h"
 
 namespace shadecheck {
 
@@ -16,9 +14,8 @@ enum class TextureStorage { unsized, sized };
 
 // Creates a 2D texture object holding `tex` as its one level, bound to the active texture
 // unit, with its wrap modes and filters (GL 2.1 sections 3.6.4, 3.8.1, 3.8.4); `name`
-// receives it, and the caller deletes it. The reason when the driver stored fewer than 8
-// bits in a channel.
-std::optional<std::string> createTexture2D(const Texture& tex, TextureStorage storage,
-                                           unsigned int& name);
+// receives it, and the caller deletes it. An Error when the driver stored fewer than 8 bits
+// in a channel.
+Result<void> createTexture2D(const Texture& tex, TextureStorage storage, unsigned int& name);
 
 }  // namespace shadecheck

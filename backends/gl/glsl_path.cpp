@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "fixed_function.h"
+#include "gl_core.h"
 #include "gl_texture.h"
 #include "glsl_sources.h"
 #include "scene_block.h"
@@ -38,11 +38,6 @@ constexpr const char* kGlPrologue = R"glsl(#version 330
 )glsl";
 
 constexpr GLuint kSceneBinding = 0;  // the uniform buffer binding of the block "Scene"
-
-// Errors left by an earlier case are not this case's (GL 2.1 section 2.5).
-void clearErrors() {
-    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) continue;
-}
 
 // The info log of a shader or program object.
 std::string infoLog(GLuint object, bool isProgram) {
@@ -88,27 +83,27 @@ Result<GLuint> compileStage(GLenum stage, const char* stageName,
 }
 
 // Binds the block and the samplers of a linked program to the units draw() uses.
-std::optional<std::string> bindInterface(GLuint program) {
+Result<void> bindInterface(GLuint program) {
     const GLuint block = glGetUniformBlockIndex(program, "Scene");
-    if (block == GL_INVALID_INDEX) return "the program has no uniform block Scene";
+    if (block == GL_INVALID_INDEX) return Error{"the program has no uniform block Scene"};
     glUniformBlockBinding(program, block, kSceneBinding);
     glUseProgram(program);
     glUniform1i(glGetUniformLocation(program, "colorTexture"), 0);  // -1 (unused) is ignored
     glUniform1i(glGetUniformLocation(program, "normalTexture"), 1);
     glUseProgram(0);
-    return std::nullopt;
+    return {};
 }
 
 // A texture object on texture unit `unit` holding `tex` with its wrap modes and filters, one
 // level (GL 3.3 sections 3.8.3, 3.8.7, 3.8.10: a non-mipmap minification filter keeps it
 // complete); the caller deletes it after the draw. An Error when the driver keeps fewer than
 // 8 bits a channel: the reference assumes the texels exactly.
-std::optional<std::string> makeTexture(const Texture& tex, GLenum unit, GLuint& name) {
+Result<void> makeTexture(const Texture& tex, GLenum unit, GLuint& name) {
     glActiveTexture(unit);
-    std::optional<std::string> why = createTexture2D(tex, TextureStorage::sized, name);
+    Result<void> stored = createTexture2D(tex, TextureStorage::sized, name);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-    return why;
+    return stored;
 }
 
 void deleteTexture(GLenum unit, GLuint& name) {
@@ -160,13 +155,6 @@ void vertexAttribute(GLuint location, GLint size, std::size_t offset) {
 
 }  // namespace
 
-std::optional<std::string> glPathUnsupported(const BackendInfo& info, const Case& c,
-                                             const std::string& path) {
-    if (path == kFixedFunctionPath) return fixedFunctionUnsupported(c);
-    if (path == kGlslPath) return std::nullopt;
-    return unknownPathReason(info, path);
-}
-
 std::vector<std::string> glslVertexSources() {
     return {kGlPrologue, kSceneGlsl, kFixedVertexGlsl};
 }
@@ -195,33 +183,26 @@ Result<GlslProgram> compileGlslProgram(const std::vector<std::string>& vertexSou
     glDeleteShader(*fragment);
     GLint linked = GL_FALSE;
     glGetProgramiv(program, GL_LINK_STATUS, &linked);
-    std::optional<std::string> failure;
-    if (linked != GL_TRUE)
-        failure = "the program did not link: " + infoLog(program, true);
-    else
-        failure = bindInterface(program);
-    if (!failure)
-        if (auto error = takeGlError()) failure = *error + " while making the program";
-    if (failure) {
+    Result<void> made = linked == GL_TRUE
+                            ? bindInterface(program)
+                            : Error{"the program did not link: " + infoLog(program, true)};
+    if (made) made = takeGlError("while making the program");
+    if (!made) {
         glDeleteProgram(program);
-        return Error{*failure};
+        return made.error();
     }
     return GlslProgram{program};
 }
 
-Result<bool> GlslPath::draw(const Case& c, const SceneGeometry& geometry) {
-    clearErrors();
+Result<void> GlslPath::draw(const Case& c, const SceneGeometry& geometry) {
+    clearGlErrors();
     if (!program_) program_ = compileGlslProgram(glslVertexSources(), glslFragmentSources());
     if (!*program_) return Error{"the GLSL program: " + program_->error().message};
     setFixedState();
 
     // Viewport and clear (GL 3.3 sections 2.13.1 and 4.2.3), depth test (4.1.5) and front
     // face (2.14.1), which gl_FrontFacing follows.
-    glViewport(0, 0, c.width, c.height);
-    glClearColor(static_cast<GLfloat>(c.background.x), static_cast<GLfloat>(c.background.y),
-                 static_cast<GLfloat>(c.background.z), static_cast<GLfloat>(c.background.w));
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    setCaseRasterState(c.render);
+    clearAndSetRasterState(c);
 
     CaseObjects objects;
     glUseProgram((*program_)->name);
@@ -253,17 +234,17 @@ Result<bool> GlslPath::draw(const Case& c, const SceneGeometry& geometry) {
 
     // Each draw with its object's block and textures, the textures in objects of their own,
     // deleted after the draw, so that nothing of one draw's textures reaches the next.
-    std::optional<std::string> textureError;
-    for (std::size_t i = 0; i < geometry.draws.size() && !textureError; ++i) {
+    Result<void> textured;
+    for (std::size_t i = 0; i < geometry.draws.size() && textured; ++i) {
         const Draw& draw = geometry.draws[i];
         const Object& object = c.objects[draw.objectIndex];
         glBindBufferRange(GL_UNIFORM_BUFFER, kSceneBinding, objects.uniformBuffer,
                           static_cast<GLintptr>(i * stride), sizeof(SceneBlock));
         GLuint color = 0, normal = 0;
-        if (object.texture) textureError = makeTexture(*object.texture, GL_TEXTURE0, color);
-        if (object.normalMap && !textureError)
-            textureError = makeTexture(*object.normalMap, GL_TEXTURE1, normal);
-        if (draw.vertexCount > 0 && !textureError)
+        if (object.texture) textured = makeTexture(*object.texture, GL_TEXTURE0, color);
+        if (object.normalMap && textured)
+            textured = makeTexture(*object.normalMap, GL_TEXTURE1, normal);
+        if (draw.vertexCount > 0 && textured)
             glDrawArrays(GL_TRIANGLES, static_cast<GLint>(draw.firstVertex),
                          static_cast<GLsizei>(draw.vertexCount));
         if (object.normalMap) deleteTexture(GL_TEXTURE1, normal);
@@ -273,9 +254,8 @@ Result<bool> GlslPath::draw(const Case& c, const SceneGeometry& geometry) {
 
     // A client buffer (OSMesa) holds the image only after glFinish (platform-notes.md).
     glFinish();
-    if (GLenum error = glGetError(); error != GL_NO_ERROR) return Error{glErrorName(error)};
-    if (textureError) return Error{*textureError};
-    return true;
+    if (Result<void> drawn = takeGlError(""); !drawn) return drawn;
+    return textured;
 }
 
 }  // namespace shadecheck

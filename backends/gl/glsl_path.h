@@ -10,17 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "../backend.h"
 #include "case.h"
 #include "geometry.h"
 #include "result.h"
 
 namespace shadecheck {
-
-// Why a GL backend (`info`) cannot draw `c` on `path`: fixed function vetoes what it cannot
-// express, the GLSL path draws every case, any other path is unknown.
-std::optional<std::string> glPathUnsupported(const BackendInfo& info, const Case& c,
-                                             const std::string& path);
 
 // One linked program on the current context, deleted with the context.
 struct GlslProgram {
@@ -44,11 +38,11 @@ std::vector<std::string> glslFragmentSources();
 class GlslPath {
   public:
     // Draws `c` on the current context, which the caller made current on an RGBA8 color
-    // buffer with a depth buffer of the case's size (fixedFunctionInvalid checked first): sets
+    // buffer with a depth buffer of the case's size (checkDrawable passed first): sets
     // every piece of state a case controls and the fixed state it does not, clears, draws,
     // and finishes; leaves program, vertex array, buffers and textures unbound for the
     // fixed-function path. An Error names the first GL error.
-    Result<bool> draw(const Case& c, const SceneGeometry& geometry);
+    Result<void> draw(const Case& c, const SceneGeometry& geometry);
 
   private:
     std::optional<Result<GlslProgram>> program_;

@@ -32,9 +32,12 @@ add_library(shadecheck_vulkan STATIC
     vulkan_pipeline.cpp
     vulkan_resources.cpp
     vulkan_target.cpp
+    vulkan_device.cpp
+    vulkan_textures.cpp
+    vulkan_frame.cpp
     vulkan_backend.cpp
     ${generated_headers})
 target_include_directories(shadecheck_vulkan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${generated_dir})
-target_link_libraries(shadecheck_vulkan PUBLIC shadecheck_reference Vulkan::Vulkan
+target_link_libraries(shadecheck_vulkan PUBLIC shadecheck_reference shadecheck_drawability Vulkan::Vulkan
                       PRIVATE shadecheck_shaders)

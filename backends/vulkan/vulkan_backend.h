@@ -4,20 +4,15 @@
 
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "../backend.h"
 #include "result.h"
+#include "vulkan_device.h"  // vulkanBackendNames
 
 namespace shadecheck {
 
 // "vk-lavapipe" (the device whose name contains "llvmpipe") or "vk-<device>" as
 // vulkanBackendNames gives it. An Error, with the reason, when no such device can start.
 Result<std::unique_ptr<Backend>> createVulkanBackend(const std::string& name);
-
-// "vk-lavapipe" and "vk-<sanitized device name>" for every other physical device, enumerated
-// once per process (in a short-lived child process, so that the caller never loads a Vulkan
-// driver itself). Empty when no Vulkan instance or device can be created.
-std::vector<std::string> vulkanBackendNames();
 
 }  // namespace shadecheck

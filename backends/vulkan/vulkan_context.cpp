@@ -139,7 +139,7 @@ std::string vkResultName(VkResult result) {
 
 Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const Selector& selector) {
     std::unique_ptr<VulkanContext> context(new VulkanContext());
-    if (auto error = context->start(selector)) return *error;
+    if (Result<void> started = context->start(selector); !started) return started.error();
     return context;
 }
 
@@ -154,7 +154,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL VulkanContext::onMessage(
     return VK_FALSE;
 }
 
-std::optional<Error> VulkanContext::start(const Selector& selector) {
+Result<void> VulkanContext::start(const Selector& selector) {
     const bool validation = vulkanValidationRequested();
     Result<VkInstance> instance = createInstance(validation);
     if (!instance) return instance.error();
@@ -253,7 +253,7 @@ std::optional<Error> VulkanContext::start(const Selector& selector) {
     if (VkResult r = vkCreateDevice(physical_, &info, nullptr, &device_); r != VK_SUCCESS)
         return Error{"vkCreateDevice failed: " + vkResultName(r)};
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
-    return std::nullopt;
+    return {};
 }
 
 VulkanContext::~VulkanContext() {

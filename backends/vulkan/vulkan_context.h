@@ -58,7 +58,7 @@ class VulkanContext {
 
   private:
     VulkanContext() = default;
-    std::optional<Error> start(const Selector& selector);
+    Result<void> start(const Selector& selector);
     static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(
         VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
         const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);

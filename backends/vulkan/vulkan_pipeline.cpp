@@ -61,11 +61,11 @@ VkCompareOp compareOp(DepthFunc f) {
 Result<std::unique_ptr<VulkanPipelines>> VulkanPipelines::create(const VulkanContext& context,
                                                                  ColorTarget target) {
     std::unique_ptr<VulkanPipelines> p(new VulkanPipelines(context, target));
-    if (auto error = p->start()) return *error;
+    if (Result<void> started = p->start(); !started) return started.error();
     return p;
 }
 
-std::optional<Error> VulkanPipelines::start() {
+Result<void> VulkanPipelines::start() {
     VkDevice device = context_.device();
     // D32_SFLOAT, else D24 (at least one of them is a depth attachment, Vulkan 1.1 46.3).
     if (!depthAttachable(context_.physicalDevice(), depthFormat_))
@@ -151,7 +151,7 @@ std::optional<Error> VulkanPipelines::start() {
     Result<VkShaderModule> fs = shaderModule(device, kFixed_frag_spv, sizeof kFixed_frag_spv);
     if (!fs) return fs.error();
     fragment_ = *fs;
-    return std::nullopt;
+    return {};
 }
 
 VulkanPipelines::~VulkanPipelines() {

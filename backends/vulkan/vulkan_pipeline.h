@@ -53,7 +53,7 @@ class VulkanPipelines {
   private:
     VulkanPipelines(const VulkanContext& context, ColorTarget target)
         : context_(context), target_(target) {}
-    std::optional<Error> start();
+    Result<void> start();
 
     const VulkanContext& context_;
     ColorTarget target_;

@@ -5,18 +5,18 @@
 
 namespace shadecheck {
 
-std::optional<Error> VulkanTarget::start(const VulkanContext& context, ColorTarget target) {
+Result<void> VulkanTarget::start(const VulkanContext& context, ColorTarget target) {
     Result<std::unique_ptr<VulkanPipelines>> pipelines = VulkanPipelines::create(context, target);
     if (!pipelines) return pipelines.error();
     pipelines_ = std::move(*pipelines);
     device_ = context.device();
-    return std::nullopt;
+    return {};
 }
 
-std::optional<Error> VulkanTarget::ensure(const VulkanContext& context, std::uint32_t width,
-                                          std::uint32_t height) {
+Result<void> VulkanTarget::ensure(const VulkanContext& context, std::uint32_t width,
+                                  std::uint32_t height) {
     if (framebuffer_ != VK_NULL_HANDLE && color_.width() == width && color_.height() == height)
-        return std::nullopt;
+        return {};
     if (framebuffer_ != VK_NULL_HANDLE) vkDestroyFramebuffer(device_, framebuffer_, nullptr);
     framebuffer_ = VK_NULL_HANDLE;
     const bool keepDepth = keepsDepth();
@@ -57,7 +57,7 @@ std::optional<Error> VulkanTarget::ensure(const VulkanContext& context, std::uin
     info.layers = 1;
     if (VkResult r = vkCreateFramebuffer(device_, &info, nullptr, &framebuffer_); r != VK_SUCCESS)
         return Error{"vkCreateFramebuffer failed: " + vkResultName(r)};
-    return std::nullopt;
+    return {};
 }
 
 void VulkanTarget::recordReadback(VkCommandBuffer cmd) const {

@@ -25,14 +25,13 @@ class VulkanTarget {
     VulkanTarget& operator=(const VulkanTarget&) = delete;
 
     // The pipelines of `target`'s formats, once.
-    std::optional<Error> start(const VulkanContext& context, ColorTarget target);
+    Result<void> start(const VulkanContext& context, ColorTarget target);
     bool started() const { return pipelines_ != nullptr; }
     VulkanPipelines& pipelines() { return *pipelines_; }
     VkFramebuffer framebuffer() const { return framebuffer_; }
 
     // Images, framebuffer and readback buffers of width x height, unless they have that size.
-    std::optional<Error> ensure(const VulkanContext& context, std::uint32_t width,
-                                std::uint32_t height);
+    Result<void> ensure(const VulkanContext& context, std::uint32_t width, std::uint32_t height);
     // After the render pass: color (and depth for the float target) to the readback buffers,
     // tightly packed, and their writes made visible to the host.
     void recordReadback(VkCommandBuffer cmd) const;
