@@ -14,11 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "egl_backend.h"
+#include "gl_driver_fixture.h"
 #include "glsl_path.h"
 #include "image_io.h"
 #include "judge.h"
-#include "osmesa_backend.h"
 #include "raster.h"
 
 namespace shadecheck {
@@ -31,15 +30,9 @@ Case suiteCase(const std::string& id) {
     return c ? std::move(*c) : Case{};
 }
 
-class GlslDriver : public ::testing::TestWithParam<std::string> {
+// The GL backend of the test's driver (gl_driver_fixture.h), judged as `shadecheck run` does.
+class GlslDriver : public gl_test::GlDriver {
   protected:
-    void SetUp() override {
-        auto started =
-            GetParam() == "zink" ? createEglZinkBackend() : createOsmesaBackend(GetParam());
-        ASSERT_TRUE(started.ok()) << started.error().message;
-        backend_ = std::move(started.value());
-    }
-
     // `c` drawn on `path` and judged against the reference's band under the backend's
     // precision profile, as `shadecheck run` judges it; nullopt (with a failure) when the
     // render or the judge fails.
@@ -68,8 +61,6 @@ class GlslDriver : public ::testing::TestWithParam<std::string> {
                                << j->worst.y << ")";
         EXPECT_GT(j->pixels, 0u) << id;
     }
-
-    std::unique_ptr<Backend> backend_;
 };
 
 // Every GL backend has both paths, fixed function first; fixed function vetoes what it cannot
