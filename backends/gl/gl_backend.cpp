@@ -35,32 +35,30 @@ Result<void> GlBackend::draw(const Case& c, const SceneGeometry& geometry, const
     if (Result<void> current = makeCurrent(c.width, c.height); !current) return current;
     if (floatTarget)
         if (Result<void> bound = float_.bind(c.width, c.height); !bound) return bound;
-    Result<void> drawn =
-        path == kGlslPath ? glsl_.draw(c, geometry) : drawFixedFunction(c, geometry);
-    if (!drawn && floatTarget) GlFramebuffer::unbind();
-    return drawn;
+    return path == kGlslPath ? glsl_.draw(c, geometry) : drawFixedFunction(c, geometry);
+}
+
+template <class T>
+Result<T> GlBackend::drawAndRead(const Case& c, const SceneGeometry& geometry,
+                                 const std::string& path, bool floatTarget,
+                                 Result<T> (*read)(int width, int height)) {
+    if (path != kFixedFunctionPath && path != kGlslPath)
+        return Error{unknownPathReason(info_, path)};
+    Result<void> drawn = draw(c, geometry, path, floatTarget);
+    Result<T> image = drawn ? read(c.width, c.height) : Result<T>(drawn.error());
+    if (floatTarget) GlFramebuffer::unbind();
+    if (!image) return Error{info_.name + ": case " + c.id + ": " + image.error().message};
+    return image;
 }
 
 Result<Image> GlBackend::render(const Case& c, const SceneGeometry& geometry,
                                 const std::string& path) {
-    if (path != kFixedFunctionPath && path != kGlslPath)
-        return Error{unknownPathReason(info_, path)};
-    Result<void> drawn = draw(c, geometry, path, false);
-    Result<Image> image = drawn ? readImage8(c.width, c.height) : Result<Image>(drawn.error());
-    if (!image) return Error{info_.name + ": case " + c.id + ": " + image.error().message};
-    return image;
+    return drawAndRead(c, geometry, path, false, readImage8);
 }
 
 Result<FloatReadback> GlBackend::renderFloat(const Case& c, const SceneGeometry& geometry,
                                              const std::string& path) {
-    if (path != kFixedFunctionPath && path != kGlslPath)
-        return Error{unknownPathReason(info_, path)};
-    Result<void> drawn = draw(c, geometry, path, true);
-    Result<FloatReadback> image =
-        drawn ? readFloatImage(c.width, c.height) : Result<FloatReadback>(drawn.error());
-    if (drawn) GlFramebuffer::unbind();
-    if (!image) return Error{info_.name + ": case " + c.id + ": " + image.error().message};
-    return image;
+    return drawAndRead(c, geometry, path, true, readFloatImage);
 }
 
 }  // namespace shadecheck

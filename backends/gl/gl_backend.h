@@ -52,6 +52,11 @@ class GlBackend : public Backend {
     // `path` into what is bound (`floatTarget`: the float target over that buffer).
     Result<void> draw(const Case& c, const SceneGeometry& geometry, const std::string& path,
                       bool floatTarget);
+    // The path checked, the case drawn and read back by `read`, framebuffer 0 bound again
+    // after the float target; an Error names the backend and the case.
+    template <class T>
+    Result<T> drawAndRead(const Case& c, const SceneGeometry& geometry, const std::string& path,
+                          bool floatTarget, Result<T> (*read)(int width, int height));
 
     DrawLimits limits_;  // GL 2.1's minimums until describeContext queries them
     GlslPath glsl_;      // its program lives as long as the context
