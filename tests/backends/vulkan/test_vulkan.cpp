@@ -137,6 +137,37 @@ TEST_F(VulkanTest, TexturedQuadNearest2x2IsExact) {
         }
 }
 
+// A case the device cannot draw as given is an Error naming the backend, the case and the
+// cause, from the check every driver backend shares (drawability.h), with Vulkan's limit
+// names; the next case still renders.
+TEST_F(VulkanTest, MalformedCasesAreErrorsAndTheNextCaseRenders) {
+    const Case c = quadCase(4);
+    const SceneGeometry g = buildGeometry(c);
+    const auto message = [&](const Case& bad, const SceneGeometry& geometry) {
+        Result<Image> image = backend_->render(bad, geometry);
+        return image ? std::string("(rendered)") : image.error().message;
+    };
+    Case huge = c;
+    huge.objects[0].texture = Texture{};
+    huge.objects[0].texture->image.width = huge.objects[0].texture->image.height = 1 << 20;
+    EXPECT_NE(message(huge, g).find("vk-lavapipe: case test.quad: object 0: texture size "
+                                    "1048576x1048576 exceeds maxImageDimension2D"),
+              std::string::npos)
+        << message(huge, g);
+    Case empty = c;
+    empty.objects[0].texture = Texture{};
+    EXPECT_NE(message(empty, g).find("no texels"), std::string::npos) << message(empty, g);
+    SceneGeometry partial = g;
+    partial.draws[0].vertexCount = 4;
+    EXPECT_NE(message(c, partial).find("not whole triangles"), std::string::npos)
+        << message(c, partial);
+    Case lights = c;
+    lights.lights.resize(kMaxLights + 1);
+    EXPECT_NE(message(lights, g).find("more than the shaders' 8"), std::string::npos)
+        << message(lights, g);
+    expectPixel(render(c, g), 1, 1, 255, 255, 255, 255);
+}
+
 // renderFloat: the color as float (not its 8-bit value), depth as window z, row 0 the top.
 TEST_F(VulkanTest, FloatTargetReadsColorAndDepthBack) {
     Case c = quadCase(8);
