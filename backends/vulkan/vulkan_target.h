@@ -6,7 +6,6 @@
 #include <vulkan/vulkan.h>
 
 #include <memory>
-#include <optional>
 
 #include "float_readback.h"
 #include "image.h"
