@@ -1,6 +1,6 @@
 #include "reference_backend.h"
 
-#include "raster.h"
+#include "pipeline.h"
 
 namespace shadecheck {
 

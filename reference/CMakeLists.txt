@@ -9,6 +9,7 @@ add_library(shadecheck_reference STATIC
     image.cpp
     judge.cpp
     perturbation.cpp
+    pipeline.cpp
     precision.cpp
     probe_measure.cpp
     probes.cpp
@@ -16,6 +17,7 @@ add_library(shadecheck_reference STATIC
     fragment.cpp
     vertex_stage.cpp
     exact_unorm.cpp
+    texels.cpp
     texture.cpp
     trace.cpp
     trace_text.cpp

@@ -1,5 +1,7 @@
 #include "band.h"
 
+#include <utility>
+
 namespace shadecheck {
 
 const char* causeName(Cause c) {
@@ -22,6 +24,20 @@ Image BandImage::nominalImage() const {
     Image image(width, height);
     for (std::size_t i = 0; i < nominal.size(); ++i) image.rgba[i] = toUnorm8(nominal[i]);
     return image;
+}
+
+void flipRows(BandImage& b) {
+    for (int y = 0; y < b.height / 2; ++y)
+        for (int x = 0; x < b.width; ++x) {
+            std::size_t p = b.index(x, y), q = b.index(x, b.height - 1 - y);
+            for (int k = 0; k < 4; ++k) {
+                std::swap(b.nominal[p * 4 + k], b.nominal[q * 4 + k]);
+                std::swap(b.lo[p * 4 + k], b.lo[q * 4 + k]);
+                std::swap(b.hi[p * 4 + k], b.hi[q * 4 + k]);
+            }
+            std::swap(b.widest[p], b.widest[q]);
+            std::swap(b.coverageAmbiguous[p], b.coverageAmbiguous[q]);
+        }
 }
 
 }  // namespace shadecheck

@@ -46,4 +46,7 @@ struct BandImage {
     Image nominalImage() const;
 };
 
+// The band image upside down: what a viewport of the other y direction draws.
+void flipRows(BandImage& b);
+
 }  // namespace shadecheck

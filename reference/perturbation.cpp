@@ -8,7 +8,6 @@
 #include <utility>
 #include <vector>
 
-#include "raster.h"
 #include "texture.h"
 
 namespace shadecheck {
@@ -156,7 +155,7 @@ Result<std::string> provokingVertex(Target& t) {
 }
 
 Result<std::string> viewportFlipY(Target& t) {
-    // Applied by renderPerturbedReference, which mirrors the image: here only checked.
+    // Applied by renderPerturbedReference (pipeline.h), which mirrors the image: here only checked.
     const bool* v = std::get_if<bool>(&t.p.value);
     if (!v || !*v) return Error{"'" + t.p.key + "' takes true"};
     return std::string("viewport y flipped (the image upside down)");
@@ -343,28 +342,6 @@ const std::vector<std::pair<std::string, Apply>>& registry() {
     return keys;
 }
 
-bool flipsViewport(const Case& c) {
-    for (const Perturbation& p : c.perturbations)
-        if (p.key == "viewport_flip_y" && std::get_if<bool>(&p.value) && std::get<bool>(p.value))
-            return true;
-    return false;
-}
-
-// The band image upside down: what a viewport of the other y direction draws.
-void flipRows(BandImage& b) {
-    for (int y = 0; y < b.height / 2; ++y)
-        for (int x = 0; x < b.width; ++x) {
-            std::size_t p = b.index(x, y), q = b.index(x, b.height - 1 - y);
-            for (int k = 0; k < 4; ++k) {
-                std::swap(b.nominal[p * 4 + k], b.nominal[q * 4 + k]);
-                std::swap(b.lo[p * 4 + k], b.lo[q * 4 + k]);
-                std::swap(b.hi[p * 4 + k], b.hi[q * 4 + k]);
-            }
-            std::swap(b.widest[p], b.widest[q]);
-            std::swap(b.coverageAmbiguous[p], b.coverageAmbiguous[q]);
-        }
-}
-
 }  // namespace
 
 std::vector<std::string> perturbableKeys() {
@@ -433,13 +410,11 @@ std::string perturbationDescription(const Case& c) {
     return text;
 }
 
-BandImage renderPerturbedReference(const Case& c, const SceneGeometry& geometry,
-                                   const PrecisionProfile& precision) {
-    if (c.perturbations.empty()) return renderReference(c, geometry, precision);
-    BandImage band =
-        renderReference(perturbedReference(c), geometry, perturbedPrecision(c, precision));
-    if (flipsViewport(c)) flipRows(band);
-    return band;
+bool flipsViewport(const Case& c) {
+    for (const Perturbation& p : c.perturbations)
+        if (p.key == "viewport_flip_y" && std::get_if<bool>(&p.value) && std::get<bool>(p.value))
+            return true;
+    return false;
 }
 
 }  // namespace shadecheck

@@ -12,9 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "band.h"
 #include "case.h"
-#include "geometry.h"
 #include "precision.h"
 #include "result.h"
 
@@ -38,10 +36,8 @@ PrecisionProfile perturbedPrecision(const Case& c, const PrecisionProfile& preci
 // What the perturbations change, "; "-separated; "" for a case without any.
 std::string perturbationDescription(const Case& c);
 
-// renderReference (raster.h) of the perturbed case and profile, mirrored top to bottom under
-// viewport_flip_y; the same as renderReference for a case without perturbations. No
-// perturbable key changes the geometry, so the case's own geometry serves.
-BandImage renderPerturbedReference(const Case& c, const SceneGeometry& geometry,
-                                   const PrecisionProfile& precision);
+// Whether the reference is drawn upside down (viewport_flip_y): renderPerturbedReference
+// (pipeline.h) mirrors its band image top to bottom.
+bool flipsViewport(const Case& c);
 
 }  // namespace shadecheck

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <variant>
 
-#include "raster.h"
+#include "pipeline.h"
 
 namespace shadecheck {
 namespace {

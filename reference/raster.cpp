@@ -8,6 +8,8 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "depth_order.h"
+#include "edges.h"
 #include "fragment.h"
 #include "parallel.h"
 #include "vertex_stage.h"
@@ -16,68 +18,7 @@ namespace shadecheck {
 
 namespace {
 
-// A window-space vertex of a triangle being rasterized.
-struct WindowVertex {
-    double x, y, z, invW;
-    const ClipVertex* attributes;
-};
-
-// An edge by its window-space ends, in a canonical order: two triangles of a mesh that
-// share an edge produce the same key, since they project the same float vertices.
-struct EdgeKey {
-    double ax, ay, bx, by;
-    bool operator==(const EdgeKey&) const = default;
-};
-struct EdgeKeyHash {
-    std::size_t operator()(const EdgeKey& k) const {
-        std::size_t h = 0;
-        for (double d : {k.ax, k.ay, k.bx, k.by}) h = h * 1000003u ^ std::hash<double>()(d);
-        return h;
-    }
-};
-EdgeKey edgeKey(const WindowVertex& a, const WindowVertex& b) {
-    if (std::tie(a.x, a.y) < std::tie(b.x, b.y)) return {a.x, a.y, b.x, b.y};
-    return {b.x, b.y, a.x, a.y};
-}
-// Whether a -> b runs in the key's order.
-bool forward(const WindowVertex& a, const WindowVertex& b) {
-    return std::tie(a.x, a.y) < std::tie(b.x, b.y);
-}
-// How often triangles, wound counter-clockwise on screen, run along an edge each way. Only
-// an edge run both ways has its two triangles on opposite sides of it; at a silhouette a
-// front and a back triangle fold onto the same side and run it the same way.
-struct EdgeUse {
-    int forward = 0;
-    int backward = 0;
-    bool sealed() const { return forward > 0 && backward > 0; }
-};
-
 enum class Pass { findSharedEdges, nominal, band };
-
-constexpr double kFar = std::numeric_limits<double>::infinity();
-
-// A fragment's place in the order that decides the visible fragment, for the band: the
-// least key wins. With a depth function that orders depths (LESS, LEQUAL, GREATER, GEQUAL)
-// `order` is the depth (negated for GREATER and GEQUAL) and `tiebreak` the draw order among
-// equal depths (the first drawn wins a strict function, the last a non-strict one); with
-// ALWAYS or the depth test off, the last drawn wins. `exact` marks a depth that is exact: its
-// triangle's window z is constant, so the plane equation (3.5.1) gives that constant.
-struct DepthKey {
-    double order = kFar;
-    double tiebreak = kFar;
-    bool exact = false;
-    bool operator<(const DepthKey& k) const {
-        return order < k.order || (order == k.order && tiebreak < k.tiebreak);
-    }
-    bool operator!=(const DepthKey& k) const { return order != k.order || tiebreak != k.tiebreak; }
-    bool far() const { return order == kFar; }
-};
-
-// EQUAL and NOTEQUAL decide by the depth each earlier fragment left: no order of fragments
-// gives the visible one, so their band is the union of every fragment that may pass.
-bool ordersFragments(const RenderState& r) {
-    return !r.depthTest || (r.depthFunc != DepthFunc::equal && r.depthFunc != DepthFunc::notequal);
-}
 
 // A band of image rows, in GL window coordinates (y up): [begin, end).
 struct Rows {
@@ -196,27 +137,6 @@ class Rasterizer {
         const Vec4d& b = c_.background;
         double v = k == 0 ? b.x : k == 1 ? b.y : k == 2 ? b.z : b.w;
         return static_cast<float>(std::clamp(v, 0.0, 1.0));
-    }
-
-    // The fragment's key in the order that decides the visible fragment (DepthKey).
-    DepthKey key(double depth, bool exact, std::size_t sequence) const {
-        const double n = static_cast<double>(sequence);
-        if (!c_.render.depthTest || c_.render.depthFunc == DepthFunc::always) return {-n, 0.0};
-        const DepthFunc f = c_.render.depthFunc;
-        const bool greater = f == DepthFunc::greater || f == DepthFunc::gequal;
-        const bool strict = f == DepthFunc::less || f == DepthFunc::greater;
-        return {greater ? -depth : depth, strict ? n : -n, exact};
-    }
-
-    // The edge function of a -> b at p: positive on the left, twice the signed area.
-    static double edge(const WindowVertex& a, const WindowVertex& b, double px, double py) {
-        return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
-    }
-    // The tie rule for a center exactly on an edge: an edge owns its pixels if it points up
-    // (or, horizontal, left). A shared edge runs opposite ways in its two triangles, so
-    // exactly one of them draws each pixel on it.
-    static bool ownsEdge(const WindowVertex& a, const WindowVertex& b) {
-        return b.y > a.y || (b.y == a.y && b.x < a.x);
     }
 
     // The fragment's inputs at window barycentrics b: perspective-correct, weighted by
@@ -352,7 +272,7 @@ class Rasterizer {
                 if (c_.render.depthTest && !(depth >= 0.0 && depth <= 1.0)) continue;
                 std::size_t p = band_.index(x, c_.height - 1 - y);
                 auto inputs = [&] { return neighbourhood(v, b, area, x, y, object, front); };
-                const DepthKey k = key(depth, exactDepth, sequence);
+                const DepthKey k = depthKey(c_.render, depth, exactDepth, sequence);
                 const bool traced = trace_ && x == tracedX_ && y == tracedY_;
                 if (pass_ == Pass::nominal) {
                     const bool wrote = nominalFragment(p, depth, k, cov, inputs, object, front);
@@ -492,8 +412,8 @@ namespace {
 
 // The three passes over every primitive; with a trace, the nominal and band passes draw only
 // the traced pixel's row.
-BandImage rasterize(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
-                    const PrecisionProfile& precision, RasterTrace* trace) {
+BandImage drawPasses(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
+                     const PrecisionProfile& precision, RasterTrace* trace) {
     Rasterizer raster(c, stage, precision);
     if (trace) raster.traceAt(trace, trace->x, trace->y);
     // Every primitive in draw order, over the given rows.
@@ -542,10 +462,9 @@ BandImage rasterize(const Case& c, const SceneGeometry& geometry, const VertexSt
 
 }  // namespace
 
-BandImage renderReference(const Case& c, const SceneGeometry& geometry,
-                          const PrecisionProfile& precision) {
-    VertexStage stage = runVertexStage(c, geometry, precision);
-    return rasterize(c, geometry, stage, precision, nullptr);
+BandImage rasterize(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
+                    const PrecisionProfile& precision) {
+    return drawPasses(c, geometry, stage, precision, nullptr);
 }
 
 RasterTrace traceReferencePixel(const Case& c, const SceneGeometry& geometry,
@@ -555,7 +474,7 @@ RasterTrace traceReferencePixel(const Case& c, const SceneGeometry& geometry,
     trace.x = x;
     trace.y = y;
     if (x < 0 || y < 0 || x >= c.width || y >= c.height) return trace;
-    rasterize(c, geometry, stage, precision, &trace);
+    drawPasses(c, geometry, stage, precision, &trace);
     return trace;
 }
 

@@ -1,6 +1,7 @@
-// The reference pipeline: per-vertex lighting, clipping, rasterization at pixel centers,
-// Gouraud or flat interpolation, the depth test, and for every pixel the band of values a
-// conformant implementation with the given precision may produce.
+// Rasterization of the vertex stage's primitives (GL 2.1 section 3.5): coverage at pixel
+// centers with the tie rule and the snapping tolerance, flat or perspective-correct
+// interpolation of the fragment's inputs, the depth test, and the fragment stage's color and
+// band joined per pixel into the band image (pipeline.h runs the whole pipeline).
 #pragma once
 
 #include <array>
@@ -15,8 +16,9 @@
 
 namespace shadecheck {
 
-BandImage renderReference(const Case& c, const SceneGeometry& geometry,
-                          const PrecisionProfile& precision);
+// The band image of the stage's primitives, drawn in the order of geometry's draws.
+BandImage rasterize(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
+                    const PrecisionProfile& precision);
 
 // --- A trace of one pixel (shadecheck explain): what the rasterizer did there.
 
@@ -48,14 +50,14 @@ struct RasterTrace {
     double depthTolerance = 0.0;  // fragments this near in window z both count
     std::vector<TracedFragment> fragments;
     bool backgroundJoins = false;  // nothing surely covers an ambiguous pixel
-    // The pixel as renderReference gives it.
+    // The pixel as rasterize gives it.
     Rgba nominal{}, lo{}, hi{};
     Cause widest = Cause::none;
     bool coverageAmbiguous = false;
 };
 
-// The pixel (x, y), GL window coordinates (y up), of renderReference(c, geometry, precision)
-// with `stage` = runVertexStage(c, geometry, precision): only its row is rasterized.
+// The pixel (x, y), GL window coordinates (y up), of rasterize(c, geometry, stage, precision):
+// only its row is rasterized.
 RasterTrace traceReferencePixel(const Case& c, const SceneGeometry& geometry,
                                 const VertexStage& stage, const PrecisionProfile& precision, int x,
                                 int y);

@@ -1,7 +1,6 @@
-// Texturing as GL 2.1 defines it for one level (no mipmaps): the texel array of a procedural
-// source, wrap modes (section 3.8.7), NEAREST and LINEAR filtering (3.8.8, 3.8.9), the
-// texture environment (3.8.13), and the band of values a conformant implementation may
-// sample given its coordinate error and its filter weight precision.
+// Texturing as GL 2.1 defines it for one level (no mipmaps): wrap modes (section 3.8.7), NEAREST
+// and LINEAR filtering (3.8.8, 3.8.9), the texture environment (3.8.13), and the band of values a
+// conformant implementation may sample given its coordinate error and its filter weight precision.
 //
 // Coordinates are GL's s and t: s = 0 is the left edge of texel column 0, t = 0 the bottom
 // edge of texel row 0 (row 0 of TexelImage is the first row given to glTexImage2D).
@@ -10,30 +9,11 @@
 #include <array>
 #include <cstdint>
 #include <span>
-#include <vector>
 
 #include "case.h"
+#include "texels.h"
 
 namespace shadecheck {
-
-using Rgba = std::array<double, 4>;
-
-// The texels of a procedural source (CheckerImage, GradientImage), tex.width x tex.height, in
-// tex.format (RGB drops alpha). Each channel is an exact rational value (a color component is
-// a double, an exact dyadic rational) converted by toUnorm8Exact (exact_unorm.h): the byte
-// nearest 255 clamp(v, 0, 1), a tie rounded up, decided exactly. A FileImage has no texels to
-// generate (loadTextures in image_io.h reads it): the result is empty, as it is for a size
-// below 1x1.
-//   checker:  texel (i, j) is color0 when floor(i sx / w) + floor(j sy / h) is even;
-//   gradient: bilinear in the exact fractions x = i / (w - 1), y = j / (h - 1) (0 where the
-//             size is 1): ((w-1-i)(h-1-j) bl + i (h-1-j) br + (w-1-i) j tl + i j tr) /
-//             ((w-1)(h-1)).
-TexelImage generateTexels(const Texture& tex);
-
-// Texel (i, j), 0 <= i < width, 0 <= j < height, as byte / 255 (GL 2.1 table 2.9); an RGB
-// texture's alpha is 1 (table 3.20). Outside the image, or an image whose texels do not
-// match its size: (0, 0, 0, 1).
-Rgba texelAt(const TexelImage& image, int i, int j);
 
 // An integer texel coordinate wrapped into [0, size - 1] (GL 2.1 section 3.8.7, in the
 // integer form of Vulkan's "Wrapping Operation"): REPEAT is i mod size, CLAMP_TO_EDGE clamps,
@@ -119,15 +99,5 @@ Rgba textureEnvironment(TextureEnvMode mode, TexelFormat format, const Rgba& fra
 // The result is ambiguous when either input is.
 TexelBand textureEnvironment(TextureEnvMode mode, TexelFormat format, const TexelBand& fragment,
                              const TexelBand& texel);
-
-// The rows of `image` as a client passes them to glTexImage2D under GL_UNPACK_ALIGNMENT =
-// unpackAlignment (GL 2.1 section 3.6.4): each row starts at a multiple of the alignment, so
-// a row of w * channels bytes is followed by padding up to a * ceil(w * channels / a) bytes.
-// The padding bytes are 0xA5, so that a driver reading them as texels shows. An alignment
-// that is not 1, 2, 4 or 8 is taken as 1 (GL itself rejects it with INVALID_VALUE).
-std::vector<std::uint8_t> paddedRows(const TexelImage& image, int unpackAlignment);
-
-// Bytes from the start of one row to the next in paddedRows (the same rule).
-std::size_t paddedRowBytes(const TexelImage& image, int unpackAlignment);
 
 }  // namespace shadecheck

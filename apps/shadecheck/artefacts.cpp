@@ -11,7 +11,7 @@
 #include "analytic.h"
 #include "error_images.h"
 #include "image_io.h"
-#include "raster.h"
+#include "pipeline.h"
 #include "run_folder.h"
 
 namespace shadecheck {

@@ -9,6 +9,7 @@
 #include "image_io.h"
 #include "judge.h"
 #include "perturbation.h"
+#include "pipeline.h"
 #include "trace_text.h"
 
 namespace shadecheck {

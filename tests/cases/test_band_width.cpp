@@ -12,7 +12,7 @@
 #include "case_parser.h"
 #include "geometry.h"
 #include "image_io.h"
-#include "raster.h"
+#include "pipeline.h"
 
 namespace shadecheck {
 namespace {

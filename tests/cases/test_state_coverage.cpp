@@ -16,7 +16,7 @@
 #include "image_io.h"
 #include "judge.h"
 #include "perturbation.h"
-#include "raster.h"
+#include "pipeline.h"
 
 namespace shadecheck {
 namespace {

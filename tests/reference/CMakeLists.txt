@@ -9,18 +9,21 @@ add_executable(test_reference
     test_lighting.cpp
     test_parallel.cpp
     test_perturbation.cpp
+    test_pipeline.cpp
     test_precision.cpp
     test_probe_measure.cpp
     test_raster.cpp
     test_robustness.cpp
     test_exact_unorm.cpp
-    test_procedural_texels.cpp
+    test_texels.cpp
     test_texture.cpp
     test_texture_filtered_value.cpp
     test_trace.cpp
     test_vertex_stage.cpp
     test_analytic.cpp
     test_differential.cpp
+    test_depth_order.cpp
+    test_edges.cpp
 )
 target_link_libraries(test_reference PRIVATE shadecheck_reference glm::glm GTest::gtest_main)
 gtest_discover_tests(test_reference PROPERTIES LABELS unit)

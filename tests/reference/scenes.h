@@ -25,4 +25,22 @@ inline Object quad(Vec2d size, Vec3d at, Vec4d color) {
     return o;
 }
 
+// A lit quad filling the view, a positional light 1 above its center in eye space (the
+// camera looks down -z from z = 2, so the quad is at eye z = -2 and the light at eye z = -1).
+inline Case litQuad() {
+    Case c = orthoCase(8, 8);
+    c.render.lighting = true;
+    c.lightModel.ambient = {0, 0, 0, 1};
+    Light l = Light::defaults(0);
+    l.position = {0, 0, -1, 1};
+    l.specular = {0, 0, 0, 1};
+    l.quadraticAttenuation = 1.0;
+    c.lights.push_back(l);
+    Object o = quad({2, 2}, {0, 0, 0}, {1, 1, 1, 1});
+    o.material.ambient = {0, 0, 0, 1};
+    o.material.diffuse = {0.5, 0.5, 0.5, 1};
+    c.objects.push_back(o);
+    return c;
+}
+
 }  // namespace shadecheck::test

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "analytic.h"
-#include "raster.h"
+#include "pipeline.h"
 
 namespace shadecheck {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "camera.h"
 #include "judge.h"
-#include "raster.h"
+#include "pipeline.h"
 #include "texture.h"
 
 namespace shadecheck {

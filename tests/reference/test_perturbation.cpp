@@ -11,26 +11,7 @@
 namespace shadecheck {
 namespace {
 
-using test::orthoCase;
-using test::quad;
-
-// A lit quad filling the view, a positional light 1 above its center in eye space (the
-// camera looks down -z from z = 2, so the quad is at eye z = -2 and the light at eye z = -1).
-Case litQuad() {
-    Case c = orthoCase(8, 8);
-    c.render.lighting = true;
-    c.lightModel.ambient = {0, 0, 0, 1};
-    Light l = Light::defaults(0);
-    l.position = {0, 0, -1, 1};
-    l.specular = {0, 0, 0, 1};
-    l.quadraticAttenuation = 1.0;
-    c.lights.push_back(l);
-    Object o = quad({2, 2}, {0, 0, 0}, {1, 1, 1, 1});
-    o.material.ambient = {0, 0, 0, 1};
-    o.material.diffuse = {0.5, 0.5, 0.5, 1};
-    c.objects.push_back(o);
-    return c;
-}
+using test::litQuad;
 
 Perturbation number(const std::string& key, double v) {
     return Perturbation{key, v, "t.toml:1:1"};
@@ -98,31 +79,12 @@ TEST(Perturbation, RejectsWhatTheCaseCannotMean) {
     EXPECT_FALSE(fails(number("lights.0.spot_cutoff", 180)));
 }
 
-TEST(Perturbation, ReferenceOfAttenuationAgainstNoneByHand) {
-    // Gouraud: the quad's four corners (+-1, +-1) are all at d^2 = 1 + 1 + 1 = 3 from the
-    // light, with n . l = 1 / sqrt(3), so every pixel has the corners' color. k_c = 1,
-    // k_q = 1: 0.5 / sqrt(3) / (1 + 3); k_q perturbed to 0: 0.5 / sqrt(3).
-    Case c = litQuad();
-    c.lights[0].constantAttenuation = 1.0;
-    c.lights[0].quadraticAttenuation = 1.0;
-    c.expect = Expectation::fail;
-    SceneGeometry g = buildGeometry(c);
-    const double unattenuated = 0.5 / std::sqrt(3.0);
-    BandImage asWritten = renderPerturbedReference(c, g, PrecisionProfile{});
-    c.perturbations = {number("lights.0.quadratic_attenuation", 0)};
-    BandImage perturbed = renderPerturbedReference(c, g, PrecisionProfile{});
-    for (int y : {0, 4, 7})
-        for (int x : {0, 3, 7}) {
-            std::size_t i = asWritten.index(x, y) * 4;
-            EXPECT_NEAR(asWritten.nominal[i], unattenuated / 4.0, 1e-5);
-            EXPECT_NEAR(perturbed.nominal[i], unattenuated, 1e-5);
-        }
-}
-
 TEST(Perturbation, StateKeysChangeTheirStateAndNeedItToMeanSomething) {
     Case c = litQuad();
     PrecisionProfile profile;
-    auto apply = [&](Case& target, Perturbation p) { return applyPerturbation(p, target, profile); };
+    auto apply = [&](Case& target, Perturbation p) {
+        return applyPerturbation(p, target, profile);
+    };
     Perturbation lequal = name("depth_func", "lequal");
     EXPECT_FALSE(apply(c, lequal).ok());  // the depth test is off
     c.render.depthTest = true;
@@ -161,29 +123,14 @@ TEST(Perturbation, UnpackAlignmentRereadsTheClientsRows) {
     t.image = {2, 2, TexelFormat::rgb, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}};
     c.objects[0].texture = t;
     PrecisionProfile profile;
-    Result<std::string> text = applyPerturbation(
-        number("objects.0.texture.unpack_alignment", 4), c, profile);
+    Result<std::string> text =
+        applyPerturbation(number("objects.0.texture.unpack_alignment", 4), c, profile);
     ASSERT_TRUE(text.ok()) << text.error().message;
     EXPECT_EQ(*text, "objects.0.texture.unpack_alignment 1 -> 4");
     EXPECT_EQ(c.objects[0].texture->image.texels,
               (std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6, 9, 10, 11, 12, 0, 0}));
     EXPECT_FALSE(
         applyPerturbation(number("objects.0.texture.unpack_alignment", 3), c, profile).ok());
-}
-
-TEST(Perturbation, ViewportFlipMirrorsTheReferenceTopToBottom) {
-    // An unlit quad over the upper half of the view: flipped, it covers the lower half.
-    Case c = orthoCase(4, 4);
-    c.objects.push_back(quad({2, 1}, {0, 0.5, 0}, {1, 0, 0, 1}));
-    c.expect = Expectation::fail;
-    SceneGeometry g = buildGeometry(c);
-    Image asWritten = renderPerturbedReference(c, g, PrecisionProfile{}).nominalImage();
-    c.perturbations = {Perturbation{"viewport_flip_y", true, "t.toml:1:1"}};
-    Image flipped = renderPerturbedReference(c, g, PrecisionProfile{}).nominalImage();
-    for (int y = 0; y < 4; ++y) {
-        EXPECT_EQ(asWritten.pixel(1, y)[0], y < 2 ? 255 : 0) << y;
-        EXPECT_EQ(flipped.pixel(1, y)[0], y < 2 ? 0 : 255) << y;
-    }
 }
 
 TEST(Parser, ReadsAPerturbTableOfANegativeCase) {

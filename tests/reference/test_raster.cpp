@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "camera.h"
-#include "raster.h"
+#include "pipeline.h"
 
 namespace shadecheck {
 namespace {

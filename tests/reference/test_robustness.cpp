@@ -8,7 +8,7 @@
 
 #include "case_parser.h"
 #include "lighting.h"
-#include "raster.h"
+#include "pipeline.h"
 
 namespace shadecheck {
 namespace {

@@ -416,32 +416,7 @@ TEST(TextureEnvironment, OnBands) {
     EXPECT_TRUE(near(r.hi, {1.0, 0.4, 1.0, 1.0}));
 }
 
-// --- Client memory (GL 2.1 section 3.6.4).
-
-TEST(PaddedRows, RowsStartAtMultiplesOfTheAlignment) {
-    const Texture tex = twoByTwo(TextureFilter::nearest, TextureWrap::repeat);
-    const std::vector<std::uint8_t> four = paddedRows(tex.image, 4);
-    ASSERT_EQ(four.size(), 16u);  // 6 bytes of texels + 2 of padding, two rows
-    EXPECT_EQ(paddedRowBytes(tex.image, 4), 8u);
-    const std::vector<std::uint8_t> row0 = {10, 20, 30, 200, 100, 0};
-    const std::vector<std::uint8_t> row1 = {0, 255, 50, 90, 60, 240};
-    EXPECT_TRUE(std::equal(row0.begin(), row0.end(), four.begin()));
-    EXPECT_TRUE(std::equal(row1.begin(), row1.end(), four.begin() + 8));
-
-    const std::vector<std::uint8_t> one = paddedRows(tex.image, 1);
-    ASSERT_EQ(one.size(), 12u);
-    EXPECT_EQ(paddedRowBytes(tex.image, 1), 6u);
-    EXPECT_TRUE(std::equal(row1.begin(), row1.end(), one.begin() + 6));
-
-    EXPECT_EQ(paddedRowBytes(tex.image, 2), 6u);
-    EXPECT_EQ(paddedRowBytes(tex.image, 8), 8u);
-    Texture wide = makeTexture(3, 1, {kT00, kT10, kT01}, TexelFormat::rgba);
-    EXPECT_EQ(paddedRowBytes(wide.image, 8), 16u);  // 12 -> 16
-    EXPECT_EQ(paddedRowBytes(wide.image, 4), 12u);
-    EXPECT_EQ(paddedRows(wide.image, 8).size(), 16u);
-}
-
-// --- Procedural texels (the values: test_procedural_texels.cpp).
+// --- Procedural texels (the values and the client memory: test_texels.cpp).
 
 TEST(GenerateTexels, FileSourcesAndEmptySizesGiveNoTexels) {
     Texture tex;

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "probe.h"
-#include "raster.h"
+#include "pipeline.h"
 #include "run.h"
 #include "worker.h"
 

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "raster.h"
+#include "pipeline.h"
 #include "results_json.h"
 #include "run.h"
 #include "worker.h"

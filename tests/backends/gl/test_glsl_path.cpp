@@ -19,7 +19,7 @@
 #include "image_io.h"
 #include "judge.h"
 #include "osmesa_backend.h"
-#include "raster.h"
+#include "pipeline.h"
 
 namespace shadecheck {
 namespace {

@@ -1,12 +1,14 @@
-// The procedural texels (checker, gradient) with the suite's one rounding rule (docs/cases.md):
-// each channel is the exact rational value, rounded to the nearest byte of 255 v, a tie up.
-// The expected bytes are worked out by hand here, with the exact value of each double.
+// The texel array (texels.h): the procedural texels (checker, gradient) with the suite's one
+// rounding rule (docs/cases.md), each channel the exact rational value rounded to the nearest
+// byte of 255 v, a tie up (the expected bytes worked out by hand here, with the exact value of
+// each double); a texel's value; the rows as a client passes them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
-#include "texture.h"
+#include "texels.h"
 
 namespace shadecheck {
 namespace {
@@ -132,6 +134,48 @@ TEST(GenerateTexels, TheBlendIsClampedNotTheCorners) {
     EXPECT_EQ(image.texels[0], 255);
     EXPECT_EQ(image.texels[3], 128);  // 0.5 * 255 = 127.5, up
     EXPECT_EQ(image.texels[6], 0);
+}
+
+// --- A texel's value and the client memory (GL 2.1 section 3.6.4).
+
+// 2x2 RGB: row 0 (10, 20, 30) (200, 100, 0), row 1 (0, 255, 50) (90, 60, 240).
+const TexelImage kRgb{2, 2, TexelFormat::rgb, {10, 20, 30, 200, 100, 0, 0, 255, 50, 90, 60, 240}};
+
+TEST(TexelAt, ByteOver255WithTheAlphaOfAnRgbTextureOne) {
+    const Rgba t = texelAt(kRgb, 1, 1);
+    EXPECT_DOUBLE_EQ(t[0], 90.0 / 255);
+    EXPECT_DOUBLE_EQ(t[1], 60.0 / 255);
+    EXPECT_DOUBLE_EQ(t[2], 240.0 / 255);
+    EXPECT_DOUBLE_EQ(t[3], 1.0);
+    EXPECT_EQ(texelAt(kRgb, 2, 0), (Rgba{0.0, 0.0, 0.0, 1.0}));  // outside
+    TexelImage short_ = kRgb;
+    short_.texels.pop_back();  // texels that do not fill the size
+    EXPECT_FALSE(isUsable(short_));
+    EXPECT_EQ(texelAt(short_, 0, 0), (Rgba{0.0, 0.0, 0.0, 1.0}));
+    EXPECT_TRUE(isUsable(kRgb));
+}
+
+TEST(PaddedRows, RowsStartAtMultiplesOfTheAlignment) {
+    const std::vector<std::uint8_t> four = paddedRows(kRgb, 4);
+    ASSERT_EQ(four.size(), 16u);  // 6 bytes of texels + 2 of padding, two rows
+    EXPECT_EQ(paddedRowBytes(kRgb, 4), 8u);
+    const std::vector<std::uint8_t> row0 = {10, 20, 30, 200, 100, 0};
+    const std::vector<std::uint8_t> row1 = {0, 255, 50, 90, 60, 240};
+    EXPECT_TRUE(std::equal(row0.begin(), row0.end(), four.begin()));
+    EXPECT_TRUE(std::equal(row1.begin(), row1.end(), four.begin() + 8));
+    EXPECT_EQ(four[6], 0xA5);  // the padding shows if read as texels
+
+    const std::vector<std::uint8_t> one = paddedRows(kRgb, 1);
+    ASSERT_EQ(one.size(), 12u);
+    EXPECT_EQ(paddedRowBytes(kRgb, 1), 6u);
+    EXPECT_TRUE(std::equal(row1.begin(), row1.end(), one.begin() + 6));
+
+    EXPECT_EQ(paddedRowBytes(kRgb, 2), 6u);
+    EXPECT_EQ(paddedRowBytes(kRgb, 8), 8u);
+    const TexelImage wide{3, 1, TexelFormat::rgba, std::vector<std::uint8_t>(12, 7)};
+    EXPECT_EQ(paddedRowBytes(wide, 8), 16u);  // 12 -> 16
+    EXPECT_EQ(paddedRowBytes(wide, 4), 12u);
+    EXPECT_EQ(paddedRows(wide, 8).size(), 16u);
 }
 
 }  // namespace
