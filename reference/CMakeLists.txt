@@ -14,6 +14,7 @@ add_library(shadecheck_reference STATIC
     probe_measure.cpp
     probes.cpp
     raster.cpp
+    shade.cpp
     fragment.cpp
     vertex_stage.cpp
     exact_unorm.cpp

@@ -102,10 +102,6 @@ Rgba colorSum(const Rgba& primary, const Rgba& secondary) {
     return r;
 }
 
-Rgba channels(const ShadeChannels& s, int first, double alpha) {
-    return {s[first], s[first + 1], s[first + 2], first == 0 ? s[3] : alpha};
-}
-
 // The shading normal from a normal map (lecture section 8): the texel's RGB as a
 // tangent-space normal (2 c - 1), in the frame of the interpolated normal N and the
 // triangle's tangent T made orthogonal to it (Gram-Schmidt), B' = N x T' with the
@@ -128,104 +124,180 @@ const Texture* normalMapOf(const Object& o) {
     return o.normalMap && !o.normalMap->image.texels.empty() ? &*o.normalMap : nullptr;
 }
 
+// --- What differs between the nominal value (double) and the band (Interval): how each
+// input is known. The stage itself (FragmentStage::evaluate) is written once for both.
+
+// Where the fragment is and how far an implementation's inputs may be from it.
+struct Neighbourhood {
+    const FragmentInputs &f, &fx, &fy;  // at the center, one pixel right, one pixel up
+    double positionError;               // pixels a vertex may move
+    const PrecisionProfile& precision;
+};
+
+// The rounding allowance the lighting equation takes: none for the nominal value.
+template <class T>
+double epsilon(const PrecisionProfile& p);
+template <>
+double epsilon<double>(const PrecisionProfile&) {
+    return 0.0;
+}
+template <>
+double epsilon<Interval>(const PrecisionProfile& p) {
+    return p.relativeError;
+}
+
+// Channel k of the interpolated vertex color. Its band is the vertex bands, interpolated,
+// widened by the value's screen gradient times the snapping distance.
+template <class T>
+T shadeInput(const Neighbourhood& n, int k);
+template <>
+double shadeInput<double>(const Neighbourhood& n, int k) {
+    return n.f.shade[k].value;
+}
+template <>
+Interval shadeInput<Interval>(const Neighbourhood& n, int k) {
+    const double s =
+        slope(n.f.shade[k].value, n.fx.shade[k].value, n.fy.shade[k].value) * n.positionError;
+    return {std::clamp(n.f.shade[k].band.lo - s, 0.0, 1.0),
+            std::clamp(n.f.shade[k].band.hi + s, 0.0, 1.0), 0.0};
+}
+
+// An interpolated eye-space vector: for the band it moves with the snapped vertices, and is
+// rounded like an input.
+template <class T>
+Vec3<T> eyeInput(const Neighbourhood& n, Vec3d FragmentInputs::*v);
+template <>
+Vec3d eyeInput<double>(const Neighbourhood& n, Vec3d FragmentInputs::*v) {
+    return n.f.*v;
+}
+template <>
+Vec3<Interval> eyeInput<Interval>(const Neighbourhood& n, Vec3d FragmentInputs::*v) {
+    return uncertain(n.f.*v, n.fx.*v, n.fy.*v, n.positionError, n.precision.relativeError);
+}
+
+// A texture's sample at the fragment: nominal, or the band (then `ambiguous` learns whether
+// other texels may be taken); `trace` records it.
+template <class T>
+Color<T> sample(const Texture& t, const Neighbourhood& n, std::optional<TextureTrace>* trace,
+                bool& ambiguous);
+template <>
+Rgba sample<double>(const Texture& t, const Neighbourhood& n, std::optional<TextureTrace>* trace,
+                    bool&) {
+    return textureSample(t, n.f, n.fx, n.fy, trace);
+}
+template <>
+Color<Interval> sample<Interval>(const Texture& t, const Neighbourhood& n,
+                                 std::optional<TextureTrace>* trace, bool& ambiguous) {
+    TexelBand b = textureBand(t, n.f, n.fx, n.fy, n.positionError, n.precision, trace);
+    ambiguous = ambiguous || b.ambiguous;
+    Color<Interval> c;
+    for (int ch = 0; ch < 4; ++ch) c[ch] = {b.lo[ch], b.hi[ch], n.precision.relativeError};
+    return c;
+}
+
+// A normal map's texel component c in [0, 1] as a tangent-space coordinate, 2 c - 1.
+double signedComponent(double c) {
+    return 2 * c - 1;
+}
+Interval signedComponent(const Interval& c) {
+    return {signedComponent(c.lo), signedComponent(c.hi), c.eps};
+}
+
+// f(a, b) for a function of two colors that rises with every channel of each (the texture
+// environment, the color sum: all values are >= 0): on bands, its value at the lower ends
+// and at the upper ends.
+template <class F>
+Rgba rising(F f, const Rgba& a, const Rgba& b) {
+    return f(a, b);
+}
+template <class F>
+Color<Interval> rising(F f, const Color<Interval>& a, const Color<Interval>& b) {
+    Rgba aLo, aHi, bLo, bHi;
+    for (int ch = 0; ch < 4; ++ch)
+        aLo[ch] = a[ch].lo, aHi[ch] = a[ch].hi, bLo[ch] = b[ch].lo, bHi[ch] = b[ch].hi;
+    const Rgba lo = f(aLo, bLo), hi = f(aHi, bHi);
+    Color<Interval> r;
+    for (int ch = 0; ch < 4; ++ch) r[ch] = {lo[ch], hi[ch], 0.0};
+    return r;
+}
+
+template <class T>
+FragmentStages<T>& stagesOf(FragmentTrace& t);
+template <>
+FragmentStages<double>& stagesOf<double>(FragmentTrace& t) {
+    return t.nominal;
+}
+template <>
+FragmentStages<Interval>& stagesOf<Interval>(FragmentTrace& t) {
+    return t.band;
+}
+
 }  // namespace
 
 FragmentStage::FragmentStage(const Case& c, const std::vector<EyeSpaceLight>& lights,
                              const PrecisionProfile& precision)
     : c_(c), lights_(lights), precision_(precision), options_(LightingOptions::of(c.render)) {}
 
+template <class T>
+Color<T> FragmentStage::evaluate(const Object& o, bool front, const FragmentInputs& f,
+                                 const FragmentInputs& fx, const FragmentInputs& fy,
+                                 double positionError, FragmentTrace* trace,
+                                 bool& textureAmbiguous) const {
+    const Neighbourhood at{f, fx, fy, positionError, precision_};
+    FragmentStages<T>* stages = trace ? &stagesOf<T>(*trace) : nullptr;
+    Color<T> primary, secondary;
+    if (c_.render.lighting && c_.render.shadeModel == ShadeModel::phong) {
+        // Phong shading: the interpolated normal, renormalized, lit at the pixel; for the
+        // band, position and normal move with the snapped vertices and the whole interval
+        // is lit.
+        const Material& m = front || !o.backMaterial ? o.material : *o.backMaterial;
+        const Vec3<T> p = eyeInput<T>(at, &FragmentInputs::pEye);
+        Vec3<T> n = unit(eyeInput<T>(at, &FragmentInputs::nEye)) * T(front ? 1.0 : -1.0);
+        if (const Texture* map = normalMapOf(o)) {
+            Color<T> c = sample<T>(*map, at, trace ? &trace->normalMap : nullptr, textureAmbiguous);
+            n = mappedNormal(
+                n, f.tangent, f.bitangent,
+                Vec3<T>{signedComponent(c[0]), signedComponent(c[1]), signedComponent(c[2])});
+        }
+        VertexColor<T> lit = lightVertex<T>(m, c_.lightModel, lights_, p, n, epsilon<T>(precision_),
+                                            options_, stages ? &stages->lighting : nullptr);
+        primary = {lit.primary.x, lit.primary.y, lit.primary.z, lit.alpha};
+        secondary = {lit.secondary.x, lit.secondary.y, lit.secondary.z, T(1.0)};
+        if (trace) trace->phong = true, stages->position = p, stages->normal = n;
+    } else {
+        // Gouraud or flat: the interpolated vertex color.
+        primary = {shadeInput<T>(at, 0), shadeInput<T>(at, 1), shadeInput<T>(at, 2),
+                   shadeInput<T>(at, 3)};
+        secondary = {shadeInput<T>(at, 4), shadeInput<T>(at, 5), shadeInput<T>(at, 6), T(1.0)};
+    }
+    if (stages) stages->primary = primary, stages->secondary = secondary;
+    if (const Texture* t = textureOf(o)) {
+        Color<T> texel = sample<T>(*t, at, trace ? &trace->texture : nullptr, textureAmbiguous);
+        primary = rising(
+            [t](const Rgba& cf, const Rgba& ct) {
+                return textureEnvironment(t->envMode, t->format, cf, ct);
+            },
+            primary, texel);
+    }
+    Color<T> sum = rising(colorSum, primary, secondary);
+    if (stages) stages->textured = primary, stages->sum = sum;
+    return sum;
+}
+
 Rgba FragmentStage::nominal(const Object& o, bool front, const FragmentInputs& f,
                             const FragmentInputs& fx, const FragmentInputs& fy,
                             FragmentTrace* trace) const {
-    Rgba primary = channels(f.shade.nominal, 0, 1.0);
-    Rgba secondary = channels(f.shade.nominal, 4, 1.0);
-    if (c_.render.lighting && c_.render.shadeModel == ShadeModel::phong) {
-        // Phong shading: the interpolated normal, renormalized, lit at the pixel.
-        const Material& m = front || !o.backMaterial ? o.material : *o.backMaterial;
-        Vec3d n = unit(f.nEye) * (front ? 1.0 : -1.0);
-        if (const Texture* map = normalMapOf(o)) {
-            Rgba c = textureSample(*map, f, fx, fy, trace ? &trace->normalMap : nullptr);
-            n = mappedNormal(n, f.tangent, f.bitangent,
-                             Vec3d{2 * c[0] - 1, 2 * c[1] - 1, 2 * c[2] - 1});
-        }
-        VertexColor<double> lit = lightVertex<double>(m, c_.lightModel, lights_, f.pEye, n, 0.0,
-                                                      options_, trace ? &trace->lighting : nullptr);
-        primary = {lit.primary.x, lit.primary.y, lit.primary.z, lit.alpha};
-        secondary = {lit.secondary.x, lit.secondary.y, lit.secondary.z, 1.0};
-        if (trace) trace->phong = true, trace->normal = n;
-    }
-    if (trace) trace->primary = primary, trace->secondary = secondary;
-    if (const Texture* t = textureOf(o)) {
-        Rgba texel = textureSample(*t, f, fx, fy, trace ? &trace->texture : nullptr);
-        primary = textureEnvironment(t->envMode, t->format, primary, texel);
-    }
-    Rgba sum = colorSum(primary, secondary);
-    if (trace) trace->textured = primary, trace->sum = sum;
-    return sum;
+    bool ambiguous = false;
+    return evaluate<double>(o, front, f, fx, fy, 0.0, trace, ambiguous);
 }
 
 FragmentBand FragmentStage::band(const Object& o, bool front, const FragmentInputs& f,
                                  const FragmentInputs& fx, const FragmentInputs& fy,
                                  double positionError, FragmentTrace* trace) const {
-    const double eps = precision_.relativeError;
-    Rgba priLo, priHi, secLo, secHi;
-    bool textureAmbiguous = false;
-    if (c_.render.lighting && c_.render.shadeModel == ShadeModel::phong) {
-        // The interpolated position and normal move with the snapped vertices; light the
-        // whole interval.
-        const Material& m = front || !o.backMaterial ? o.material : *o.backMaterial;
-        Vec3<Interval> p = uncertain(f.pEye, fx.pEye, fy.pEye, positionError, eps);
-        Vec3<Interval> n = unit(uncertain(f.nEye, fx.nEye, fy.nEye, positionError, eps)) *
-                           Interval(front ? 1.0 : -1.0);
-        if (const Texture* map = normalMapOf(o)) {
-            TexelBand c = textureBand(*map, f, fx, fy, positionError, precision_,
-                                      trace ? &trace->normalMap : nullptr);
-            auto component = [&](int k) { return Interval(2 * c.lo[k] - 1, 2 * c.hi[k] - 1, eps); };
-            n = mappedNormal(n, f.tangent, f.bitangent,
-                             Vec3<Interval>{component(0), component(1), component(2)});
-            textureAmbiguous = c.ambiguous;
-        }
-        VertexColor<Interval> lit = lightVertex<Interval>(
-            m, c_.lightModel, lights_, p, n, eps, options_, trace ? &trace->lightingBand : nullptr);
-        if (trace) trace->positionBand = p, trace->normalBand = n;
-        const Interval pri[4] = {lit.primary.x, lit.primary.y, lit.primary.z, lit.alpha};
-        const Interval sec[3] = {lit.secondary.x, lit.secondary.y, lit.secondary.z};
-        for (int ch = 0; ch < 4; ++ch) priLo[ch] = pri[ch].lo, priHi[ch] = pri[ch].hi;
-        for (int ch = 0; ch < 3; ++ch) secLo[ch] = sec[ch].lo, secHi[ch] = sec[ch].hi;
-    } else {
-        // Gouraud: the vertex bands, interpolated, widened by the screen gradient.
-        for (int k = 0; k < kShadeChannels; ++k) {
-            double s =
-                slope(f.shade.nominal[k], fx.shade.nominal[k], fy.shade.nominal[k]) * positionError;
-            double lo = std::clamp(f.shade.lo[k] - s, 0.0, 1.0),
-                   hi = std::clamp(f.shade.hi[k] + s, 0.0, 1.0);
-            if (k < 4)
-                priLo[k] = lo, priHi[k] = hi;
-            else
-                secLo[k - 4] = lo, secHi[k - 4] = hi;
-        }
-    }
-    secLo[3] = secHi[3] = 1.0;
-    if (trace) {
-        trace->primaryLo = priLo, trace->primaryHi = priHi;
-        trace->secondaryLo = secLo, trace->secondaryHi = secHi;
-    }
     FragmentBand out;
-    out.textureAmbiguous = textureAmbiguous;
-    if (const Texture* t = textureOf(o)) {
-        TexelBand texel = textureBand(*t, f, fx, fy, positionError, precision_,
-                                      trace ? &trace->texture : nullptr);
-        out.textureAmbiguous = out.textureAmbiguous || texel.ambiguous;
-        // All values are >= 0, so the environment is monotone in each input.
-        priLo = textureEnvironment(t->envMode, t->format, priLo, texel.lo);
-        priHi = textureEnvironment(t->envMode, t->format, priHi, texel.hi);
-    }
-    out.lo = colorSum(priLo, secLo);
-    out.hi = colorSum(priHi, secHi);
-    if (trace) {
-        trace->texturedLo = priLo, trace->texturedHi = priHi;
-        trace->sumLo = out.lo, trace->sumHi = out.hi;
-    }
+    Color<Interval> sum =
+        evaluate<Interval>(o, front, f, fx, fy, positionError, trace, out.textureAmbiguous);
+    for (int ch = 0; ch < 4; ++ch) out.lo[ch] = sum[ch].lo, out.hi[ch] = sum[ch].hi;
     return out;
 }
 

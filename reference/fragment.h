@@ -10,6 +10,7 @@
 
 #include "lighting.h"
 #include "precision.h"
+#include "shade.h"
 #include "texture.h"
 #include "vertex_stage.h"
 
@@ -44,21 +45,25 @@ struct TextureTrace {
     TexelBand band;                     // sampleTextureBand
 };
 
-// What FragmentStage computed, stage by stage (nominal, and the band where `band` filled it).
-struct FragmentTrace {
+// What one evaluation of the fragment stage computed, stage by stage, in the scalar T.
+template <class T>
+struct FragmentStages {
     // The shading input: the interpolated vertex color, or Phong's per-pixel lighting.
-    Rgba primary{}, secondary{};
-    Rgba primaryLo{}, primaryHi{}, secondaryLo{}, secondaryHi{};
+    Color<T> primary{}, secondary{};
+    Vec3<T> position{};  // phong: the eye position
+    Vec3<T> normal{};    // phong: the shading normal (renormalized, mapped)
+    LightingTrace<T> lighting;
+    Color<T> textured{};  // after the texture environment (3.8.13)
+    Color<T> sum{};       // after the color sum (3.9)
+};
+
+// What FragmentStage computed: nominal, and the band where `band` filled it.
+struct FragmentTrace {
     bool phong = false;
-    Vec3d normal;                   // phong: the shading normal (renormalized, mapped)
-    Vec3<Interval> normalBand{};    // phong: its band
-    Vec3<Interval> positionBand{};  // phong: the eye position's band
-    LightingTrace<double> lighting;
-    LightingTrace<Interval> lightingBand;
+    FragmentStages<double> nominal;
+    FragmentStages<Interval> band;
     std::optional<TextureTrace> normalMap;
     std::optional<TextureTrace> texture;
-    Rgba textured{}, texturedLo{}, texturedHi{};  // after the texture environment (3.8.13)
-    Rgba sum{}, sumLo{}, sumHi{};                 // after the color sum (3.9)
 };
 
 class FragmentStage {
@@ -77,6 +82,12 @@ class FragmentStage {
                       FragmentTrace* trace = nullptr) const;
 
   private:
+    // The stage once, for T = double (the nominal value) and T = Interval (the band).
+    template <class T>
+    Color<T> evaluate(const Object& o, bool front, const FragmentInputs& f,
+                      const FragmentInputs& fx, const FragmentInputs& fy, double positionError,
+                      FragmentTrace* trace, bool& textureAmbiguous) const;
+
     const Case& c_;
     const std::vector<EyeSpaceLight>& lights_;
     PrecisionProfile precision_;

@@ -153,11 +153,7 @@ class Rasterizer {
         for (int i = 0; i < 3; ++i) {
             const ClipVertex& a = *v[i].attributes;
             const Shade& s = front ? a.front : a.back;
-            for (int k = 0; k < kShadeChannels; ++k) {
-                f.shade.nominal[k] += w[i] * s.nominal[k];
-                f.shade.lo[k] += w[i] * s.lo[k];
-                f.shade.hi[k] += w[i] * s.hi[k];
-            }
+            addWeighted(f.shade, s, w[i]);
             f.pEye += a.pEye * w[i];
             f.nEye += a.nEye * w[i];
             f.texcoord.x += tw[i] * a.texcoord.x;

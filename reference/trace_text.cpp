@@ -60,6 +60,18 @@ std::string rgba(const Rgba& n, const Rgba& lo, const Rgba& hi, int count = 4) {
         s += std::string(ch ? "  " : "") + kChannels[ch] + " " + channel(n[ch], lo[ch], hi[ch]);
     return s;
 }
+std::string rgba(const Rgba& n, const Color<Interval>& band, int count = 4) {
+    Rgba lo{}, hi{};
+    for (int ch = 0; ch < 4; ++ch) lo[ch] = band[ch].lo, hi[ch] = band[ch].hi;
+    return rgba(n, lo, hi, count);
+}
+// `count` channels of a shade from channel `first`.
+std::string shade(const Shade& v, int first, int count = 4) {
+    Rgba n{}, lo{}, hi{};
+    for (int ch = 0; ch < count; ++ch)
+        n[ch] = v[first + ch].value, lo[ch] = v[first + ch].band.lo, hi[ch] = v[first + ch].band.hi;
+    return rgba(n, lo, hi, count);
+}
 
 const char* shapeName(const Shape& s) {
     if (std::holds_alternative<Torus>(s)) return "torus";
@@ -167,19 +179,11 @@ void vertexLines(std::string& out, const FragmentExplanation& e, const PixelTrac
             (flat && k == e.provoking ? " (provoking, 2.14.7: its color is the triangle's)" : "") +
             ": eye position " + vec(v.eye.p) + ", normal " + vec(v.eye.n) + "\n";
         if (v.lit) lightingLines(out, "      ", v.terms, v.termsBand, c);
-        Rgba n, lo, hi;
-        for (int ch = 0; ch < 4; ++ch)
-            n[ch] = v.shade.nominal[ch], lo[ch] = v.shade.lo[ch], hi[ch] = v.shade.hi[ch];
         out += std::string(v.lit ? "      c_pri (clamped, 2.14.6)        "
                                  : "      color                          ") +
-               rgba(n, lo, hi) + "\n";
-        if (c.lightModel.colorControl == ColorControl::separateSpecular) {
-            Rgba sn{}, sl{}, sh{};
-            for (int ch = 0; ch < 3; ++ch)
-                sn[ch] = v.shade.nominal[4 + ch], sl[ch] = v.shade.lo[4 + ch],
-                sh[ch] = v.shade.hi[4 + ch];
-            out += "      c_sec (separate specular)      " + rgba(sn, sl, sh, 3) + "\n";
-        }
+               shade(v.shade, 0) + "\n";
+        if (c.lightModel.colorControl == ColorControl::separateSpecular)
+            out += "      c_sec (separate specular)      " + shade(v.shade, 4, 3) + "\n";
     }
 }
 
@@ -215,26 +219,25 @@ void fragmentLines(std::string& out, const FragmentExplanation& e, const PixelTr
     if (s.phong) {
         out += std::string("  Phong shading (per fragment, 2.14.1 at the pixel), ") +
                (e.raster.front ? "front" : "back") + " material:\n";
-        out += "    eye position " + vec(e.raster.f.pEye) + " " + interval(s.positionBand.x) + " " +
-               interval(s.positionBand.y) + " " + interval(s.positionBand.z) + "\n";
+        out += "    eye position " + vec(e.raster.f.pEye) + " " + interval(s.band.position.x) +
+               " " + interval(s.band.position.y) + " " + interval(s.band.position.z) + "\n";
         out += "    interpolated normal " + vec(e.raster.f.nEye) + ", shading normal " +
-               vec(s.normal) + " " + interval(s.normalBand.x) + " " + interval(s.normalBand.y) +
-               " " + interval(s.normalBand.z) + "\n";
+               vec(s.nominal.normal) + " " + interval(s.band.normal.x) + " " +
+               interval(s.band.normal.y) + " " + interval(s.band.normal.z) + "\n";
         if (s.normalMap && o.normalMap) {
             textureLines(out, "Normal map (n = 2c - 1 in the tangent frame)", *s.normalMap,
                          *o.normalMap);
         }
-        lightingLines(out, "    ", s.lighting, s.lightingBand, c);
+        lightingLines(out, "    ", s.nominal.lighting, s.band.lighting, c);
     } else {
         out += std::string("  Interpolated color (") + shadeModelName(c.render.shadeModel) +
                ", equation 3.8; the band widened by the color's screen gradient times the " +
                "snapping distance):\n";
     }
-    out +=
-        "    primary                          " + rgba(s.primary, s.primaryLo, s.primaryHi) + "\n";
+    out += "    primary                          " + rgba(s.nominal.primary, s.band.primary) + "\n";
     if (c.lightModel.colorControl == ColorControl::separateSpecular)
         out += "    secondary                        " +
-               rgba(s.secondary, s.secondaryLo, s.secondaryHi, 3) + "\n";
+               rgba(s.nominal.secondary, s.band.secondary, 3) + "\n";
     if (s.texture && o.texture) {
         textureLines(out, "Texture", *s.texture, *o.texture);
         const bool modulate = o.texture->envMode == TextureEnvMode::modulate;
@@ -243,11 +246,11 @@ void fragmentLines(std::string& out, const FragmentExplanation& e, const PixelTr
                (o.texture->format == TexelFormat::rgba ? (modulate ? ", A = Af At" : ", A = At")
                                                        : ", A = Af (RGB texture)") +
                "\n    primary                          " +
-               rgba(s.textured, s.texturedLo, s.texturedHi) + "\n";
+               rgba(s.nominal.textured, s.band.textured) + "\n";
     }
     out +=
         "  Color sum (3.9): primary + secondary, clamped\n    color                            " +
-        rgba(s.sum, s.sumLo, s.sumHi) + "\n";
+        rgba(s.nominal.sum, s.band.sum) + "\n";
 }
 
 }  // namespace
@@ -305,7 +308,7 @@ std::string traceText(const PixelTrace& trace, const DriverSample* driver) {
         fragmentLines(out, e, trace);
         if (e.raster.visible)
             out += "  band of this fragment             " +
-                   rgba(e.stages.sum, e.raster.band.lo, e.raster.band.hi) + "\n";
+                   rgba(e.stages.nominal.sum, e.raster.band.lo, e.raster.band.hi) + "\n";
     }
 
     const RasterTrace& r = trace.raster;

@@ -8,36 +8,10 @@ namespace shadecheck {
 
 namespace {
 
-Shade lerp(const Shade& a, const Shade& b, double t) {
-    Shade r;
-    for (int k = 0; k < kShadeChannels; ++k) {
-        r.nominal[k] = a.nominal[k] + t * (b.nominal[k] - a.nominal[k]);
-        r.lo[k] = a.lo[k] + t * (b.lo[k] - a.lo[k]);
-        r.hi[k] = a.hi[k] + t * (b.hi[k] - a.hi[k]);
-    }
-    return r;
-}
-
-Shade shadeFrom(const VertexColor<double>& nominal, const VertexColor<Interval>& band) {
-    Shade s;
-    s.nominal = {nominal.primary.x,   nominal.primary.y,   nominal.primary.z,  nominal.alpha,
-                 nominal.secondary.x, nominal.secondary.y, nominal.secondary.z};
-    const Interval b[kShadeChannels] = {band.primary.x,  band.primary.y,   band.primary.z,
-                                        band.alpha,      band.secondary.x, band.secondary.y,
-                                        band.secondary.z};
-    for (int k = 0; k < kShadeChannels; ++k) {
-        s.lo[k] = std::min(b[k].lo, s.nominal[k]);
-        s.hi[k] = std::max(b[k].hi, s.nominal[k]);
-    }
-    return s;
-}
-
 Shade unlitShade(const Vertex& v) {
-    Shade s;
-    for (int k = 0; k < 4; ++k)
-        s.nominal[k] = std::clamp(static_cast<double>(v.color[k]), 0.0, 1.0);
-    s.lo = s.hi = s.nominal;
-    return s;
+    Color<double> c;
+    for (int k = 0; k < 4; ++k) c[k] = std::clamp(static_cast<double>(v.color[k]), 0.0, 1.0);
+    return exactShade(c);
 }
 
 // The modelview applied to a float input, in the scalar T: for Interval each matrix entry

@@ -11,16 +11,9 @@
 #include "geometry.h"
 #include "lighting.h"
 #include "precision.h"
+#include "shade.h"
 
 namespace shadecheck {
-
-constexpr int kShadeChannels = 7;  // primary RGBA, secondary RGB
-using ShadeChannels = std::array<double, kShadeChannels>;
-
-// A color with its band, for one face.
-struct Shade {
-    ShadeChannels nominal{}, lo{}, hi{};
-};
 
 struct ClipVertex {
     Vec4d clip;

@@ -14,6 +14,7 @@ add_executable(test_reference
     test_probe_measure.cpp
     test_raster.cpp
     test_robustness.cpp
+    test_shade.cpp
     test_exact_unorm.cpp
     test_texels.cpp
     test_texture.cpp

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "raster.h"
+#include "pipeline.h"
 #include "texture.h"
 #include "trace.h"
 #include "trace_text.h"
@@ -85,13 +85,13 @@ TEST(Trace, LitFlatTriangleTermByTerm) {
         EXPECT_NEAR(n.diffuse.y, 0.2, 1e-12);
         EXPECT_NEAR(n.specular.x, 0.0, 0.0);  // s_cm is 0 by default
         for (int ch = 0; ch < 3; ++ch) {
-            EXPECT_NEAR(v.shade.nominal[ch], expected[ch], 1e-12);
-            EXPECT_LE(v.shade.lo[ch], expected[ch]);
-            EXPECT_GE(v.shade.hi[ch], expected[ch]);
+            EXPECT_NEAR(v.shade[ch].value, expected[ch], 1e-12);
+            EXPECT_LE(v.shade[ch].band.lo, expected[ch]);
+            EXPECT_GE(v.shade[ch].band.hi, expected[ch]);
         }
     }
     for (int ch = 0; ch < 3; ++ch) {
-        EXPECT_NEAR(f.stages.sum[ch], expected[ch], 1e-12);
+        EXPECT_NEAR(f.stages.nominal.sum[ch], expected[ch], 1e-12);
         EXPECT_NEAR(t.raster.nominal[ch], expected[ch], 1e-6);  // stored as float
         EXPECT_LE(t.raster.lo[ch], expected[ch]);
         EXPECT_GE(t.raster.hi[ch], expected[ch]);
@@ -153,7 +153,7 @@ TEST(Trace, TexturedQuadLinearTexelsAndWeights) {
         EXPECT_NEAR(tr.value[ch], expected[ch], 1e-12);
         EXPECT_LE(tr.band.lo[ch], expected[ch]);
         EXPECT_GE(tr.band.hi[ch], expected[ch]);
-        EXPECT_NEAR(s.textured[ch], expected[ch], 1e-12);  // MODULATE by white
+        EXPECT_NEAR(s.nominal.textured[ch], expected[ch], 1e-12);  // MODULATE by white
         EXPECT_NEAR(t.raster.nominal[ch], expected[ch], 1e-6);
     }
 }
@@ -186,9 +186,9 @@ TEST(Trace, SpotlightFactorAtEachVertex) {
         EXPECT_TRUE(contains(v.termsBand.lights[0].spot, cosine * cosine));
         EXPECT_NEAR(n.nDotL, cosine, 1e-6);
         EXPECT_NEAR(n.attenuation, 1.0, 0.0);
-        EXPECT_NEAR(v.shade.nominal[0], expected, 1e-6);
+        EXPECT_NEAR(v.shade[0].value, expected, 1e-6);
     }
-    EXPECT_NEAR(t.fragments[0].stages.sum[0], expected, 1e-6);
+    EXPECT_NEAR(t.fragments[0].stages.nominal.sum[0], expected, 1e-6);
     // The text names the stages by the specification's sections.
     std::string text = traceText(t, nullptr);
     for (const char* s : {"(2.4)", "(2.5)", "(3.5.1)", "equation 3.8", "(3.9)", "cutoff 45"})
