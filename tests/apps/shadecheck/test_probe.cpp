@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "probe.h"
 #include "pipeline.h"
+#include "probe.h"
 #include "run.h"
 #include "worker.h"
 
