@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "texture.h"
+#include "texels.h"
 
 namespace shadecheck {
 
