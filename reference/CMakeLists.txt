@@ -9,13 +9,16 @@ add_library(shadecheck_reference STATIC
     image.cpp
     judge.cpp
     perturbation.cpp
+    pipeline.cpp
     precision.cpp
     probe_measure.cpp
     probes.cpp
     raster.cpp
+    shade.cpp
     fragment.cpp
     vertex_stage.cpp
     exact_unorm.cpp
+    texels.cpp
     texture.cpp
     trace.cpp
     trace_text.cpp

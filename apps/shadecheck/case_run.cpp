@@ -10,7 +10,7 @@
 #include "parallel.h"
 #include "perturbation.h"
 #include "progress.h"
-#include "raster.h"
+#include "pipeline.h"
 #include "trace_text.h"
 
 namespace shadecheck {

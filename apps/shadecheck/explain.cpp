@@ -9,6 +9,7 @@
 #include "case_parser.h"
 #include "judge.h"
 #include "perturbation.h"
+#include "pipeline.h"
 #include "trace_text.h"
 
 namespace shadecheck {

@@ -12,7 +12,7 @@
 #include "case_loader.h"
 #include "case_parser.h"
 #include "geometry.h"
-#include "raster.h"
+#include "pipeline.h"
 
 namespace shadecheck {
 namespace {

@@ -10,7 +10,7 @@
 #include <set>
 
 #include "case_parser.h"
-#include "raster.h"
+#include "pipeline.h"
 #include "run_fixture.h"
 
 namespace shadecheck {

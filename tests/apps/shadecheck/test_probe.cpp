@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "pipeline.h"
 #include "probe.h"
-#include "raster.h"
 #include "run.h"
 #include "worker.h"
 

@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "case_loader.h"
 #include "gl_driver_fixture.h"
 #include "glsl_path.h"
-#include "case_loader.h"
 #include "judge.h"
-#include "raster.h"
+#include "pipeline.h"
 
 namespace shadecheck {
 namespace {
