@@ -44,7 +44,7 @@ bool writeAll(int fd, std::string_view contents, int& error) {
 
 Result<void> writeFileAtomically(const std::string& path, std::string_view contents) {
     std::filesystem::path target(path);
-    if (target.filename().empty()) return Error{path + ": not a file name"};
+    if (target.filename().empty()) return Error{"not a file name", SourceLocation{path}};
 
     // Create the temporary file: O_EXCL so that an existing file is never reused; 0666 so
     // that the umask gives it the permissions any new file would have.
@@ -58,7 +58,8 @@ Result<void> writeFileAtomically(const std::string& path, std::string_view conte
         if (fd < 0 && errno != EEXIST) break;
     }
     if (fd < 0) {
-        return Error{path + ": cannot create a temporary file: " + describeErrno(errno)};
+        return Error{"cannot create a temporary file: " + describeErrno(errno),
+                     SourceLocation{path}};
     }
 
     // Write and flush to the disk before the rename, so that the name never points at a
@@ -75,14 +76,14 @@ Result<void> writeFileAtomically(const std::string& path, std::string_view conte
     }
     if (!ok) {
         ::unlink(temporary.c_str());
-        return Error{path + ": cannot write: " + describeErrno(error)};
+        return Error{"cannot write: " + describeErrno(error), SourceLocation{path}};
     }
 
     if (::rename(temporary.c_str(), path.c_str()) != 0) {
         error = errno;
         ::unlink(temporary.c_str());
-        return Error{path +
-                     ": cannot rename the temporary file into place: " + describeErrno(error)};
+        return Error{"cannot rename the temporary file into place: " + describeErrno(error),
+                     SourceLocation{path}};
     }
 
     // Make the rename itself durable; the file is in place already, so a failure to sync

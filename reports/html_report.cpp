@@ -5,6 +5,7 @@
 
 #include "driver_pairs_html.h"
 #include "error_images.h"
+#include "html_page.h"
 #include "markup_escape.h"
 #include "negative_cases.h"
 #include "number_format.h"
@@ -18,73 +19,6 @@ constexpr Status kStatuses[] = {Status::pass,           Status::fail,    Status:
                                 Status::crash,          Status::timeout, Status::expectedFail,
                                 Status::unexpectedPass, Status::flake};
 constexpr Cause kCauses[] = {Cause::coverage, Cause::color, Cause::depth, Cause::texture};
-
-constexpr const char* kStyle = R"css(
-:root { --fg: #1d1f24; --muted: #5d616b; --line: #d8dae0; --panel: #f6f7f9; }
-body { font: 14px/1.45 system-ui, sans-serif; color: var(--fg); margin: 0 auto;
-       max-width: 1500px; padding: 0 24px 64px; }
-h1 { margin: 20px 0 4px; } h2 { margin: 32px 0 8px; } h3 { margin: 0 0 4px; }
-a { color: #1f5fbf; }
-code, .mono { font-family: ui-monospace, monospace; font-size: 13px; }
-table { border-collapse: collapse; margin: 8px 0; }
-th, td { border: 1px solid var(--line); padding: 3px 8px; text-align: left; vertical-align: top; }
-thead th { background: var(--panel); }
-td.n { text-align: right; font-variant-numeric: tabular-nums; }
-td.zero { color: #b8bbc2; }
-.muted { color: var(--muted); }
-.pre { white-space: pre-wrap; }
-.verdict { font-size: 16px; font-weight: 600; }
-.verdict.bad { color: #b3261e; } .verdict.good { color: #1e7b34; }
-.alert { border: 2px solid #b3261e; background: #fdecea; border-radius: 6px;
-         padding: 4px 16px 8px; margin: 16px 0; }
-.alert h2 { color: #b3261e; margin-top: 8px; }
-.alert li { font-family: ui-monospace, monospace; white-space: pre-wrap; }
-.st { display: inline-block; padding: 0 6px; border-radius: 3px; font-weight: 600;
-      font-size: 12px; white-space: nowrap; }
-.st-pass { background: #d4f3d9; color: #125a20; }
-.st-fail { background: #fbd2ce; color: #8c1209; }
-.st-crash { background: #8c1209; color: #fff; }
-.st-timeout { background: #ffd7a6; color: #7a3a00; }
-.st-skip { background: #e4e6ea; color: #4b4f58; }
-.st-expected-fail { background: #e4dbf6; color: #4a2a8a; }
-.st-unexpected-pass { background: #ffe2ae; color: #7a4900; }
-.st-flake { background: #fff1a8; color: #665400; }
-table.matrix td { text-align: center; }
-table.matrix td a { text-decoration: none; display: block; }
-table.matrix small { display: block; color: var(--muted); font-variant-numeric: tabular-nums; }
-section.case { border-top: 2px solid var(--line); padding-top: 12px; margin-top: 24px; }
-.result { background: var(--panel); border-left: 4px solid var(--line); border-radius: 4px;
-          padding: 8px 12px; margin: 12px 0; }
-.result.unexpected { border-left-color: #b3261e; }
-.result .head { display: flex; gap: 10px; align-items: baseline; flex-wrap: wrap; }
-.images { display: flex; gap: 12px; flex-wrap: wrap; margin-top: 8px; }
-figure { margin: 0; }
-.images > figure { max-width: 258px; }
-figcaption { font-size: 12px; color: var(--muted); }
-img.px { width: 256px; height: auto; image-rendering: crisp-edges; image-rendering: pixelated;
-         border: 1px solid var(--line);
-         background: repeating-conic-gradient(#ccc 0 25%, #fff 0 50%) 0 0 / 16px 16px; }
-.swatch { display: inline-block; width: 12px; height: 12px; vertical-align: -1px;
-          border: 1px solid #888; margin: 0 4px 0 10px; }
-table.worst td.out { background: #fbd2ce; font-weight: 600; }
-details.trace { margin-top: 6px; max-width: 100%; }
-details.trace pre { font-size: 11px; max-height: 40em; overflow: auto; background: #f6f6f6; padding: 6px; }
-.known { color: #6a4c00; background: #fff4d6; padding: 0 4px; border-radius: 3px; }
-.path { font-family: ui-monospace, monospace; font-size: 12px; color: var(--muted); }
-img.zoom { image-rendering: crisp-edges; image-rendering: pixelated; border: 1px solid var(--line); }
-.zoomrow { display: flex; gap: 12px; flex-wrap: wrap; align-items: flex-start; margin-top: 8px; }
-/* Blink between reference and driver: a checkbox, no script. Unchecked shows the reference. */
-.flip { position: relative; }
-.flip input { margin: 0 4px 0 0; }
-.flip .stack { position: relative; width: 256px; }
-.flip .stack img { display: block; }
-.flip .stack img.flip-driver { position: absolute; left: 0; top: 0; visibility: hidden; }
-.flip input:checked ~ .stack img.flip-driver { visibility: visible; }
-.flip .on-driver { display: none; }
-.flip input:checked ~ label .on-driver { display: inline; }
-.flip input:checked ~ label .on-reference { display: none; }
-table.diffs img { width: 96px; image-rendering: pixelated; display: block; }
-)css";
 
 std::string esc(std::string_view text) {
     return escapeHtml(text);
@@ -474,18 +408,12 @@ std::string htmlReport(const RunReport& report) {
     std::vector<std::string> backends = backendOrder(report);
     std::vector<CaseRow> rows = caseRows(report);
     std::vector<Column> columns = columnOrder(report);
-    // No script may run and nothing may be fetched but the run's own images.
-    return std::string(
-               "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-               "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src "
-               "'none'; style-src 'unsafe-inline'; img-src 'self' file: data:\">"
-               "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
-               "<title>shadecheck run</title><style>") +
-           kStyle + "</style></head><body>\n" + header(report, rows.size()) + caseErrors(report) +
-           summary(report, backends) + matrix(report, rows, columns) +
-           negativeCasesSection(report) + backendsSection(report) +
-           (report.probes ? probeSectionHtml(*report.probes) : std::string()) + reading(report) +
-           cases(report, rows, columns) + "</body></html>\n";
+    return htmlPage("shadecheck run",
+                    header(report, rows.size()) + caseErrors(report) + summary(report, backends) +
+                        matrix(report, rows, columns) + negativeCasesSection(report) +
+                        backendsSection(report) +
+                        (report.probes ? probeSectionHtml(*report.probes) : std::string()) +
+                        reading(report) + cases(report, rows, columns));
 }
 
 }  // namespace shadecheck

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "backend_info_json.h"
+#include "html_page.h"
 #include "markup_escape.h"
 #include "number_format.h"
 
@@ -132,15 +133,7 @@ std::string probeSectionHtml(const ProbeRun& run) {
 }
 
 std::string probePageHtml(const ProbeRun& run) {
-    return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-           "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
-           "style-src 'unsafe-inline'\"><title>shadecheck probes</title><style>"
-           "body{font-family:sans-serif;margin:1em 2em}table{border-collapse:collapse}"
-           "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}"
-           "td:first-child{text-align:left}.pass{background:#dfd}.fail,.crash,.timeout,"
-           ".error{background:#fdd}.skip{background:#eee}</style></head><body>\n"
-           "<h1>shadecheck probes</h1>\n" +
-           probeSectionHtml(run) + "</body></html>\n";
+    return htmlPage("shadecheck probes", "<h1>shadecheck probes</h1>\n" + probeSectionHtml(run));
 }
 
 }  // namespace shadecheck

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "backend.h"
+#include "backend_info.h"
 #include "probe_measure.h"
 #include "result.h"
 
@@ -41,7 +41,7 @@ std::string probeJson(const ProbeRun& run);
 // The section: a table per backend (its profile, then a row per probe and path). Every
 // string from a driver is HTML-escaped.
 std::string probeSectionHtml(const ProbeRun& run);
-// A page of its own around the section (probe.html), self-contained like index.html.
+// A page of its own around the section (probe.html, html_page.h).
 std::string probePageHtml(const ProbeRun& run);
 
 }  // namespace shadecheck

@@ -281,10 +281,10 @@ std::string resultsJson(const RunReport& report) {
 
 Result<RunReport> parseResultsJson(std::string_view text) {
     Json doc = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-    if (doc.is_discarded()) return Error{"results.json: not valid JSON"};
+    if (doc.is_discarded()) return Error{"not valid JSON"};
     try {
         if (!doc.is_object() || doc.value("schema", 0) != kSchema) {
-            return Error{"results.json: not schema " + std::to_string(kSchema)};
+            return Error{"not schema " + std::to_string(kSchema)};
         }
         RunReport report;
         report.toolVersion = doc.value("tool_version", "");
@@ -292,7 +292,7 @@ Result<RunReport> parseResultsJson(std::string_view text) {
         report.bandWidthScaleLsb = readNumber(doc, "band_width_scale_lsb");
         for (const Json& b : doc.at("backends")) {
             Result<BackendInfo> info = backendInfoFromJson(b);
-            if (!info) return Error{"results.json: backends: " + info.error().message};
+            if (!info) return Error{"backends: " + info.error().message};
             report.backends.push_back(std::move(*info));
         }
         for (const Json& s : doc.value("skipped_backends", Json::array())) {
@@ -307,7 +307,7 @@ Result<RunReport> parseResultsJson(std::string_view text) {
             try {
                 report.results.push_back(readResult(r));
             } catch (const std::exception& e) {
-                return Error{"results.json: results[" + std::to_string(index) + "]: " + e.what()};
+                return Error{"results[" + std::to_string(index) + "]: " + e.what()};
             }
             ++index;
         }
@@ -317,7 +317,7 @@ Result<RunReport> parseResultsJson(std::string_view text) {
             report.driverDifferences.push_back(readDifference(d));
         return report;
     } catch (const std::exception& e) {
-        return Error{std::string("results.json: ") + e.what()};
+        return Error{e.what()};
     }
 }
 

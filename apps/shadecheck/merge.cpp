@@ -6,7 +6,7 @@
 #include <ostream>
 #include <set>
 
-#include "run_folder.h"
+#include "report_files.h"
 
 namespace shadecheck {
 
@@ -71,19 +71,19 @@ int mergeRuns(const std::vector<std::string>& shardDirs, const std::string& outD
     for (const std::string& dir : shardDirs) {
         Result<RunReport> r = readRunFolder(dir);
         if (!r) {
-            err << r.error().message << "\n";
+            err << formatError(r.error()) << "\n";
             return 2;
         }
         shards.push_back(std::move(*r));
     }
     Result<RunReport> merged = mergeReports(shards);
     if (!merged) {
-        err << merged.error().message << "\n";
+        err << formatError(merged.error()) << "\n";
         return 2;
     }
     Result<void> written = writeRunFiles(outDir, *merged);
     if (!written) {
-        err << written.error().message << "\n";
+        err << formatError(written.error()) << "\n";
         return 2;
     }
     // The images keep their paths relative to the run folder.

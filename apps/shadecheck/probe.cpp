@@ -4,8 +4,8 @@
 #include <map>
 #include <ostream>
 
-#include "atomic_file.h"
 #include "number_format.h"
+#include "report_files.h"
 
 namespace shadecheck {
 
@@ -70,12 +70,6 @@ ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSecon
 
 int probeCommand(const std::vector<std::string>& backends, const std::string& outDir,
                  double timeoutSeconds, std::ostream& out, std::ostream& err) {
-    std::error_code ec;
-    std::filesystem::create_directories(outDir, ec);
-    if (ec) {
-        err << outDir << ": " << ec.message() << "\n";
-        return 2;
-    }
     const ProbeRun run = runProbes(backends, timeoutSeconds);
     for (const auto& [name, reason] : run.skipped) out << name << ": skipped: " << reason << "\n";
     for (const ProbeRow& r : run.rows) {
@@ -98,15 +92,10 @@ int probeCommand(const std::vector<std::string>& backends, const std::string& ou
         if (!f.note.empty()) out << " (" << f.note << ")";
         out << "\n";
     }
-    for (const auto& [file, text] :
-         {std::pair<std::string, std::string>{"probe.json", probeJson(run)},
-          {"probe.html", probePageHtml(run)}}) {
-        Result<void> written =
-            writeFileAtomically((std::filesystem::path(outDir) / file).string(), text);
-        if (!written) {
-            err << written.error().message << "\n";
-            return 2;
-        }
+    Result<void> written = writeProbeFiles(outDir, run);
+    if (!written) {
+        err << formatError(written.error()) << "\n";
+        return 2;
     }
     out << "wrote " << (std::filesystem::path(outDir) / "probe.html").string() << "\n";
     return probesCovered(run) ? 0 : 1;

@@ -73,7 +73,9 @@ TEST_F(AtomicFile, AMissingFolderIsAnErrorAndCreatesNothing) {
     fs::path missing = folder_ / "no" / "such" / "folder";
     Result<void> written = writeFileAtomically((missing / "junit.xml").string(), "x");
     ASSERT_FALSE(written.ok());
-    EXPECT_NE(written.error().message.find("junit.xml"), std::string::npos);
+    ASSERT_TRUE(written.error().location);
+    EXPECT_EQ(written.error().location->file, (missing / "junit.xml").string());
+    EXPECT_EQ(written.error().message.find("junit.xml"), std::string::npos);  // not twice
     EXPECT_FALSE(fs::exists(folder_ / "no"));
     EXPECT_TRUE(entries().empty());
 }

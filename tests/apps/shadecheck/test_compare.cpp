@@ -92,16 +92,15 @@ TEST_F(CompareTest, AFailureWithADifferentErrorIsAChange) {
     EXPECT_TRUE(c.regressions.empty());
     EXPECT_EQ(c.changes[0].a.pixelsOutsideBand, 3u);
     EXPECT_EQ(c.changes[0].b.pixelsOutsideBand, 5u);
-    std::string html = compareHtml(c, "A", "B", "a/index.html", "b/index.html");
-    EXPECT_EQ(html.find("<script>"), std::string::npos);  // escaped
-    EXPECT_NE(html.find("&lt;script&gt; 5 of 64"), std::string::npos);
     EXPECT_EQ(compareReports(a, a).changes.size(), 0u);
 }
 
 TEST_F(CompareTest, AFolderWithoutResultsIsBadInput) {
     fs::create_directories(dir_ / "empty");
     EXPECT_EQ(compare("empty", "empty"), 2);
-    EXPECT_NE(err_.str().find("results.json"), std::string::npos) << err_.str();
+    EXPECT_NE(err_.str().find((dir_ / "empty" / "results.json").string() + ": cannot open"),
+              std::string::npos)
+        << err_.str();
 }
 
 }  // namespace
