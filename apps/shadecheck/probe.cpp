@@ -40,7 +40,7 @@ ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSecon
         Result<std::unique_ptr<BackendWorker>> worker =
             BackendWorker::start(name, makeBackend, cases, kStartTimeoutSeconds);
         if (!worker) {
-            run.skipped.emplace_back(name, worker.error().message);
+            run.skipped.emplace_back(name, formatError(worker.error()));
             continue;
         }
         const BackendInfo info = (*worker)->info();
@@ -57,7 +57,7 @@ ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSecon
                                measureProbe(p, cases[i].geometry, reply.floatImage, info.precision);
                            !f) {
                     row.status = "error";
-                    row.message = f.error().message;
+                    row.message = formatError(f.error());
                 } else {
                     row.status = "measured";
                     row.figure = *f;
