@@ -6,6 +6,7 @@ include_guard(GLOBAL)
 function(embed_text header)
     cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "INPUTS;NAMES")
     set(script ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/write_embedded_text.cmake)
+    list(JOIN arg_NAMES ", " names)
     get_filename_component(dir ${header} DIRECTORY)
     file(MAKE_DIRECTORY ${dir})
     add_custom_command(
@@ -13,6 +14,6 @@ function(embed_text header)
         COMMAND ${CMAKE_COMMAND} "-DINPUTS=${arg_INPUTS}" "-DNAMES=${arg_NAMES}"
                 -DOUTPUT=${header} -P ${script}
         DEPENDS ${arg_INPUTS} ${script}
-        COMMENT "embed ${arg_NAMES} as text"
+        COMMENT "embed ${names} as text"
         VERBATIM)
 endfunction()
