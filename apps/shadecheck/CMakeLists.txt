@@ -13,7 +13,6 @@ add_library(shadecheck_harness STATIC
     progress.cpp
     row_images.cpp
     run.cpp
-    run_folder.cpp
     variant.cpp
     worker.cpp
 )

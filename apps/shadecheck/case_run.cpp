@@ -9,8 +9,8 @@
 #include "judge.h"
 #include "parallel.h"
 #include "perturbation.h"
-#include "progress.h"
 #include "pipeline.h"
+#include "progress.h"
 #include "trace_text.h"
 
 namespace shadecheck {

@@ -1,14 +1,22 @@
 #include "image_store.h"
 
+#include <cctype>
 #include <filesystem>
 #include <ostream>
 
 #include "image_io.h"
-#include "run_folder.h"
 
 namespace shadecheck {
 
 namespace fs = std::filesystem;
+
+std::string safeName(const std::string& s) {
+    std::string r = s;
+    for (char& ch : r)
+        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-' && ch != '_')
+            ch = '_';
+    return r;
+}
 
 std::string ImageStore::prepare(const std::string& caseId, const std::string& file) {
     fs::path rel = fs::path("images") / safeName(caseId) / file;

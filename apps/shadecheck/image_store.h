@@ -13,6 +13,10 @@
 
 namespace shadecheck {
 
+// A case id or image name as a file or folder name below the run folder: every character
+// but [A-Za-z0-9._-] (a space, a quote, a slash in a device name) becomes '_'.
+std::string safeName(const std::string& s);
+
 class ImageStore {
   public:
     ImageStore(std::string runFolder, std::ostream& err)

@@ -5,7 +5,7 @@
 #include <ostream>
 #include <set>
 
-#include "run_folder.h"
+#include "report_files.h"
 
 namespace shadecheck {
 

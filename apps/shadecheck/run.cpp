@@ -7,19 +7,16 @@
 #include <ostream>
 #include <regex>
 
-#include "atomic_file.h"
 #include "baseline.h"
 #include "case_loader.h"
 #include "case_parser.h"
 #include "case_run.h"
-#include "html_report.h"
 #include "image_store.h"
-#include "junit.h"
 #include "parallel.h"
 #include "plan.h"
 #include "probe.h"
 #include "progress.h"
-#include "results_json.h"
+#include "report_files.h"
 #include "run_report.h"
 #include "worker.h"
 
@@ -128,19 +125,6 @@ void printMeasurements(const CaseResult& r, const std::string& outDir, Progress&
     }
 }
 
-Result<void> writeOutputs(const std::string& outDir, const RunReport& report) {
-    Result<void> all;
-    auto write = [&](const char* name, const std::string& text) {
-        Result<void> w = writeFileAtomically((fs::path(outDir) / name).string(), text);
-        if (!w && all) all = w;
-    };
-    write("results.json", resultsJson(report));
-    write("junit.xml", junitXml(report));
-    write("index.html", htmlReport(report));
-    if (report.probes) write("probe.json", probeJson(*report.probes));
-    return all;
-}
-
 // The summary line, the report's path, and the exit code.
 int summarize(const RunReport& report, const std::string& outDir, std::ostream& out) {
     std::map<Status, std::size_t> counts;
@@ -223,7 +207,7 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
     // The probes, when the run is whole: small, one worker per backend after the cases.
     if (o.filter.empty() && o.fraction == 1)
         report.probes = runProbes(o.backends, o.timeoutSeconds, o.makeBackend);
-    if (Result<void> w = writeOutputs(o.outDir, report); !w) {
+    if (Result<void> w = writeRunFiles(o.outDir, report); !w) {
         err << formatError(w.error()) << "\n";
         return 2;
     }
