@@ -4,6 +4,7 @@ add_library(shadecheck_reference STATIC
     camera.cpp
     case.cpp
     analytic.cpp
+    analytic_shapes.cpp
     case_parser.cpp
     geometry.cpp
     image.cpp
@@ -19,11 +20,10 @@ add_library(shadecheck_reference STATIC
     texture.cpp
     trace.cpp
     trace_text.cpp
-    vec.cpp
 )
 target_include_directories(shadecheck_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(shadecheck_reference PUBLIC PkgConfig::TOMLPP Threads::Threads)
+target_link_libraries(shadecheck_reference PUBLIC PkgConfig::TOMLPP Threads::Threads glm::glm)
 
 add_library(shadecheck_image_io STATIC image_io.cpp)
 target_link_libraries(shadecheck_image_io PUBLIC shadecheck_reference PRIVATE PkgConfig::OIIO)

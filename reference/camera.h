@@ -1,5 +1,6 @@
 // The camera's matrices, by the formulas of glFrustum/gluPerspective, glOrtho and gluLookAt
-// (GL 2.1 section 2.11.2), and the viewport transform (section 2.11.1).
+// (GL 2.1 section 2.11.2: GLM's right-handed, -1..1 depth forms), and the viewport transform
+// (section 2.11.1).
 #pragma once
 
 #include "case.h"
@@ -7,8 +8,8 @@
 namespace shadecheck {
 
 struct CameraMatrices {
-    Mat4 eyeFromWorld;  // the view part of the modelview
-    Mat4 clipFromEye;   // the projection
+    glm::dmat4 eyeFromWorld;  // the view part of the modelview
+    glm::dmat4 clipFromEye;   // the projection
 };
 
 CameraMatrices cameraMatrices(const Camera& camera, int width, int height);
@@ -23,6 +24,6 @@ struct EyeLight {
     Vec4d position;
     Vec3d spotDirection;
 };
-EyeLight eyeLight(const Light& light, const Mat4& eyeFromWorld);
+EyeLight eyeLight(const Light& light, const glm::dmat4& eyeFromWorld);
 
 }  // namespace shadecheck

@@ -1,5 +1,7 @@
 #include "case.h"
 
+#include <cmath>
+#include <glm/ext/matrix_transform.hpp>
 #include <numbers>
 
 namespace shadecheck {
@@ -63,32 +65,24 @@ Light Light::defaults(int index) {
     return l;
 }
 
-Mat4 Transform::worldFromObject() const {
-    Mat4 t = Mat4::identity();
-    t.at(0, 3) = translate.x;
-    t.at(1, 3) = translate.y;
-    t.at(2, 3) = translate.z;
-
-    // glRotate's matrix (GL 2.1 section 2.11.2), about the normalized axis.
-    Mat4 r = Mat4::identity();
+glm::dmat4 Transform::worldFromObject() const {
+    // glRotate's matrix (GL 2.1 section 2.11.2) about the normalized axis u, entry by entry as
+    // the spec prints it (glm::rotate groups the products otherwise, which moves a rounding).
     Vec3d u = normalize(rotateAxis);
     double angle = rotateDegrees * std::numbers::pi / 180.0;
     double c = std::cos(angle), s = std::sin(angle), k = 1.0 - c;
-    r.at(0, 0) = u.x * u.x * k + c;
-    r.at(0, 1) = u.x * u.y * k - u.z * s;
-    r.at(0, 2) = u.x * u.z * k + u.y * s;
-    r.at(1, 0) = u.y * u.x * k + u.z * s;
-    r.at(1, 1) = u.y * u.y * k + c;
-    r.at(1, 2) = u.y * u.z * k - u.x * s;
-    r.at(2, 0) = u.x * u.z * k - u.y * s;
-    r.at(2, 1) = u.y * u.z * k + u.x * s;
-    r.at(2, 2) = u.z * u.z * k + c;
-
-    Mat4 sc = Mat4::identity();
-    sc.at(0, 0) = scale.x;
-    sc.at(1, 1) = scale.y;
-    sc.at(2, 2) = scale.z;
-    return t * r * sc;
+    glm::dmat4 r(1.0);  // r[column][row]
+    r[0][0] = u.x * u.x * k + c;
+    r[1][0] = u.x * u.y * k - u.z * s;
+    r[2][0] = u.x * u.z * k + u.y * s;
+    r[0][1] = u.y * u.x * k + u.z * s;
+    r[1][1] = u.y * u.y * k + c;
+    r[2][1] = u.y * u.z * k - u.x * s;
+    r[0][2] = u.x * u.z * k - u.y * s;
+    r[1][2] = u.y * u.z * k + u.x * s;
+    r[2][2] = u.z * u.z * k + c;
+    return glm::translate(glm::dmat4(1.0), toGlm(translate)) * r *
+           glm::scale(glm::dmat4(1.0), toGlm(scale));
 }
 
 }  // namespace shadecheck

@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-#include "vec.h"
+#include "transform.h"
 
 namespace shadecheck {
 
@@ -171,7 +171,7 @@ struct Transform {
     Vec3d scale{1.0, 1.0, 1.0};
 
     // T * R * S, the order of glTranslate; glRotate; glScale.
-    Mat4 worldFromObject() const;
+    glm::dmat4 worldFromObject() const;
 };
 
 struct Object {

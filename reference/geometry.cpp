@@ -35,8 +35,8 @@ class MeshWriter {
 
   private:
     Vertex vertex(const SurfacePoint& p) const {
-        Vec4d pw = worldFromObject_ * Vec4d{p.position.x, p.position.y, p.position.z, 1.0};
-        Vec3d nw = normalize(normalFromObject_.transformDirection(p.normal));
+        Vec3d pw = transformPoint(worldFromObject_, p.position);
+        Vec3d nw = normalize(transformDirection(normalFromObject_, p.normal));
         auto f = [](double v) { return static_cast<float>(v); };
         return Vertex{{f(pw.x), f(pw.y), f(pw.z)},
                       {f(nw.x), f(nw.y), f(nw.z)},
@@ -45,8 +45,8 @@ class MeshWriter {
                       {f(color_.x), f(color_.y), f(color_.z), f(color_.w)}};
     }
 
-    Mat4 worldFromObject_;
-    Mat4 normalFromObject_;
+    glm::dmat4 worldFromObject_;
+    glm::dmat3 normalFromObject_;
     Vec4d color_;
     Vec2d texcoordScale_;
     Vec2d texcoordOffset_;

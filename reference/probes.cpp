@@ -1,5 +1,6 @@
 #include "probes.h"
 
+#include <array>
 #include <cmath>
 #include <random>
 

@@ -1,8 +1,7 @@
-// Small vectors and a 4x4 matrix, templated on the scalar so that the same formulas run on
-// double (the nominal value) and on Interval (the band of conformant values).
+// Small vectors, templated on the scalar so that the same formulas run on double (the nominal
+// value) and on Interval (the band of conformant values). Matrices are GLM's (transform.h).
 #pragma once
 
-#include <array>
 #include <cmath>
 
 namespace shadecheck {
@@ -56,51 +55,5 @@ inline Vec3d normalize(const Vec3d& v) {
     double len = length(v);
     return len > 0.0 ? v * (1.0 / len) : Vec3d{};
 }
-
-// Column-major, as OpenGL stores matrices: m[column][row].
-struct Mat4 {
-    std::array<std::array<double, 4>, 4> m{};
-
-    static Mat4 identity() {
-        Mat4 r;
-        for (int i = 0; i < 4; ++i) r.m[i][i] = 1.0;
-        return r;
-    }
-    double& at(int row, int col) { return m[col][row]; }
-    double at(int row, int col) const { return m[col][row]; }
-
-    Mat4 operator*(const Mat4& o) const {
-        Mat4 r;
-        for (int row = 0; row < 4; ++row)
-            for (int col = 0; col < 4; ++col) {
-                double s = 0.0;
-                for (int k = 0; k < 4; ++k) s += at(row, k) * o.at(k, col);
-                r.at(row, col) = s;
-            }
-        return r;
-    }
-    Vec4d operator*(const Vec4d& v) const {
-        auto row = [&](int i) {
-            return at(i, 0) * v.x + at(i, 1) * v.y + at(i, 2) * v.z + at(i, 3) * v.w;
-        };
-        return {row(0), row(1), row(2), row(3)};
-    }
-    // The upper-left 3x3 applied to a direction.
-    Vec3d transformDirection(const Vec3d& d) const {
-        return {at(0, 0) * d.x + at(0, 1) * d.y + at(0, 2) * d.z,
-                at(1, 0) * d.x + at(1, 1) * d.y + at(1, 2) * d.z,
-                at(2, 0) * d.x + at(2, 1) * d.y + at(2, 2) * d.z};
-    }
-    // Column-major floats, as glLoadMatrixf takes them.
-    std::array<float, 16> toFloats() const {
-        std::array<float, 16> f{};
-        for (int col = 0; col < 4; ++col)
-            for (int row = 0; row < 4; ++row) f[col * 4 + row] = static_cast<float>(at(row, col));
-        return f;
-    }
-};
-
-// The inverse transpose of the upper-left 3x3: what transforms normals (GL 2.1 section 2.11.3).
-Mat4 normalMatrix(const Mat4& m);
 
 }  // namespace shadecheck

@@ -41,25 +41,26 @@ Shade unlitShade(const Vertex& v) {
 }
 
 // The modelview applied to a float input, in the scalar T: for Interval each matrix entry
-// and coordinate is rounded and each operation widened.
+// and coordinate is rounded and each operation widened. GLM's matrices hold doubles only, so
+// the rows are written out here, m[column][row].
 template <class T>
-Vec3<T> transform(const Mat4& m, const float (&p)[3], double w, double eps) {
+Vec3<T> transform(const glm::dmat4& m, const float (&p)[3], double w, double eps) {
     auto L = [eps](double x) { return lift<T>(x, eps); };
     auto row = [&](int r) {
-        return L(m.at(r, 0)) * L(p[0]) + L(m.at(r, 1)) * L(p[1]) + L(m.at(r, 2)) * L(p[2]) +
-               L(m.at(r, 3) * w);
+        return L(m[0][r]) * L(p[0]) + L(m[1][r]) * L(p[1]) + L(m[2][r]) * L(p[2]) + L(m[3][r] * w);
     };
     return {row(0), row(1), row(2)};
 }
 
 }  // namespace
 
-EyeVertex eyeVertex(const Vertex& v, const Mat4& eyeFromWorld, const Mat4& normalFromWorld,
-                    double eps) {
+EyeVertex eyeVertex(const Vertex& v, const glm::dmat4& eyeFromWorld,
+                    const glm::dmat3& normalFromWorld, double eps) {
+    const glm::dmat4 normal4(normalFromWorld);  // the normal as a direction: w = 0
     return {transform<double>(eyeFromWorld, v.position, 1.0, 0.0),
-            unit(transform<double>(normalFromWorld, v.normal, 0.0, 0.0)),
+            unit(transform<double>(normal4, v.normal, 0.0, 0.0)),
             transform<Interval>(eyeFromWorld, v.position, 1.0, eps),
-            unit(transform<Interval>(normalFromWorld, v.normal, 0.0, eps))};
+            unit(transform<Interval>(normal4, v.normal, 0.0, eps))};
 }
 
 ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t) {
@@ -112,8 +113,8 @@ VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
         EyeLight e = eyeLight(l, out.camera.eyeFromWorld);
         out.lights.push_back({l, e.position, e.spotDirection});
     }
-    const Mat4& eyeFromWorld = out.camera.eyeFromWorld;
-    const Mat4 normalFromWorld = normalMatrix(eyeFromWorld);
+    const glm::dmat4& eyeFromWorld = out.camera.eyeFromWorld;
+    const glm::dmat3 normalFromWorld = normalMatrix(eyeFromWorld);
     const double eps = precision.relativeError;
     const bool perVertexLighting = c.render.lighting && c.render.shadeModel != ShadeModel::phong;
     const LightingOptions options = LightingOptions::of(c.render);
@@ -134,7 +135,7 @@ VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
             const EyeVertex eye = eyeVertex(vx, eyeFromWorld, normalFromWorld, eps);
             v.pEye = eye.p;
             v.nEye = eye.n;
-            v.clip = out.camera.clipFromEye * Vec4d{v.pEye.x, v.pEye.y, v.pEye.z, 1.0};
+            v.clip = transform(out.camera.clipFromEye, Vec4d{v.pEye.x, v.pEye.y, v.pEye.z, 1.0});
             v.texcoord = {vx.texcoord[0], vx.texcoord[1]};
             if (!perVertexLighting) {
                 v.front = v.back = unlitShade(vx);

@@ -51,8 +51,8 @@ struct EyeVertex {
     Vec3d p, n;
     Vec3<Interval> pBand, nBand;
 };
-EyeVertex eyeVertex(const Vertex& v, const Mat4& eyeFromWorld, const Mat4& normalFromWorld,
-                    double eps);
+EyeVertex eyeVertex(const Vertex& v, const glm::dmat4& eyeFromWorld,
+                    const glm::dmat3& normalFromWorld, double eps);
 
 VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
                            const PrecisionProfile& precision);

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <glm/gtc/type_ptr.hpp>
 #include <limits>
 #include <vector>
 
@@ -28,14 +29,6 @@ std::array<GLfloat, 4> toGl(const Vec4d& v) {
 
 std::array<GLfloat, 3> toGl(const Vec3d& v) {
     return {static_cast<GLfloat>(v.x), static_cast<GLfloat>(v.y), static_cast<GLfloat>(v.z)};
-}
-
-// Column-major doubles for glLoadMatrixd (GL 2.1 section 2.11.2: m[col * 4 + row]).
-std::array<GLdouble, 16> toGl(const Mat4& m) {
-    std::array<GLdouble, 16> a{};
-    for (int col = 0; col < 4; ++col)
-        for (int row = 0; row < 4; ++row) a[col * 4 + row] = m.at(row, col);
-    return a;
 }
 
 GLenum lightEnum(int index) {
@@ -322,9 +315,8 @@ Result<bool> drawFixedFunction(const Case& c, const SceneGeometry& geometry) {
 
     // Projection (2.11.2).
     const CameraMatrices camera = cameraMatrices(c.camera, c.width, c.height);
-    const auto clipFromEye = toGl(camera.clipFromEye);
     glMatrixMode(GL_PROJECTION);
-    glLoadMatrixd(clipFromEye.data());
+    glLoadMatrixd(glm::value_ptr(camera.clipFromEye));  // column-major doubles, as GL's
 
     // Lights: a position is transformed by the modelview current at glLightfv(GL_POSITION)
     // and stored in eye coordinates (2.14.2; lecture section 6). Eye-space lights are set
@@ -334,8 +326,7 @@ Result<bool> drawFixedFunction(const Case& c, const SceneGeometry& geometry) {
     glLoadIdentity();
     for (int i = 0; i < lightCount; ++i)
         if (c.lights[i].space == LightSpace::eye) setLightGeometry(i, c.lights[i]);
-    const auto eyeFromWorld = toGl(camera.eyeFromWorld);
-    glLoadMatrixd(eyeFromWorld.data());
+    glLoadMatrixd(glm::value_ptr(camera.eyeFromWorld));
     for (int i = 0; i < lightCount; ++i)
         if (c.lights[i].space == LightSpace::world) setLightGeometry(i, c.lights[i]);
     for (int i = 0; i < kMaxLights; ++i) {

@@ -1,7 +1,9 @@
 // The uniform block the shared GLSL reads (scene_block.h).
 #include "scene_block.h"
 
+#include <algorithm>
 #include <cmath>
+#include <glm/gtc/type_ptr.hpp>
 #include <numbers>
 
 #include "camera.h"
@@ -16,9 +18,9 @@ void put(float (&out)[4], const Vec4d& v) {
     out[3] = static_cast<float>(v.w);
 }
 
-void put(float (&out)[16], const Mat4& m) {
-    for (int col = 0; col < 4; ++col)
-        for (int row = 0; row < 4; ++row) out[col * 4 + row] = static_cast<float>(m.at(row, col));
+// Column-major floats, as std140 lays out a mat4.
+void put(float (&out)[16], const glm::mat4& m) {
+    std::copy_n(glm::value_ptr(m), 16, out);
 }
 
 void put(MaterialBlock& out, const Material& m) {
@@ -46,9 +48,9 @@ int shadeModelCode(ShadeModel s) {
 SceneBlock sceneBlock(const Case& c, const Object& object) {
     SceneBlock b{};
     const CameraMatrices camera = cameraMatrices(c.camera, c.width, c.height);
-    put(b.eyeFromWorld, camera.eyeFromWorld);
-    put(b.clipFromEye, camera.clipFromEye);
-    put(b.normalFromWorld, normalMatrix(camera.eyeFromWorld));
+    put(b.eyeFromWorld, glm::mat4(camera.eyeFromWorld));
+    put(b.clipFromEye, glm::mat4(camera.clipFromEye));
+    put(b.normalFromWorld, glm::mat4(glm::dmat4(normalMatrix(camera.eyeFromWorld))));
     put(b.modelAmbient, c.lightModel.ambient);
     put(b.frontMaterial, object.material);
     put(b.backMaterial, object.backMaterial ? *object.backMaterial : object.material);

@@ -18,8 +18,10 @@ add_executable(test_reference
     test_texture.cpp
     test_texture_filtered_value.cpp
     test_trace.cpp
+    test_transform.cpp
     test_vertex_stage.cpp
     test_analytic.cpp
+    test_analytic_shapes.cpp
     test_differential.cpp
 )
 target_link_libraries(test_reference PRIVATE shadecheck_reference glm::glm GTest::gtest_main)

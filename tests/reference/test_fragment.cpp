@@ -123,9 +123,10 @@ TEST(Fragment, PerspectiveTexcoordsAreTheLecturesRationalFunction) {
     BandImage band = renderReference(c, buildGeometry(c), PrecisionProfile{});
 
     CameraMatrices m = cameraMatrices(c.camera, c.width, c.height);
-    Mat4 clipFromObject = m.clipFromEye * m.eyeFromWorld * o.transform.worldFromObject();
-    Vec4d c0 = clipFromObject * Vec4d{-1, -4, 0, 1};  // s = t = 0
-    Vec4d c1 = clipFromObject * Vec4d{2, 0, 0, 0}, c2 = clipFromObject * Vec4d{0, 8, 0, 0};
+    glm::dmat4 clipFromObject = m.clipFromEye * m.eyeFromWorld * o.transform.worldFromObject();
+    Vec4d c0 = transform(clipFromObject, Vec4d{-1, -4, 0, 1});  // s = t = 0
+    Vec4d c1 = transform(clipFromObject, Vec4d{2, 0, 0, 0});
+    Vec4d c2 = transform(clipFromObject, Vec4d{0, 8, 0, 0});
     int checked = 0;
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x) {
