@@ -6,7 +6,8 @@
 //
 // The split of the 10^6 inputs: 500,000 lighting inputs (one to three lights, every one of
 // their parameters) and 500,000 texture samples (every size up to 64, both formats, filters,
-// wrap modes, texcoords up to 10^4; 62,500 textures, each sampled at 8 points).
+// wrap modes, texcoords up to 10^4; 62,500 textures, each sampled at 8 points). Besides, the
+// vertex transform in float32 (GLM's mat4, as the shaders' uniforms) against the eye-space band.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,9 +19,11 @@
 #include <string>
 #include <type_traits>
 
+#include "camera.h"
 #include "lighting.h"
 #include "shader_order.h"
 #include "texture.h"
+#include "vertex_stage.h"
 
 namespace shadecheck {
 namespace {
@@ -345,6 +348,53 @@ TEST(Differential, TextureFilterInFloat32LiesInTheBandAndTheNominalMatchesLongDo
         << "channel " << excess.channel << " of " << describe(excess.input);
     EXPECT_LE(error.value, kNominalTolerance)
         << "channel " << error.channel << " of " << describe(error.input);
+}
+
+// --- The vertex transform, as fixed_vertex.glsl computes it: the uniforms are the double
+// matrices rounded to float (scene_block.cpp), eyeFromWorld * (p, 1) and mat3(normalFromWorld) * n
+// in float32, each of which must lie in vertex_stage's eye-space band at GL's 1 part in 10^5.
+TEST(Differential, VertexTransformInFloat32LiesInTheEyeSpaceBand) {
+    constexpr int kVertices = 100'000;
+    std::mt19937_64 rng(20261216);
+    auto uniform = [&](double lo, double hi) {
+        return static_cast<float>(std::uniform_real_distribution<double>(lo, hi)(rng));
+    };
+    double positionExcess = 0.0, normalExcess = 0.0;
+    int tested = 0;
+    for (int i = 0; i < kVertices; ++i) {
+        Camera cam;
+        cam.eye = {uniform(-10, 10), uniform(-10, 10), uniform(-10, 10)};
+        cam.center = {uniform(-10, 10), uniform(-10, 10), uniform(-10, 10)};
+        cam.up = {uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)};
+        if (length(cross(cam.center - cam.eye, cam.up)) < 1e-3) continue;  // no view direction
+        Vertex v{};
+        for (float& x : v.position) x = uniform(-10, 10);
+        const Vec3d n = normalize({uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)});
+        v.normal[0] = static_cast<float>(n.x), v.normal[1] = static_cast<float>(n.y);
+        v.normal[2] = static_cast<float>(n.z);
+
+        const glm::dmat4 eyeFromWorld = cameraMatrices(cam, 8, 8).eyeFromWorld;
+        const glm::dmat3 normalFromWorld = normalMatrix(eyeFromWorld);
+        const EyeVertex band = eyeVertex(v, eyeFromWorld, normalFromWorld, kRelativeError);
+        const glm::vec4 p =
+            glm::mat4(eyeFromWorld) * glm::vec4(v.position[0], v.position[1], v.position[2], 1.0f);
+        const glm::vec3 m = glm::normalize(glm::mat3(glm::mat4(glm::dmat4(normalFromWorld))) *
+                                           glm::vec3(v.normal[0], v.normal[1], v.normal[2]));
+        const Interval* pb[3] = {&band.pBand.x, &band.pBand.y, &band.pBand.z};
+        const Interval* nb[3] = {&band.nBand.x, &band.nBand.y, &band.nBand.z};
+        for (int k = 0; k < 3; ++k) {
+            positionExcess = std::max(positionExcess, beyond(p[k], pb[k]->lo, pb[k]->hi));
+            normalExcess = std::max(normalExcess, beyond(m[k], nb[k]->lo, nb[k]->hi));
+        }
+        ++tested;
+    }
+    std::printf(
+        "vertex transform, %d vertices: largest float32 excess beyond the band: position %.3g, "
+        "normal %.3g\n",
+        tested, positionExcess, normalExcess);
+    EXPECT_GT(tested, kVertices * 9 / 10);
+    EXPECT_EQ(positionExcess, 0.0);
+    EXPECT_EQ(normalExcess, 0.0);
 }
 
 }  // namespace
