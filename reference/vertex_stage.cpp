@@ -41,7 +41,7 @@ Shade unlitShade(const Vertex& v) {
 }
 
 // The modelview applied to a float input, in the scalar T: for Interval each matrix entry
-// and coordinate is rounded and each operation widened. GLM's matrices hold doubles only, so
+// and coordinate is rounded and each operation widened. GLM's products take no Interval, so
 // the rows are written out here, m[column][row].
 template <class T>
 Vec3<T> transform(const glm::dmat4& m, const float (&p)[3], double w, double eps) {

@@ -114,12 +114,22 @@ Transform tiltedTransform() {
     return tf;
 }
 
+// The torus R1 = 2, R2 = 0.5 under tiltedTransform, alone in its scene.
+struct TiltedTorus {
+    double R1, R2;
+    Transform tf;
+    Case c;
+};
+TiltedTorus tiltedTorus() {
+    const double R1 = 2.0, R2 = 0.5;
+    const Transform tf = tiltedTransform();
+    return {R1, R2, tf, sceneOf(torusObject(R1, R2, tf))};
+}
+
 // --- (a) Hits on a transformed torus lie on it, with the lecture's normal.
 
 TEST(AnalyticTorus, RaysAimedAtTheSurfaceHitItOnTheImplicitEquationWithTheLectureNormal) {
-    const double R1 = 2.0, R2 = 0.5;
-    Transform tf = tiltedTransform();
-    Case c = sceneOf(torusObject(R1, R2, tf));
+    const auto [R1, R2, tf, c] = tiltedTorus();
     Random random(20240611);
     double worstResidual = 0.0, worstNormal = 0.0;
     for (int i = 0; i < 2000; ++i) {
@@ -176,9 +186,7 @@ TEST(AnalyticTorus, RaysAimedAtTheSurfaceHitItOnTheImplicitEquationWithTheLectur
 }
 
 TEST(AnalyticTorus, RandomRaysHitOrMissConsistentlyWithTheImplicitFunction) {
-    const double R1 = 2.0, R2 = 0.5;
-    Transform tf = tiltedTransform();
-    Case c = sceneOf(torusObject(R1, R2, tf));
+    const auto [R1, R2, tf, c] = tiltedTorus();
     Random random(7);
     int hits = 0, misses = 0;
     for (int i = 0; i < 2000; ++i) {
