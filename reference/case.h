@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "result.h"
-#include "vec.h"
+#include "transform.h"
 
 namespace shadecheck {
 
@@ -172,7 +172,7 @@ struct Transform {
     Vec3d scale{1.0, 1.0, 1.0};
 
     // T * R * S, the order of glTranslate; glRotate; glScale.
-    Mat4 worldFromObject() const;
+    glm::dmat4 worldFromObject() const;
 };
 
 struct Object {

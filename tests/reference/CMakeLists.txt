@@ -20,8 +20,10 @@ add_executable(test_reference
     test_texture.cpp
     test_texture_filtered_value.cpp
     test_trace.cpp
+    test_transform.cpp
     test_vertex_stage.cpp
     test_analytic.cpp
+    test_analytic_shapes.cpp
     test_differential.cpp
     test_depth_order.cpp
     test_edges.cpp
