@@ -108,16 +108,16 @@ std::string caseDriverDifferences(const RunReport& report, const std::string& ca
     for (const DriverDifference& d : report.driverDifferences) {
         if (d.caseId != caseId) continue;
         const DifferenceStats& o = d.outsideBand;
-        body += "<tr><td>" + esc(d.a) + "</td><td>" + esc(d.b) + "</td>" +
-                count(d.pixelsDiffering) + "<td>" + byCause(d.withinBands) + "</td>" +
-                count(d.pixelsOutsideBand) + "<td class=\"n\">" + lsb(o.maxLsb) +
-                "</td><td class=\"n\">" + lsb(o.meanLsb) + "</td><td class=\"n\">" + lsb(o.p99Lsb) +
-                "</td><td>" + esc(worstAt(d)) + "</td><td>" +
-                (d.stats.image.empty()
-                     ? std::string()
-                     : "<a href=\"" + esc(urlPath(d.stats.image)) + "\"><img src=\"" +
-                           esc(urlPath(d.stats.image)) + "\" alt=\"difference\"></a>") +
-                "</td></tr>";
+        body +=
+            "<tr><td>" + esc(d.a) + "</td><td>" + esc(d.b) + "</td>" + count(d.pixelsDiffering) +
+            "<td>" + byCause(d.withinBands) + "</td>" + count(d.pixelsOutsideBand) +
+            "<td class=\"n\">" + lsb(o.maxLsb) + "</td><td class=\"n\">" + lsb(o.meanLsb) +
+            "</td><td class=\"n\">" + lsb(o.p99Lsb) + "</td><td>" + esc(worstAt(d)) + "</td><td>" +
+            (d.stats.image.empty()
+                 ? std::string()
+                 : "<a href=\"" + esc(urlPath(d.stats.image)) + "\"><img loading=\"lazy\" src=\"" +
+                       esc(urlPath(d.stats.image)) + "\" alt=\"difference\"></a>") +
+            "</td></tr>";
     }
     if (body.empty()) return "";
     return "<details class=\"driver-diffs\"><summary>Driver against driver</summary><table "

@@ -257,8 +257,9 @@ std::string reading(const RunReport& report) {
 std::string figure(const std::string& path, const char* caption, const std::string& extra = "") {
     if (path.empty()) return "";
     std::string url = esc(urlPath(path));
-    return "<figure><a href=\"" + url + "\"><img class=\"px\" src=\"" + url + "\" alt=\"" +
-           caption + "\"></a><figcaption>" + caption + "</figcaption>" + extra + "</figure>";
+    return "<figure><a href=\"" + url + "\"><img loading=\"lazy\" class=\"px\" src=\"" + url +
+           "\" alt=\"" + caption + "\"></a><figcaption>" + caption + "</figcaption>" + extra +
+           "</figure>";
 }
 
 // The blink toggle: the reference with the driver's image over it, shown while the
@@ -269,10 +270,11 @@ std::string flip(const CaseResult& r, const std::string& id) {
     return "<figure class=\"flip\"><input type=\"checkbox\" id=\"" + box + "\"><label for=\"" +
            box +
            "\">blink: <span class=\"on-reference\">reference</span><span "
-           "class=\"on-driver\">driver</span></label><div class=\"stack\"><img class=\"px "
+           "class=\"on-driver\">driver</span></label><div class=\"stack\"><img loading=\"lazy\" "
+           "class=\"px "
            "flip-reference\" src=\"" +
            esc(urlPath(r.referenceImage)) +
-           "\" alt=\"reference\"><img class=\"px flip-driver\" src=\"" +
+           "\" alt=\"reference\"><img loading=\"lazy\" class=\"px flip-driver\" src=\"" +
            esc(urlPath(r.driverImage)) +
            "\" alt=\"driver\"></div><figcaption>check to see the "
            "driver over the reference</figcaption></figure>";
@@ -280,8 +282,8 @@ std::string flip(const CaseResult& r, const std::string& id) {
 
 std::string zoomFigure(const std::string& path, const char* caption) {
     if (path.empty()) return "";
-    return "<figure><img class=\"zoom\" src=\"" + esc(urlPath(path)) + "\" alt=\"" + caption +
-           "\"><figcaption>" + caption + "</figcaption></figure>";
+    return "<figure><img loading=\"lazy\" class=\"zoom\" src=\"" + esc(urlPath(path)) +
+           "\" alt=\"" + caption + "\"><figcaption>" + caption + "</figcaption></figure>";
 }
 
 std::string resultRow(const CaseResult& r, const std::string& id, std::size_t legendIndex,
@@ -339,9 +341,10 @@ std::string resultRow(const CaseResult& r, const std::string& id, std::size_t le
 std::string statsCells(const DifferenceStats& s) {
     return "<td class=\"n\">" + lsb(s.maxLsb) + "</td><td class=\"n\">" + lsb(s.meanLsb) +
            "</td><td class=\"n\">" + lsb(s.p99Lsb) + "</td><td>" +
-           (s.image.empty() ? std::string()
-                            : "<a href=\"" + esc(urlPath(s.image)) + "\"><img src=\"" +
-                                  esc(urlPath(s.image)) + "\" alt=\"difference\"></a>") +
+           (s.image.empty()
+                ? std::string()
+                : "<a href=\"" + esc(urlPath(s.image)) + "\"><img loading=\"lazy\" src=\"" +
+                      esc(urlPath(s.image)) + "\" alt=\"difference\"></a>") +
            "</td>";
 }
 
@@ -349,8 +352,9 @@ std::string statsCells(const DifferenceStats& s) {
 std::string artefacts(const RunReport& report, const std::string& caseId) {
     std::string body;
     auto thumb = [](const std::string& path) {
-        return path.empty() ? std::string("<td></td>")
-                            : "<td><img src=\"" + esc(urlPath(path)) + "\" alt=\"\"></td>";
+        return path.empty()
+                   ? std::string("<td></td>")
+                   : "<td><img loading=\"lazy\" src=\"" + esc(urlPath(path)) + "\" alt=\"\"></td>";
     };
     for (const InterpolationArtefacts& a : report.artefacts) {
         if (a.caseId != caseId) continue;

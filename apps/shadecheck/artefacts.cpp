@@ -12,6 +12,12 @@ double luma(const std::uint8_t* p) {
     return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
 }
 
+// A source ("backend path") as part of an image's name: "backend_path".
+std::string inName(std::string source) {
+    std::replace(source.begin(), source.end(), ' ', '_');
+    return source;
+}
+
 // a against b: the statistics, and their difference map where there is one.
 DifferenceStats compare(ImageStore& store, double heatmapLsb, const std::string& caseId,
                         const std::string& name, const Image& a, const Image& b) {
@@ -67,7 +73,7 @@ InterpolationArtefacts interpolationArtefacts(ImageStore& store, double heatmapL
     const Image& g = *drawn.gouraud.image;
     const Image& p = *drawn.phong.image;
     const std::string name =
-        drawn.source == "reference" ? "reference" : "artefacts-" + drawn.source;
+        drawn.source == "reference" ? "reference" : "artefacts-" + inName(drawn.source);
     a.gouraudPhong = compare(store, heatmapLsb, caseId, name + "-gouraud-vs-phong", g, p);
     if (truth) {
         a.truthImage = truthPath;
@@ -88,7 +94,7 @@ std::vector<DriverDifference> driverDifferences(ImageStore& store, double heatma
             // An image only where they differ: identical pairs are most of them.
             if (d.pixelsDiffering > 0) {
                 const Image& ia = images[a].image;
-                d.stats.image = store.png(caseId, "diff-" + d.a + "-vs-" + d.b,
+                d.stats.image = store.png(caseId, "diff-" + inName(d.a) + "-vs-" + inName(d.b),
                                           lsbHeatmap(differenceLsb(ia, images[b].image), ia.width,
                                                      ia.height, heatmapLsb));
             }

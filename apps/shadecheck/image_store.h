@@ -1,5 +1,5 @@
-// The images of a run, below its folder: images/<case>/<name>.png (or .exr), named from the
-// case id and the image's name by safeName. Rows of a case are judged on several threads
+// The images of a run, below its folder: images/<case>/<name>.png (or .exr), the case id and
+// the image's name each made a file name by fileName. Rows of a case are judged on several threads
 // (--jobs): writing is safe from any of them, and a file that cannot be written is reported
 // once on the error stream and leaves its path empty.
 #pragma once
@@ -13,9 +13,12 @@
 
 namespace shadecheck {
 
-// A case id or image name as a file or folder name below the run folder: every character
-// but [A-Za-z0-9._-] (a space, a quote, a slash in a device name) becomes '_'.
-std::string safeName(const std::string& s);
+// A case id or image name as a file or folder name below the run folder, one per name: a
+// name of [A-Za-z0-9._-] that starts with neither '.' nor '-' stays as it is; any other has
+// every other character made '_' and a hash of the whole name appended ("x y" ->
+// "x_y-1a2b3c4d"), so that "x y", "x+y" and "x_y" get three folders and ".." none of the
+// run folder's own.
+std::string fileName(const std::string& name);
 
 class ImageStore {
   public:

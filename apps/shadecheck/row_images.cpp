@@ -21,6 +21,9 @@ void writeRowImages(ImageStore& store, const ImageScales& scales, const BandImag
     r.driverImage = store.png(id, base, driver);
     r.heatmapImage = store.png(id, base + "-heatmap", heatmap);
     r.maskImage = store.png(id, base + "-mask", causeMask(j, driver));
+    // A row inside its band: the band's width, the float maps and the worst region say
+    // nothing its heatmap does not (issue 13: a lighter report).
+    if (r.status == Status::pass) return;
 
     std::vector<float> width = bandWidthLsb(band);
     r.bandWidthImage = store.png(id, base + "-band",

@@ -21,7 +21,8 @@ struct ImageScales {
 // The name a row's images start with: "backend" or "backend-path".
 std::string rowImageBase(const CaseResult& r);
 
-// Writes the row's images and sets their paths in `r` (r.caseId, backend and path set).
+// Writes the row's images and sets their paths in `r` (r.caseId, backend, path and status
+// set): a passing row gets its driver image, heatmap and mask only.
 void writeRowImages(ImageStore& store, const ImageScales& scales, const BandImage& band,
                     const Image& driver, const PixelJudgement& j, CaseResult& r);
 

@@ -19,6 +19,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "backend.h"
@@ -308,9 +309,21 @@ TEST_F(BrowserReport, AWrongDriverShowsHeatmapMaskAndWorstPixelWithNoErrorsOrNet
                                 "i.naturalWidth > 0 && b.width > 0 && b.height > 0 && "
                                 "getComputedStyle(i).visibility === 'visible'; })()");
     };
+    // The page's images load lazily: the row is scrolled into view first, as a reader would,
+    // and each image is given a few seconds to arrive.
+    browser.evaluate(row + ".scrollIntoView()");
+    auto loaded = [&](const std::string& alt) {
+        json v;
+        for (int attempt = 0; attempt < 50; ++attempt) {
+            v = visibleImage(alt);
+            if (v == true) break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+        return v;
+    };
     for (const char* alt : {"reference", "driver", "analytic truth", "error heatmap", "cause mask",
                             "band width", "driver, worst region", "heatmap, worst region"})
-        EXPECT_EQ(visibleImage(alt), true) << alt;
+        EXPECT_EQ(loaded(alt), true) << alt;
     // The mask's legend names the cause; the worst pixel's table names it too, with the
     // driver's magenta value marked outside the band.
     EXPECT_EQ(browser.evaluate(row + ".querySelector('table.worst caption').textContent"

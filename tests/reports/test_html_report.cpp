@@ -82,12 +82,14 @@ TEST(HtmlReport, ShowsTheImagesEnlargedAndPixelated) {
     EXPECT_NE(html.find("src=\"lighting.spot.cutoff/vk-lavapipe.mask.png\""), std::string::npos);
     // Five compared results, six images each (reference, driver, analytic truth, heatmap,
     // mask, band width), each a link to the full image, and the two of the blink toggle.
-    EXPECT_EQ(occurrences(html, "<img class=\"px\""), 5u * 6u);
-    EXPECT_EQ(occurrences(html, "<img class=\"px flip-"), 5u * 2u);
+    EXPECT_EQ(occurrences(html, "<img loading=\"lazy\" class=\"px\""), 5u * 6u);
+    EXPECT_EQ(occurrences(html, "<img loading=\"lazy\" class=\"px flip-"), 5u * 2u);
+    // Every image loads lazily: a long report shows its first rows at once.
+    EXPECT_EQ(occurrences(html, "<img "), occurrences(html, "<img loading=\"lazy\" "));
     EXPECT_NE(html.find("src=\"lighting.spot.cutoff/analytic.png\""), std::string::npos);
     EXPECT_NE(html.find("src=\"lighting.spot.cutoff/vk-lavapipe.band.png\""), std::string::npos);
     // The magnified worst region, three images per compared result, and the EXR link.
-    EXPECT_EQ(occurrences(html, "<img class=\"zoom\""), 5u * 3u);
+    EXPECT_EQ(occurrences(html, "<img loading=\"lazy\" class=\"zoom\""), 5u * 3u);
     EXPECT_NE(html.find("href=\"lighting.spot.cutoff/vk-lavapipe.error.exr\""), std::string::npos);
     // A legend per heatmap and band width image and two in "how to read", each with its own
     // gradient id.

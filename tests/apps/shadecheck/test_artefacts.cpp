@@ -110,12 +110,12 @@ TEST(Artefacts, ARunDrawsTheVariantsButReportsOnlyTheCases) {
         EXPECT_EQ(within, d.pixelsDiffering) << d.a << " vs " << d.b;
         EXPECT_EQ(d.pixelsOutsideBand, 0u) << d.a << " vs " << d.b;
     }
-    // Every row has its band width image, magnified worst region and EXR.
+    // Every row passes: its images are the driver's, the heatmap and the mask
+    // (test_row_images.cpp has a failing row's).
     for (const CaseResult& c : r->results) {
         std::string base = c.backend + "-" + c.path;
-        for (const std::string& f :
-             {base + "-band.png", base + "-zoom-driver.png", base + "-error.exr"})
-            EXPECT_TRUE(fs::exists(dir / "out" / "images" / "lit.sphere" / f)) << f;
+        EXPECT_TRUE(fs::exists(dir / "out" / "images" / "lit.sphere" / (base + "-heatmap.png")));
+        EXPECT_FALSE(fs::exists(dir / "out" / "images" / "lit.sphere" / (base + "-band.png")));
     }
     fs::remove_all(dir);
 }
