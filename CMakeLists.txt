@@ -23,6 +23,8 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+# Debian's libre2-dev ships no CMake config, only pkg-config.
+pkg_check_modules(RE2 REQUIRED IMPORTED_TARGET re2)
 # Debian's OpenImageIO config names a missing /usr/include/opencv4 (platform-notes.md):
 # use pkg-config instead.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

@@ -19,7 +19,7 @@ add_library(shadecheck_harness STATIC
 target_include_directories(shadecheck_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shadecheck_harness
     PUBLIC shadecheck_backends shadecheck_reports shadecheck_image_io
-    PRIVATE nlohmann_json::nlohmann_json)
+    PRIVATE nlohmann_json::nlohmann_json PkgConfig::RE2)
 target_compile_definitions(shadecheck_harness PRIVATE SHADECHECK_VERSION="${SHADECHECK_VERSION}")
 
 add_executable(shadecheck main.cpp)

@@ -1,5 +1,7 @@
 #include "baseline.h"
 
+#include <re2/re2.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -98,11 +100,11 @@ Result<Baseline> Baseline::parse(std::string_view text, const std::string& file)
                 return error(w[0].column, "a " + w[0].text + " entry needs a regular expression");
             int column = w[1].column;
             e.pattern = trim(std::string_view(line).substr(static_cast<std::size_t>(column - 1)));
-            try {
-                e.regex = std::regex(e.pattern);
-            } catch (const std::regex_error& x) {
-                return error(column, "bad regular expression '" + e.pattern + "': " + x.what());
-            }
+            auto regex = std::make_shared<const RE2>(e.pattern, RE2::Quiet);
+            if (!regex->ok())
+                return error(column,
+                             "bad regular expression '" + e.pattern + "': " + regex->error());
+            e.regex = std::move(regex);
         } else {
             return error(w[0].column, "unknown entry '" + w[0].text +
                                           "' (an entry is fail, flake or skip; a comment starts "
@@ -132,7 +134,7 @@ const BaselineEntry* Baseline::find(BaselineEntry::Kind kind, const CaseResult& 
             if (e.caseId == r.caseId && e.backend == r.backend &&
                 (e.path.empty() || e.path == r.path))
                 return &e;
-        } else if (std::regex_search(key, e.regex)) {
+        } else if (RE2::PartialMatch(key, *e.regex)) {
             return &e;
         }
     }

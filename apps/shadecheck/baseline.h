@@ -3,14 +3,18 @@
 // format is described in docs/harness.md.
 #pragma once
 
+#include <memory>
 #include <optional>
-#include <regex>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "result.h"
 #include "run_report.h"
+
+namespace re2 {
+class RE2;
+}
 
 namespace shadecheck {
 
@@ -20,9 +24,10 @@ struct BaselineEntry {
     Kind kind = Kind::fail;
     // fail: the exact case id and backend, and the path or "" for any path.
     std::string caseId, backend, path;
-    // flake, skip: an ECMAScript regular expression searched in resultKey ("case backend path").
+    // flake, skip: an RE2 regular expression searched in resultKey ("case backend path"), in
+    // time linear in the key.
     std::string pattern;
-    std::regex regex;
+    std::shared_ptr<const re2::RE2> regex;
     std::string file;
     int line = 0;
     std::string reason;  // the comment lines above the entry, joined by spaces

@@ -1,11 +1,12 @@
 #include "run.h"
 
+#include <re2/re2.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <ostream>
-#include <regex>
 
 #include "baseline.h"
 #include "case_loader.h"
@@ -44,16 +45,12 @@ Result<std::vector<PreparedCase>> loadCases(const RunOptions& o, std::ostream& e
                                             std::vector<CaseError>& caseErrors) {
     Result<std::vector<CaseFile>> files = findCaseFiles(o.casesDir);
     if (!files) return files.error();
-    std::regex filter;
-    try {
-        filter = std::regex(o.filter.empty() ? ".*" : o.filter);
-    } catch (const std::regex_error& e) {
-        return Error{"--filter '" + o.filter + "': " + e.what()};
-    }
+    const RE2 filter(o.filter, RE2::Quiet);  // RE2: linear in the id, whatever the pattern
+    if (!filter.ok()) return Error{"--filter '" + o.filter + "': " + filter.error()};
     std::vector<PreparedCase> cases;
     std::size_t selected = 0;  // the cases --filter kept so far, for --fraction
     for (const CaseFile& f : *files) {
-        if (!std::regex_search(f.id, filter)) continue;
+        if (!RE2::PartialMatch(f.id, filter)) continue;
         if (selected++ % o.fraction != o.fractionStart - 1) continue;
         Result<Case> c = loadCase(f.path, f.id);
         if (!c) {
