@@ -7,6 +7,12 @@ target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(test_harness PROPERTIES LABELS unit)
 
+# --filter and baseline patterns on input a backtracking matcher takes minutes on: the
+# TIMEOUT is what fails the test if matching is not linear.
+add_executable(test_patterns test_patterns.cpp)
+target_link_libraries(test_patterns PRIVATE shadecheck_harness GTest::gtest_main)
+gtest_discover_tests(test_patterns PROPERTIES LABELS unit TIMEOUT 30)
+
 # The probes on each driver: one ctest entry per backend, labelled probe, the backend's name
 # and its API; a backend that cannot start here prints gtest's SKIPPED, which ctest reports
 # as skipped.
