@@ -14,7 +14,7 @@ struct RunOptions {
     std::string casesDir;
     std::string outDir;
     std::vector<std::string> backends;
-    std::string filter;  // ECMAScript regex on case ids; empty: all
+    std::string filter;  // an RE2 pattern searched in case ids; empty: all
     bool strict = false;
     double timeoutSeconds = 60.0;  // per case and backend
     std::string baselineFile;      // --baseline: known failures, flakes, skips; empty: none
