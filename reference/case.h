@@ -90,9 +90,10 @@ struct GradientImage {
     Vec4d topLeft{0.0, 1.0, 0.0, 1.0};      // texel (0, height - 1)
     Vec4d topRight{1.0, 1.0, 0.0, 1.0};
 };
-// A PNG file, its path relative to the case file.
+// A PNG file, its path relative to the case file (loadTextures, case_loader.h, reads it).
 struct FileImage {
     std::string path;
+    SourceLocation where = {};  // the `path` key's value in the case file: where errors point
 };
 using TextureSource = std::variant<CheckerImage, GradientImage, FileImage>;
 

@@ -134,6 +134,7 @@ void readTexture(TableReader& parent, const std::string& key, const toml::table&
         if (!r.has("path"))
             r.error("path", "'" + r.where("path") + "' is missing: a file texture needs a path");
         r.string("path", f.path);
+        if (const toml::node* n = r.node("path")) f.where = r.location(n->source());
         t.source = f;
         for (const char* k : {"width", "height"})
             r.unused(k, "a file texture takes the size of its image");

@@ -2,6 +2,7 @@
 // that links it ~350 ms at start (platform-notes.md), which the unit tests need not pay.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,16 @@
 
 namespace shadecheck {
 
-Result<Image> readPng(const std::string& path);
+// The largest PNG readPng admits, in bytes: a 4096 x 4096 RGBA image of 16-bit channels
+// stored without compression (134 MB) fits.
+inline constexpr std::uintmax_t maxPngBytes = std::uintmax_t{256} << 20;
+
+// A PNG file's pixels (grey replicated, a missing alpha opaque). Only a regular file is read
+// (a FIFO, a device, a directory or a socket is an Error at once, never a read that waits),
+// only a PNG by its 8-byte signature (a JPEG named .png is an Error), and only one whose IHDR
+// header gives a width and height of at most maxSide: the header is checked before anything
+// of the image's size is allocated, and the file must be at most maxPngBytes long.
+Result<Image> readPng(const std::string& path, int maxSide);
 // Writes the file whole or not at all (a temporary file renamed into place).
 Result<void> writePng(const std::string& path, const Image& image);
 

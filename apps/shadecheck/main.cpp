@@ -75,7 +75,7 @@ Result<std::vector<std::string>> backendList(const std::string& arg) {
     return names;
 }
 
-int listCases(const std::string& dir) {
+int listCases(const std::string& dir, bool allowTexturesOutside) {
     Result<std::vector<CaseFile>> files = findCaseFiles(dir);
     if (!files) {
         std::cerr << formatError(files.error()) << "\n";
@@ -83,7 +83,7 @@ int listCases(const std::string& dir) {
     }
     int code = 0;
     for (const CaseFile& f : *files) {
-        Result<Case> c = loadCase(f.path, f.id);
+        Result<Case> c = loadCase(f.path, f.id, {dir, allowTexturesOutside});
         if (!c) {
             std::cerr << formatError(c.error()) << "\n";
             code = 2;
@@ -96,9 +96,9 @@ int listCases(const std::string& dir) {
 
 // The case at `path` drawn by the backend on `renderPath` (its first path where empty).
 int renderCase(const std::string& path, const std::string& backendName, std::string renderPath,
-               const std::string& out) {
+               const std::string& out, bool allowTexturesOutside) {
     std::string id = std::filesystem::path(path).stem().string();
-    Result<Case> c = loadCase(path, id);
+    Result<Case> c = loadCase(path, id, {"", allowTexturesOutside});
     if (!c) {
         std::cerr << formatError(c.error()) << "\n";
         return 2;
@@ -145,6 +145,12 @@ int main(int argc, char** argv) {
     std::string casesDir = defaultCasesDir();
     CLI::App* list = app.add_subcommand("list", "Print the case ids, one a line");
     list->add_option("--cases", casesDir, "The folder of cases")->capture_default_str();
+    // Texture files must lie in the cases folder (the case file's folder for render) unless
+    // this flag is given (docs/cases.md).
+    const std::string outsideFlag = "--allow-textures-outside-cases";
+    const std::string outsideHelp = "Read texture files from anywhere, not only the cases folder";
+    bool allowTexturesOutside = false;
+    list->add_flag(outsideFlag, allowTexturesOutside, outsideHelp);
 
     std::string casePath, backendName, renderPath, imagePath;
     CLI::App* render = app.add_subcommand("render", "Render one case with one backend to a PNG");
@@ -155,6 +161,7 @@ int main(int argc, char** argv) {
         "--path", renderPath,
         "The backend's path: fixed-function or glsl for OpenGL (default: its first)");
     render->add_option("--out", imagePath, "The PNG file to write")->required();
+    render->add_flag(outsideFlag, allowTexturesOutside, outsideHelp);
 
     RunOptions run;
     run.casesDir = casesDir;
@@ -188,6 +195,7 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     runCmd->add_flag("--ctest-measurements", run.ctestMeasurements,
                      "Print <DartMeasurementFile> tags with the images of each failure (CDash)");
+    runCmd->add_flag(outsideFlag, run.allowTexturesOutsideCases, outsideHelp);
 
     std::vector<std::string> compareDirs;
     std::string compareOut;
@@ -237,8 +245,9 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : 2;
     }
 
-    if (*list) return listCases(casesDir);
-    if (*render) return renderCase(casePath, backendName, renderPath, imagePath);
+    if (*list) return listCases(casesDir, allowTexturesOutside);
+    if (*render)
+        return renderCase(casePath, backendName, renderPath, imagePath, allowTexturesOutside);
     if (*compareCmd)
         return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, std::cerr);
     if (*mergeCmd) return mergeRuns(shardDirs, mergeOut, std::cout, std::cerr);

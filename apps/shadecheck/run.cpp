@@ -55,7 +55,7 @@ Result<std::vector<PreparedCase>> loadCases(const RunOptions& o, std::ostream& e
     for (const CaseFile& f : *files) {
         if (!std::regex_search(f.id, filter)) continue;
         if (selected++ % o.fraction != o.fractionStart - 1) continue;
-        Result<Case> c = loadCase(f.path, f.id);
+        Result<Case> c = loadCase(f.path, f.id, {o.casesDir, o.allowTexturesOutsideCases});
         if (!c) {
             err << formatError(c.error()) << "\n";
             caseErrors.push_back(c.error());

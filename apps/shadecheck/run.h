@@ -25,6 +25,7 @@ struct RunOptions {
     std::size_t jobs = 1;            // backends rendering at the same time
     bool ctestMeasurements = false;  // print CDash's <DartMeasurementFile> tags for failures
     bool progressLine = false;       // one updating line (a terminal), not a line per result
+    bool allowTexturesOutsideCases = false;  // texture files from anywhere, not only casesDir
     BackendFactory makeBackend = createBackend;
 };
 

@@ -33,6 +33,6 @@ gtest_discover_tests(test_reference PROPERTIES LABELS unit)
 
 # PNG files through OpenImageIO: a binary of its own, since OpenImageIO slows every process
 # that links it (platform-notes.md).
-add_executable(test_image_io test_image_io.cpp)
+add_executable(test_image_io test_image_io.cpp test_case_loader.cpp)
 target_link_libraries(test_image_io PRIVATE shadecheck_image_io GTest::gtest_main)
 gtest_discover_tests(test_image_io PROPERTIES LABELS unit)

@@ -21,10 +21,25 @@ TEST(ImageIo, PngRoundTripKeepsUnassociatedAlpha) {
     std::string path =
         (std::filesystem::temp_directory_path() / "shadecheck-roundtrip.png").string();
     ASSERT_TRUE(writePng(path, img).ok());
-    Result<Image> back = readPng(path);
+    Result<Image> back = readPng(path, 3);
     ASSERT_TRUE(back.ok()) << formatError(back.error());
     EXPECT_EQ(back->width, 3);
     EXPECT_EQ(back->rgba, img.rgba);
+    std::filesystem::remove(path);
+}
+
+TEST(ImageIo, APngWiderOrTallerThanTheLimitIsAnErrorNamingTheSizes) {
+    Image img(5, 2);
+    std::string path = (std::filesystem::temp_directory_path() / "shadecheck-5x2.png").string();
+    ASSERT_TRUE(writePng(path, img).ok());
+    EXPECT_TRUE(readPng(path, 5).ok());
+    Result<Image> wide = readPng(path, 4);
+    ASSERT_FALSE(wide.ok());
+    EXPECT_EQ(wide.error().message, "the PNG is 5x2: its width and height must be 1 to 4");
+    ASSERT_TRUE(writePng(path, Image(2, 5)).ok());
+    Result<Image> tall = readPng(path, 4);
+    ASSERT_FALSE(tall.ok());
+    EXPECT_EQ(tall.error().message, "the PNG is 2x5: its width and height must be 1 to 4");
     std::filesystem::remove(path);
 }
 
@@ -49,7 +64,7 @@ TEST(ImageIo, ExrRoundTripKeepsTheChannelNamesAndTheFloats) {
 }
 
 TEST(ImageIo, MissingFileIsAnErrorNamingIt) {
-    Result<Image> r = readPng("/nonexistent/shadecheck.png");
+    Result<Image> r = readPng("/nonexistent/shadecheck.png", 4096);
     ASSERT_FALSE(r.ok());
     EXPECT_NE(formatError(r.error()).find("/nonexistent/shadecheck.png"), std::string::npos);
 }
