@@ -93,6 +93,8 @@ Result<Image> readPng(const std::string& path, int maxSide) {
     OIIO::Filesystem::IOMemReader memory(bytes->data(), bytes->size());
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
+    void* proxy = &memory;  // the plugin reads through it, not from the file by name
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
     auto in = OIIO::ImageInput::create("png", false, &config, &memory);
     OIIO::ImageSpec spec;
     if (!in || !in->open(path, spec, config)) return Error{OIIO::geterror(), {path}};

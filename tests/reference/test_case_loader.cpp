@@ -46,7 +46,7 @@ std::vector<unsigned char> pngHeader(std::uint32_t width, std::uint32_t height) 
     std::vector<unsigned char> chunk = {'I', 'H', 'D', 'R'};
     putBigEndian(chunk, width);
     putBigEndian(chunk, height);
-    for (unsigned char b : {8, 6, 0, 0, 0}) chunk.push_back(b);  // depth, RGBA, deflate, ...
+    chunk.insert(chunk.end(), {8, 6, 0, 0, 0});  // depth 8, RGBA, deflate, no filter, no interlace
     putBigEndian(png, 13);
     png.insert(png.end(), chunk.begin(), chunk.end());
     putBigEndian(png, crc32(chunk));
@@ -225,13 +225,14 @@ TEST_F(CaseLoader, TextureErrorsPointAtThePathKeyAndNameObjectAndFile) {
         formatError(r.error()).rfind(casePath() + ":5:8: object 0 texture '../huge.png': ", 0), 0u)
         << formatError(r.error());
     // A normal map's, on its own line.
-    std::ofstream(casePath()) << "[[objects]]\nshape = \"quad\"\n[objects.normal_map]\n"
+    std::ofstream(casePath()) << "[render]\nlighting = true\nshade_model = \"phong\"\n"
+                                 "[[objects]]\nshape = \"quad\"\n[objects.normal_map]\n"
                                  "source = \"file\"\n\n  path = \"../jpeg.png\"\n";
     writeBytes(dir_ / "cases" / "jpeg.png", {0xFF, 0xD8, 0xFF, 0xE0});
     Result<Case> map = loadCase(casePath(), "sub.case", {(dir_ / "cases").string(), false});
     ASSERT_FALSE(map.ok());
     ASSERT_TRUE(map.error().location.has_value());
-    EXPECT_EQ(map.error().location->line, 6);
+    EXPECT_EQ(map.error().location->line, 9);
     EXPECT_EQ(map.error().location->column, 10);
     EXPECT_EQ(map.error().message.rfind("object 0 normal map '../jpeg.png': not a PNG", 0), 0u)
         << map.error().message;
