@@ -26,14 +26,23 @@ Result<int> parseCoordinate(std::string_view text) {
     return v;
 }
 
+// A case `explain` was asked about, and whether it lies in the cases folder (whose tree its
+// texture files must then lie in, as for `run`).
+struct FoundCase {
+    CaseFile file;
+    bool inCasesFolder = false;
+};
+
 // --case: a file, or an id below the cases folder; the id as `run` names it.
-Result<CaseFile> findCase(const std::string& arg, const std::string& casesDir) {
+Result<FoundCase> findCase(const std::string& arg, const std::string& casesDir) {
     Result<std::vector<CaseFile>> files = findCaseFiles(casesDir);
     std::error_code ec;
     if (files)
         for (const CaseFile& f : *files)
-            if (f.id == arg || (fs::exists(arg, ec) && fs::equivalent(f.path, arg, ec))) return f;
-    if (fs::is_regular_file(arg, ec)) return CaseFile{fs::path(arg).stem().string(), arg};
+            if (f.id == arg || (fs::exists(arg, ec) && fs::equivalent(f.path, arg, ec)))
+                return FoundCase{f, true};
+    if (fs::is_regular_file(arg, ec))
+        return FoundCase{CaseFile{fs::path(arg).stem().string(), arg}, false};
     return Error{"--case " + arg + ": no such case file, nor a case id in " + casesDir};
 }
 
@@ -100,12 +109,14 @@ int explainPixel(const ExplainOptions& o, std::ostream& out, std::ostream& err) 
         err << "unknown backend '" << o.backend << "' (known: " << list << ")\n";
         return 2;
     }
-    Result<CaseFile> file = findCase(o.caseArg, o.casesDir);
-    if (!file) {
-        err << formatError(file.error()) << "\n";
+    Result<FoundCase> found = findCase(o.caseArg, o.casesDir);
+    if (!found) {
+        err << formatError(found.error()) << "\n";
         return 2;
     }
-    Result<Case> c = loadCase(file->path, file->id);
+    const CaseFile& file = found->file;
+    Result<Case> c =
+        loadCase(file.path, file.id, {found->inCasesFolder ? o.casesDir : std::string(), false});
     if (!c) {
         err << formatError(c.error()) << "\n";
         return 2;
