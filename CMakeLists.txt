@@ -9,7 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-option(SHADECHECK_WERROR "Treat warnings as errors" ON)
+# Warnings are errors in the presets (CMakePresets.json: what README and CI use), not in a
+# plain configure: a packager's build must not break on a newer compiler's warning.
+option(SHADECHECK_WERROR "Treat warnings as errors" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(SHADECHECK_WERROR)
     add_compile_options(-Werror)

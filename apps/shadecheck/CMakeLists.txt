@@ -1,6 +1,7 @@
 # The command-line program and the harness behind `run`.
 add_library(shadecheck_harness STATIC
     artefacts.cpp
+    backend_list.cpp
     baseline.cpp
     case_run.cpp
     compare.cpp
@@ -8,11 +9,13 @@ add_library(shadecheck_harness STATIC
     explain.cpp
     image_store.cpp
     merge.cpp
+    output_folder.cpp
     plan.cpp
     probe.cpp
     progress.cpp
     row_images.cpp
     run.cpp
+    terminal_text.cpp
     variant.cpp
     worker.cpp
 )

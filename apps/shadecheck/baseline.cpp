@@ -1,5 +1,6 @@
 #include "baseline.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -117,6 +118,13 @@ Result<Baseline> Baseline::parse(std::string_view text, const std::string& file)
 }
 
 Result<Baseline> Baseline::load(const std::string& path) {
+    // A folder opens as an empty stream, and a pipe or device may never end: only a file.
+    std::error_code ec;
+    std::filesystem::file_type type = std::filesystem::status(path, ec).type();
+    if (ec || type == std::filesystem::file_type::not_found)
+        return Error{"cannot open the baseline file", {path}};
+    if (type != std::filesystem::file_type::regular)
+        return Error{"the baseline is not a regular file", {path}};
     std::ifstream in(path, std::ios::binary);
     if (!in) return Error{"cannot open the baseline file", {path}};
     std::stringstream s;

@@ -3,9 +3,12 @@
 #include <filesystem>
 #include <map>
 #include <ostream>
+#include <set>
 
 #include "number_format.h"
+#include "output_folder.h"
 #include "report_files.h"
+#include "terminal_text.h"
 
 namespace shadecheck {
 
@@ -19,6 +22,17 @@ bool sameOutcome(const CaseResult& a, const CaseResult& b) {
     return a.status == b.status && a.reason == b.reason &&
            a.judgement.pixelsOutsideBand == b.judgement.pixelsOutsideBand &&
            formatFixed(a.judgement.maxErrorLsb, 3) == formatFixed(b.judgement.maxErrorLsb, 3);
+}
+
+// A run writes each row (case, backend, path) once: a results.json with one twice is not a
+// run's, and matching it row by row would count the copy as a change or as unchanged.
+Result<void> rowsUnique(const RunReport& report, const std::string& dir) {
+    std::set<std::string> keys;
+    for (const CaseResult& r : report.results)
+        if (!keys.insert(resultKey(r)).second)
+            return Error{"the row '" + resultKey(r) + "' is in it twice",
+                         {(fs::path(dir) / "results.json").string()}};
+    return {};
 }
 
 }  // namespace
@@ -54,11 +68,20 @@ Comparison compareReports(const RunReport& a, const RunReport& b) {
 
 int compareRuns(const std::string& dirA, const std::string& dirB, const std::string& outDir,
                 std::ostream& out, std::ostream& err) {
+    if (Result<void> apart = checkOutputApart(outDir, {dirA, dirB}); !apart) {
+        err << formatError(apart.error()) << "\n";
+        return 2;
+    }
     Result<RunReport> a = readRunFolder(dirA);
     Result<RunReport> b = readRunFolder(dirB);
     for (const Result<RunReport>* r : {&a, &b})
         if (!*r) {
             err << formatError(r->error()) << "\n";
+            return 2;
+        }
+    for (Result<void> unique : {rowsUnique(*a, dirA), rowsUnique(*b, dirB)})
+        if (!unique) {
+            err << formatError(unique.error()) << "\n";
             return 2;
         }
     Comparison c = compareReports(*a, *b);
@@ -69,13 +92,13 @@ int compareRuns(const std::string& dirA, const std::string& dirB, const std::str
     }
     for (const ComparisonSection& s : comparisonSections(c))
         for (const RowChange& row : s.rows)
-            out << s.key << ": " << row.key << ": "
+            out << s.key << ": " << terminalSafe(row.key) << ": "
                 << (row.inA ? statusName(row.a.status) : "absent") << " -> "
                 << (row.inB ? statusName(row.b.status) : "absent") << "\n";
     out << "compare: " << c.regressions.size() << " regressions, " << c.fixes.size() << " fixes, "
         << c.changes.size() << " other changes, " << c.added.size() << " new, " << c.removed.size()
-        << " removed, " << c.unchanged
-        << " unchanged\nreport: " << fs::absolute(fs::path(outDir) / "index.html").string() << "\n";
+        << " removed, " << c.unchanged << " unchanged\nreport: "
+        << terminalSafe(fs::absolute(fs::path(outDir) / "index.html").string()) << "\n";
     return c.regressions.empty() ? 0 : 1;
 }
 

@@ -16,7 +16,9 @@ namespace shadecheck {
 Comparison compareReports(const RunReport& a, const RunReport& b);
 
 // The subcommand: reads both results.json, writes outDir/index.html and outDir/compare.json,
-// prints a summary. Returns 0, 1 when there is a regression, 2 on bad input.
+// prints a summary (terminalSafe). Returns 0, 1 when there is a regression, 2 on bad input:
+// an output folder that is an input or one inside the other (checked before anything is
+// read or written), a results.json that cannot be read or that has a row twice.
 int compareRuns(const std::string& dirA, const std::string& dirB, const std::string& outDir,
                 std::ostream& out, std::ostream& err);
 

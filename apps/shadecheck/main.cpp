@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "backend.h"
+#include "backend_list.h"
 #include "case_loader.h"
 #include "case_parser.h"
 #include "compare.h"
@@ -15,6 +16,7 @@
 #include "merge.h"
 #include "probe.h"
 #include "run.h"
+#include "terminal_text.h"
 
 namespace {
 
@@ -27,85 +29,37 @@ std::string defaultCasesDir() {
     return SHADECHECK_SOURCE_CASES;
 }
 
-std::vector<std::string> splitList(const std::string& s) {
-    std::vector<std::string> out;
-    std::string item;
-    for (char ch : s + ",") {
-        if (ch != ',') {
-            item += ch;
-            continue;
-        }
-        if (!item.empty()) out.push_back(item);
-        item.clear();
-    }
-    return out;
-}
-
-// A name pattern with one '*' standing for any run of characters ("vk-*").
-bool matches(const std::string& pattern, const std::string& name) {
-    std::size_t star = pattern.find('*');
-    if (star == std::string::npos) return pattern == name;
-    std::string head = pattern.substr(0, star), tail = pattern.substr(star + 1);
-    return name.size() >= head.size() + tail.size() && name.starts_with(head) &&
-           name.ends_with(tail);
-}
-
-// --backends a,b,...: names, patterns such as vk-*, or "all" for every driver this build
-// knows (not the reference nor the analytic truth, which are no drivers to judge).
-Result<std::vector<std::string>> backendList(const std::string& arg) {
-    std::vector<std::string> known = knownBackendNames(), names;
-    for (const std::string& n : splitList(arg)) {
-        if (n == "all" || n.find('*') != std::string::npos) {
-            std::size_t before = names.size();
-            for (const std::string& k : known)
-                if (n == "all" ? k != "reference" && k != "analytic" : matches(n, k))
-                    names.push_back(k);
-            if (names.size() == before && n != "all")
-                return Error{"--backends " + n + " matches no backend this build knows"};
-            continue;
-        }
-        if (std::find(known.begin(), known.end(), n) == known.end()) {
-            std::string list;
-            for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-            return Error{"unknown backend '" + n + "' (known: " + list + ", all)"};
-        }
-        names.push_back(n);
-    }
-    if (names.empty()) return Error{"--backends names no backend"};
-    return names;
-}
-
-int listCases(const std::string& dir) {
+int listCases(const std::string& dir, std::ostream& err) {
     Result<std::vector<CaseFile>> files = findCaseFiles(dir);
     if (!files) {
-        std::cerr << formatError(files.error()) << "\n";
+        err << formatError(files.error()) << "\n";
         return 2;
     }
     int code = 0;
     for (const CaseFile& f : *files) {
         Result<Case> c = loadCase(f.path, f.id);
         if (!c) {
-            std::cerr << formatError(c.error()) << "\n";
+            err << formatError(c.error()) << "\n";
             code = 2;
             continue;
         }
-        std::cout << f.id << "\n";
+        std::cout << terminalSafe(f.id) << "\n";
     }
     return code;
 }
 
 // The case at `path` drawn by the backend on `renderPath` (its first path where empty).
 int renderCase(const std::string& path, const std::string& backendName, std::string renderPath,
-               const std::string& out) {
+               const std::string& out, std::ostream& err) {
     std::string id = std::filesystem::path(path).stem().string();
     Result<Case> c = loadCase(path, id);
     if (!c) {
-        std::cerr << formatError(c.error()) << "\n";
+        err << formatError(c.error()) << "\n";
         return 2;
     }
     Result<std::unique_ptr<Backend>> backend = createBackend(backendName);
     if (!backend) {
-        std::cerr << backendName << ": " << formatError(backend.error()) << "\n";
+        err << backendName << ": " << formatError(backend.error()) << "\n";
         return 2;
     }
     const std::vector<std::string>& paths = (*backend)->describe().paths;
@@ -113,23 +67,22 @@ int renderCase(const std::string& path, const std::string& backendName, std::str
     if (std::find(paths.begin(), paths.end(), renderPath) == paths.end()) {
         std::string known;
         for (const std::string& p : paths) known += (known.empty() ? "" : ", ") + p;
-        std::cerr << "--path " << renderPath << ": " << backendName << " draws on " << known
-                  << "\n";
+        err << "--path " << renderPath << ": " << backendName << " draws on " << known << "\n";
         return 2;
     }
     if (auto why = (*backend)->unsupportedReason(*c, renderPath)) {
-        std::cerr << backendName << " cannot render " << path << " on " << renderPath << ": "
-                  << *why << "\n";
+        err << backendName << " cannot render " << path << " on " << renderPath << ": " << *why
+            << "\n";
         return 1;
     }
     Result<Image> image = (*backend)->render(*c, buildGeometry(*c), renderPath);
     if (!image) {
-        std::cerr << backendName << ": " << formatError(image.error()) << "\n";
+        err << backendName << ": " << formatError(image.error()) << "\n";
         return 1;
     }
     Result<void> written = writePng(out, *image);
     if (!written) {
-        std::cerr << formatError(written.error()) << "\n";
+        err << formatError(written.error()) << "\n";
         return 2;
     }
     return 0;
@@ -138,6 +91,11 @@ int renderCase(const std::string& path, const std::string& backendName, std::str
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Everything on stderr is lines of text that may quote case files, keys, file names and
+    // driver strings: made terminalSafe on the way (stdout is made so where it is printed).
+    TerminalSafeBuffer safeErr(*std::cerr.rdbuf());
+    std::ostream err(&safeErr);
+
     CLI::App app{"shadecheck: a conformance suite for OpenGL and Vulkan lighting and texturing"};
     app.require_subcommand(1);
     app.set_version_flag("--version", std::string(SHADECHECK_VERSION));
@@ -233,33 +191,32 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         // CLI11 exits 0 for --help and --version, 106/109/... for errors: bad usage is 2.
-        int code = app.exit(e);
+        int code = app.exit(e, std::cout, err);
         return code == 0 ? 0 : 2;
     }
 
-    if (*list) return listCases(casesDir);
-    if (*render) return renderCase(casePath, backendName, renderPath, imagePath);
-    if (*compareCmd)
-        return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, std::cerr);
-    if (*mergeCmd) return mergeRuns(shardDirs, mergeOut, std::cout, std::cerr);
+    if (*list) return listCases(casesDir, err);
+    if (*render) return renderCase(casePath, backendName, renderPath, imagePath, err);
+    if (*compareCmd) return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, err);
+    if (*mergeCmd) return mergeRuns(shardDirs, mergeOut, std::cout, err);
     if (*explainCmd) {
         explain.casesDir = casesDir;
-        return explainPixel(explain, std::cout, std::cerr);
+        return explainPixel(explain, std::cout, err);
     }
     if (*probeCmd) {
-        Result<std::vector<std::string>> names = backendList(probeBackends);
+        Result<std::vector<std::string>> names = backendList(probeBackends, knownBackendNames());
         if (!names) {
-            std::cerr << formatError(names.error()) << "\n";
+            err << formatError(names.error()) << "\n";
             return 2;
         }
-        return probeCommand(*names, probeOut, probeTimeout, std::cout, std::cerr);
+        return probeCommand(*names, probeOut, probeTimeout, std::cout, err);
     }
-    Result<std::vector<std::string>> names = backendList(backends);
+    Result<std::vector<std::string>> names = backendList(backends, knownBackendNames());
     if (!names) {
-        std::cerr << formatError(names.error()) << "\n";
+        err << formatError(names.error()) << "\n";
         return 2;
     }
     run.backends = *names;
     run.progressLine = isatty(STDOUT_FILENO) != 0;
-    return runCases(run, std::cout, std::cerr);
+    return runCases(run, std::cout, err);
 }

@@ -5,7 +5,9 @@
 #include <ostream>
 #include <set>
 
+#include "output_folder.h"
 #include "report_files.h"
+#include "terminal_text.h"
 
 namespace shadecheck {
 
@@ -50,6 +52,10 @@ Result<RunReport> mergeReports(const std::vector<RunReport>& shards) {
 
 int mergeRuns(const std::vector<std::string>& shardDirs, const std::string& outDir,
               std::ostream& out, std::ostream& err) {
+    if (Result<void> apart = checkOutputApart(outDir, shardDirs); !apart) {
+        err << formatError(apart.error()) << "\n";
+        return 2;
+    }
     std::vector<RunReport> shards;
     for (const std::string& dir : shardDirs) {
         Result<RunReport> r = readRunFolder(dir);
@@ -87,7 +93,8 @@ int mergeRuns(const std::vector<std::string>& shardDirs, const std::string& outD
         << (merged->caseErrors.empty()
                 ? ""
                 : ", " + std::to_string(merged->caseErrors.size()) + " bad case files")
-        << "\nreport: " << fs::absolute(fs::path(outDir) / "index.html").string() << "\n";
+        << "\nreport: " << terminalSafe(fs::absolute(fs::path(outDir) / "index.html").string())
+        << "\n";
     if (!merged->caseErrors.empty()) return 2;
     return unexpected ? 1 : 0;
 }

@@ -20,7 +20,8 @@ Result<RunReport> mergeReports(const std::vector<RunReport>& shards);
 
 // Reads each SHARD_DIR/results.json, writes the merged results.json, junit.xml and
 // index.html to outDir and copies the shards' images there. Returns the exit code: 0, 1
-// when the merged run has an unexpected result, 2 on bad input.
+// when the merged run has an unexpected result, 2 on bad input (an output folder that is a
+// shard's or one inside the other is refused before anything is read or written).
 int mergeRuns(const std::vector<std::string>& shardDirs, const std::string& outDir,
               std::ostream& out, std::ostream& err);
 

@@ -2,6 +2,8 @@
 
 #include <ostream>
 
+#include "terminal_text.h"
+
 namespace shadecheck {
 
 namespace {
@@ -18,7 +20,7 @@ std::string resultLine(const CaseResult& r) {
     line += " " + r.caseId;
     if (!r.reason.empty()) line += ": " + r.reason;
     if (!r.baseline.empty()) line += " [baseline " + r.baseline + "]";
-    return line;
+    return terminalSafe(line);
 }
 
 std::string Progress::prefix() const {
@@ -46,7 +48,7 @@ void Progress::result(const CaseResult& r) {
 
 void Progress::note(const std::string& line) {
     clear();
-    out_ << line << std::endl;
+    out_ << terminalSafe(line) << std::endl;
     if (updatingLine_ && !caseId_.empty()) redraw();
 }
 
@@ -61,8 +63,14 @@ void Progress::clear() {
 }
 
 void Progress::redraw() {
-    std::string line = prefix() + std::to_string(failures_) + " unexpected  " + caseId_;
-    if (line.size() > kLineWidth) line = line.substr(0, kLineWidth - 3) + "...";
+    std::string line =
+        prefix() + std::to_string(failures_) + " unexpected  " + terminalSafe(caseId_);
+    if (line.size() > kLineWidth) {
+        // Cut at a character's first byte, never inside a UTF-8 sequence.
+        std::size_t cut = kLineWidth - 3;
+        while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xc0) == 0x80) --cut;
+        line = line.substr(0, cut) + "...";
+    }
     out_ << "\r\033[K" << line << std::flush;
     lineShown_ = true;
 }

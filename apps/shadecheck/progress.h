@@ -44,7 +44,8 @@ class Progress {
 };
 
 // The one line a result gets: "status backend case: reason" (path too where there are
-// several, and the baseline's reason for a known failure, flake or skip).
+// several, and the baseline's reason for a known failure, flake or skip), made
+// terminalSafe. Every line Progress prints is terminalSafe.
 std::string resultLine(const CaseResult& r);
 
 }  // namespace shadecheck

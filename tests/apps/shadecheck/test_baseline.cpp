@@ -175,5 +175,25 @@ TEST_F(BaselineRun, AMalformedBaselineIsBadInput) {
     EXPECT_FALSE(fs::exists(dir_ / "out" / "results.json"));
 }
 
+// Issue 14, finding 14: `--baseline DIR` was read as an empty baseline.
+TEST(BaselineFile, AFolderOrADeviceIsNoBaseline) {
+    fs::path dir = fs::temp_directory_path();
+    for (const std::string& path : {dir.string(), std::string("/dev/null")}) {
+        Result<Baseline> b = Baseline::load(path);
+        ASSERT_FALSE(b.ok()) << path;
+        EXPECT_EQ(formatError(b.error()), path + ": the baseline is not a regular file");
+    }
+}
+
+TEST_F(BaselineRun, AFolderAsTheBaselineIsBadInput) {
+    writeCase("good.toml", quadCase("fine"));
+    RunOptions o = options({"provoking"});
+    o.baselineFile = (dir_ / "cases").string();
+    EXPECT_EQ(run(o), 2);
+    EXPECT_NE(err_.str().find("cases: the baseline is not a regular file"), std::string::npos)
+        << err_.str();
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "results.json"));
+}
+
 }  // namespace
 }  // namespace shadecheck

@@ -103,5 +103,84 @@ TEST_F(CompareTest, AFolderWithoutResultsIsBadInput) {
         << err_.str();
 }
 
+// Issue 14, finding 8: `compare A A --out A` replaced A's index.html with the compare page.
+TEST_F(CompareTest, AnOutputFolderThatIsAnInputIsRefusedAndNothingIsWritten) {
+    writeCase("a.toml", quadCase("fine"));
+    EXPECT_EQ(run(options({"reference"}, "run1")), 0) << err_.str();
+    auto read = [](const fs::path& file) {
+        std::ifstream in(file, std::ios::binary);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    };
+    const std::string index = read(dir_ / "run1" / "index.html");
+    ASSERT_NE(index.find("<html"), std::string::npos);
+    for (const fs::path& out : {dir_ / "run1", dir_ / "run1" / ".", dir_ / "run1" / "cmp"}) {
+        out_.str("");
+        err_.str("");
+        EXPECT_EQ(compareRuns((dir_ / "run1").string(), (dir_ / "run1").string(), out.string(),
+                              out_, err_),
+                  2)
+            << out;
+        EXPECT_NE(err_.str().find("the output folder is"), std::string::npos) << err_.str();
+        EXPECT_EQ(out_.str(), "") << out;
+    }
+    EXPECT_EQ(read(dir_ / "run1" / "index.html"), index);
+    EXPECT_FALSE(fs::exists(dir_ / "run1" / "compare.json"));
+    EXPECT_FALSE(fs::exists(dir_ / "run1" / "cmp"));
+}
+
+// Issue 14, finding 14: a results.json with a row twice was counted (284 "unchanged" of 279).
+TEST_F(CompareTest, ARowTwiceInAResultsFileIsBadInputNamingIt) {
+    writeCase("a.toml", quadCase("fine"));
+    writeCase("b.toml", quadCase("fine"));
+    EXPECT_EQ(run(options({"reference"}, "run1")), 0) << err_.str();
+    fs::create_directories(dir_ / "doubled");
+    nlohmann::json j;
+    {
+        std::ifstream in(dir_ / "run1" / "results.json");
+        j = nlohmann::json::parse(in);
+    }
+    ASSERT_EQ(j["results"].size(), 2u);
+    j["results"].push_back(j["results"][1]);
+    std::ofstream(dir_ / "doubled" / "results.json") << j.dump(2);
+    for (auto [a, b] : {std::pair{"doubled", "run1"}, std::pair{"run1", "doubled"}}) {
+        EXPECT_EQ(compare(a, b), 2) << out_.str();
+        EXPECT_NE(err_.str().find((dir_ / "doubled" / "results.json").string() +
+                                  ": the row 'b reference cpu' is in it twice"),
+                  std::string::npos)
+            << err_.str();
+        EXPECT_FALSE(fs::exists(dir_ / "cmp" / "compare.json"));
+    }
+}
+
+// Issue 14, finding 16: what compare prints quotes case ids from the results.
+TEST(CompareOutput, ControlCharactersInRowsArePrintedEscaped) {
+    RunReport a, b;
+    CaseResult r;
+    r.caseId = std::string("x\x1b") + "[2J";
+    r.backend = "gl-llvmpipe";
+    r.status = Status::pass;
+    a.results.push_back(r);
+    r.status = Status::fail;
+    b.results.push_back(r);
+    fs::path dir = fs::temp_directory_path() / "shadecheck-compare-escapes";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "a");
+    fs::create_directories(dir / "b");
+    std::ofstream(dir / "a" / "results.json") << resultsJson(a);
+    std::ofstream(dir / "b" / "results.json") << resultsJson(b);
+    std::ostringstream out, err;
+    EXPECT_EQ(
+        compareRuns((dir / "a").string(), (dir / "b").string(), (dir / "cmp").string(), out, err),
+        1)
+        << err.str();
+    fs::remove_all(dir);
+    EXPECT_EQ(out.str().find('\x1b'), std::string::npos) << out.str();
+    EXPECT_NE(out.str().find("regressions: x\\x1b[2J gl-llvmpipe : pass -> fail"),
+              std::string::npos)
+        << out.str();
+}
+
 }  // namespace
 }  // namespace shadecheck

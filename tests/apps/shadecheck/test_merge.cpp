@@ -95,5 +95,34 @@ TEST(Merge, ARowInTwoShardsIsAnError) {
     EXPECT_NE(formatError(m.error()).find("in two shards"), std::string::npos);
 }
 
+// Issue 14, finding 9: `merge t1 s2 --out t1` replaced t1's results.json, then failed on
+// t1/images with half the images missing.
+TEST_F(ShardTest, AnOutputFolderThatIsAShardIsRefusedAndNothingIsWritten) {
+    std::vector<std::string> shardDirs;
+    for (std::size_t k = 1; k <= 2; ++k) {
+        RunOptions o = options({"provoking"}, "shard" + std::to_string(k));
+        o.fraction = 2;
+        o.fractionStart = k;
+        run(o);
+        shardDirs.push_back((dir_ / ("shard" + std::to_string(k))).string());
+    }
+    auto read = [](const fs::path& file) {
+        std::ifstream in(file, std::ios::binary);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    };
+    const std::string before = read(dir_ / "shard1" / "results.json");
+    ASSERT_FALSE(before.empty());
+    for (const fs::path& out : {dir_ / "shard1", dir_ / "shard2" / "merged", dir_}) {
+        std::ostringstream text, err;
+        EXPECT_EQ(mergeRuns(shardDirs, out.string(), text, err), 2) << out;
+        EXPECT_NE(err.str().find(out.string() + ": the "), std::string::npos) << err.str();
+        EXPECT_EQ(text.str(), "");
+    }
+    EXPECT_EQ(read(dir_ / "shard1" / "results.json"), before);
+    EXPECT_FALSE(fs::exists(dir_ / "shard2" / "merged"));
+}
+
 }  // namespace
 }  // namespace shadecheck

@@ -112,5 +112,36 @@ TEST_F(RunOutput, JobsDoNotChangeTheResults) {
     EXPECT_EQ(documents[0], documents[2]);
 }
 
+// Issue 14, finding 16: a case id, reason or note with an escape sequence reached the
+// terminal raw; only the updating line's own "\r\033[K" may.
+TEST(Progress, ControlCharactersInWhatItPrintsAreEscaped) {
+    for (bool updating : {false, true}) {
+        std::ostringstream out;
+        Progress p(out, updating, 1);
+        const std::string id = "x\033[2J\x9b";
+        p.caseStarted(id);
+        CaseResult r = result(id, Status::fail);
+        r.reason = "driver says \a\033]0;title\007";
+        p.result(r);
+        p.note("rerun \033[31m");
+        p.finish();
+        std::string s = out.str();
+        std::size_t own = 0;
+        for (std::size_t at = s.find("\r\033[K"); at != std::string::npos;
+             at = s.find("\r\033[K", at + 1))
+            ++own;
+        std::size_t escapes = 0;
+        for (char c : s) escapes += c == '\033';
+        EXPECT_EQ(escapes, own) << s;
+        EXPECT_EQ(s.find('\a'), std::string::npos) << s;
+        EXPECT_EQ(s.find('\x9b'), std::string::npos) << s;
+        EXPECT_NE(s.find("fail gl-llvmpipe (fixed-function) x\\x1b[2J\\x9b: driver says "
+                         "\\x07\\x1b]0;title\\x07"),
+                  std::string::npos)
+            << s;
+        EXPECT_NE(s.find("rerun \\x1b[31m\n"), std::string::npos) << s;
+    }
+}
+
 }  // namespace
 }  // namespace shadecheck
