@@ -47,3 +47,11 @@ set_tests_properties(cli.render_path_unknown PROPERTIES
     PASS_REGULAR_EXPRESSION "--path nope: gl-llvmpipe draws on fixed-function, glsl")
 set_tests_properties(cli.render_path_glsl cli.render_path_fixed_function_vetoes
                      cli.render_path_unknown PROPERTIES LABELS "unit;gl")
+
+# `--backends` naming a backend twice, also through `all`, is bad usage before anything runs
+# (issue 14, finding 14); the message names it.
+add_test(NAME cli.backends_named_twice
+         COMMAND shadecheck run --backends all,gl-llvmpipe
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/backends-named-twice")
+set_tests_properties(cli.backends_named_twice PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "--backends names gl-llvmpipe twice \\(by 'all' and 'gl-llvmpipe'\\)")
