@@ -16,6 +16,11 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 if(SHADECHECK_WERROR)
     add_compile_options(-Werror)
 endif()
+# GCC 12 at -O3 (Release) misreads `"literal" + std::string`, a pattern all over the code,
+# as an overlapping memcpy (-Wrestrict, GCC bug 105329): a warning there, never an error.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-error=restrict)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -21,14 +21,8 @@ std::string describeErrno(int error) {
 // and unlikely to be taken: the process id and 64 random bits.
 std::string temporaryName(const std::filesystem::path& path, std::mt19937_64& random) {
     std::filesystem::path folder = path.parent_path();
-    // Appended piece by piece: GCC 12 at -O3 misreads `"literal" + std::string` (an insert
-    // at the front) as an overlapping memcpy (-Wrestrict, GCC bug 105329).
-    std::string name = ".";
-    name += path.filename().string();
-    name += ".tmp-";
-    name += std::to_string(getpid());
-    name += '-';
-    name += std::to_string(random());
+    std::string name = "." + path.filename().string() + ".tmp-" + std::to_string(getpid()) + "-" +
+                       std::to_string(random());
     return (folder.empty() ? std::filesystem::path(".") / name : folder / name).string();
 }
 

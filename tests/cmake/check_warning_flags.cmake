@@ -1,8 +1,8 @@
 # Issue 14, finding 17: a plain configure (a packager's: no preset) warns but does not make
-# warnings errors, every preset that README and CI use does, and the file GCC 12's
-# -Wrestrict misread builds warning-free at Release's -O3.
+# warnings errors, every preset that README and CI use does, and GCC 12's -Wrestrict false
+# positive at Release's -O3 is no error even then.
 #   cmake -DSOURCE=<project> -DSCRATCH=<empty folder> -DGENERATOR=<generator>
-#         -DCXX=<compiler> -P check_warning_flags.cmake
+#         -P check_warning_flags.cmake
 
 # 1. Every configure preset sets SHADECHECK_WERROR ON, itself or through what it inherits.
 file(READ "${SOURCE}/CMakePresets.json" presets)
@@ -43,13 +43,13 @@ endforeach()
 # 2. A plain Release configure: the warnings on, -Werror off.
 file(REMOVE_RECURSE "${SCRATCH}")
 execute_process(COMMAND "${CMAKE_COMMAND}" -S "${SOURCE}" -B "${SCRATCH}" -G "${GENERATOR}"
-                        -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_COMPILER=${CXX}"
+                        -DCMAKE_BUILD_TYPE=Release
+                        "-DCMAKE_CXX_COMPILER=${CXX}"
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE log)
 if(NOT rc EQUAL 0)
     message(FATAL_ERROR "plain configure failed:\n${log}")
 endif()
 file(READ "${SCRATCH}/compile_commands.json" commands)
-file(REMOVE_RECURSE "${SCRATCH}")
 if(NOT commands MATCHES " -Wall " OR NOT commands MATCHES " -Wconversion ")
     message(FATAL_ERROR "a plain configure compiles without the project's warnings")
 endif()
@@ -57,14 +57,31 @@ if(commands MATCHES "-Werror")
     message(FATAL_ERROR "a plain configure makes warnings errors")
 endif()
 
-# 3. atomic_file.cpp at Release's optimisation with -Werror (GCC 12 bug 105329).
-execute_process(COMMAND "${CXX}" -std=c++20 -O3 -DNDEBUG -Wall -Wextra -Wpedantic -Wshadow
-                        -Wconversion -Wno-sign-conversion -Werror -I "${SOURCE}/reference"
-                        -I "${SOURCE}/reports" -c "${SOURCE}/reports/atomic_file.cpp" -o
-                        "${SCRATCH}-atomic_file.o"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
-file(REMOVE "${SCRATCH}-atomic_file.o")
-if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "reports/atomic_file.cpp warns at -O3:\n${log}")
-endif()
-message(STATUS "plain configure: warnings without -Werror; presets: -Werror; atomic_file.cpp: clean at -O3")
+# 3. With -Werror added (as in the presets) the files GCC 12's -Wrestrict misreads at
+#    Release's -O3 still compile (GCC bug 105329): their commands as the plain configure
+#    wrote them.
+string(JSON entries LENGTH "${commands}")
+math(EXPR last "${entries} - 1")
+foreach(source reports/atomic_file.cpp apps/shadecheck/progress.cpp)
+    set(command "")
+    foreach(i RANGE ${last})
+        string(JSON file GET "${commands}" ${i} file)
+        if(file STREQUAL "${SOURCE}/${source}")
+            string(JSON command GET "${commands}" ${i} command)
+            string(JSON folder GET "${commands}" ${i} directory)
+            break()
+        endif()
+    endforeach()
+    string(REGEX REPLACE " -o [^ ]+" " -o ${SCRATCH}-check.o" command "${command}")
+    separate_arguments(command UNIX_COMMAND "${command} -Werror")
+    if(NOT command)
+        message(FATAL_ERROR "no compile command for ${source}")
+    endif()
+    execute_process(COMMAND ${command} WORKING_DIRECTORY "${folder}" RESULT_VARIABLE rc
+                    OUTPUT_VARIABLE log ERROR_VARIABLE log)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "${source} fails at Release with -Werror:\n${log}")
+    endif()
+endforeach()
+file(REMOVE_RECURSE "${SCRATCH}" "${SCRATCH}-check.o")
+message(STATUS "plain configure: warnings without -Werror; presets: -Werror; GCC 12 -Wrestrict not an error")
