@@ -9,10 +9,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-option(SHADECHECK_WERROR "Treat warnings as errors" ON)
+# Warnings are errors in the presets (CMakePresets.json: what README and CI use), not in a
+# plain configure: a packager's build must not break on a newer compiler's warning.
+option(SHADECHECK_WERROR "Treat warnings as errors" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(SHADECHECK_WERROR)
     add_compile_options(-Werror)
+endif()
+# GCC 12 at -O3 (Release) misreads `"literal" + std::string`, a pattern all over the code,
+# as an overlapping memcpy (-Wrestrict, GCC bug 105329): a warning there, never an error.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-error=restrict)
 endif()
 
 find_package(PkgConfig REQUIRED)

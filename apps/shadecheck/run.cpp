@@ -19,6 +19,7 @@
 #include "progress.h"
 #include "report_files.h"
 #include "run_report.h"
+#include "terminal_text.h"
 #include "worker.h"
 
 namespace shadecheck {
@@ -95,12 +96,14 @@ Backends startBackends(const RunOptions& o, const std::vector<PreparedCase>& cas
         Result<std::unique_ptr<BackendWorker>>& w = *started[k];
         if (w) {
             slot.info = (*w)->info();
-            out << "backend " << slot.name << ": " << slot.info->renderer << ", "
-                << slot.info->version << "\n";
+            out << "backend " << terminalSafe(slot.name) << ": "
+                << terminalSafe(slot.info->renderer) << ", " << terminalSafe(slot.info->version)
+                << "\n";
             b.owned[k] = std::move(*w);
         } else {
             slot.startFailure = formatError(w.error());
-            out << "skip " << slot.name << ": " << slot.startFailure << "\n";
+            out << "skip " << terminalSafe(slot.name) << ": " << terminalSafe(slot.startFailure)
+                << "\n";
         }
         b.workers.push_back(b.owned[k].get());
         b.slots.push_back(std::move(slot));

@@ -2,7 +2,8 @@ add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test
                             test_provoking_vertex.cpp test_driver_pairs.cpp test_explain.cpp
                             test_compare.cpp test_merge.cpp test_progress.cpp
                             test_worker_profile.cpp test_probe.cpp test_plan.cpp
-                            test_image_store.cpp test_row_images.cpp test_run_textures.cpp)
+                            test_image_store.cpp test_row_images.cpp test_run_textures.cpp
+                            test_terminal_text.cpp test_output_folder.cpp test_backend_list.cpp)
 target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
                                            nlohmann_json::nlohmann_json)
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
@@ -52,3 +53,11 @@ set_tests_properties(cli.render_path_unknown PROPERTIES
     PASS_REGULAR_EXPRESSION "--path nope: gl-llvmpipe draws on fixed-function, glsl")
 set_tests_properties(cli.render_path_glsl cli.render_path_fixed_function_vetoes
                      cli.render_path_unknown PROPERTIES LABELS "unit;gl")
+
+# `--backends` naming a backend twice, also through `all`, is bad usage before anything runs
+# (issue 14, finding 14); the message names it.
+add_test(NAME cli.backends_named_twice
+         COMMAND shadecheck run --backends all,gl-llvmpipe
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/backends-named-twice")
+set_tests_properties(cli.backends_named_twice PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "--backends names gl-llvmpipe twice \\(by 'all' and 'gl-llvmpipe'\\)")
