@@ -166,6 +166,7 @@ Result<std::unique_ptr<BackendWorker>> BackendWorker::start(const std::string& b
                                                             const std::vector<PreparedCase>& cases,
                                                             double startTimeoutSeconds) {
     std::unique_ptr<BackendWorker> w(new BackendWorker(backendName, factory, cases));
+    w->startTimeoutSeconds_ = startTimeoutSeconds;
     Result<void> ok = w->spawn(startTimeoutSeconds);
     if (!ok) return ok.error();
     return w;
@@ -271,7 +272,9 @@ RenderReply BackendWorker::renderFloat(const RenderRequest& r, double timeoutSec
 RenderReply BackendWorker::request(const RenderRequest& r, bool asFloat, double timeoutSeconds) {
     RenderReply reply;
     if (fd_ < 0) {
-        Result<void> restarted = spawn(timeoutSeconds);
+        // A fresh child gets the start-up limit, not the case's: a driver that takes longer
+        // to start than to draw must not turn one crash into a crash of every later case.
+        Result<void> restarted = spawn(startTimeoutSeconds_);
         if (!restarted) {
             reply.kind = RenderReply::Kind::crash;
             reply.message = "the backend could not be restarted: " + formatError(restarted.error());

@@ -73,7 +73,8 @@ class BackendWorker {
     BackendInfo info_;
     pid_t pid_ = -1;
     int fd_ = -1;
-    int lastStatus_ = 0;  // the wait status of the last child reaped
+    int lastStatus_ = 0;                 // the wait status of the last child reaped
+    double startTimeoutSeconds_ = 60.0;  // for the first child and every restart
 };
 
 }  // namespace shadecheck

@@ -47,6 +47,10 @@ class MisbehavingBackend final : public Backend {
 
 Result<std::unique_ptr<Backend>> makeBackend(const std::string& name) {
     if (name == "misbehaving") return std::unique_ptr<Backend>(new MisbehavingBackend);
+    if (name == "slow-start") {  // a driver whose context takes longer than a case may
+        usleep(300'000);
+        return std::unique_ptr<Backend>(new MisbehavingBackend);
+    }
     if (name == "pathless") return std::unique_ptr<Backend>(new MisbehavingBackend(false));
     return createBackend(name);
 }
@@ -85,6 +89,19 @@ TEST(Worker, CrashAndTimeoutCostOneCaseAndTheWorkerRestarts) {
     EXPECT_EQ(skip.message, "this backend cannot draw it");
     EXPECT_EQ(worker.render({0, "cpu"}, 10.0).kind,
               RenderReply::Kind::image);  // restarted after both
+}
+
+// A worker restarted after a crash has the start-up limit to start in, not the case's
+// --timeout (issue 14, finding 10): one crash costs one case, even with a short --timeout.
+TEST(Worker, ARestartHasTheStartUpLimitNotTheCaseTimeout) {
+    std::vector<PreparedCase> cases = {prepared("fine"), prepared("crash")};
+    auto w = BackendWorker::start("slow-start", makeBackend, cases, 10.0);
+    ASSERT_TRUE(w.ok()) << formatError(w.error());
+    // Each render may take 0.2 s; the backend takes 0.3 s to start.
+    EXPECT_EQ((*w)->render({1, "cpu"}, 0.2).kind, RenderReply::Kind::crash);
+    RenderReply after = (*w)->render({0, "cpu"}, 0.2);
+    EXPECT_EQ(after.kind, RenderReply::Kind::image) << after.message;
+    EXPECT_EQ((*w)->render({0, "cpu"}, 0.2).kind, RenderReply::Kind::image);
 }
 
 // The request carries the path to the child: the backend answers for the path it was given.
