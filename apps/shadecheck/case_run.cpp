@@ -153,7 +153,7 @@ class CaseRunner {
         if (applyBaseline(cx_.baseline, r)) {
             CaseResult again = newRow(row);
             if (std::optional<Drawing> drawing = draw(row, again)) {
-                const std::string name = rowImageBase(again) + "-rerun";
+                const std::string name = rowImageBase(again.backend, again.path) + "-rerun";
                 const std::string& id = again.caseId;
                 cx_.images.png(id, name, drawing->image);
                 cx_.images.png(id, name + "-heatmap",
@@ -219,9 +219,10 @@ class CaseRunner {
             {plan_.caseIndex, view.path, view.variant}, cx_.timeoutSeconds);
         VariantDrawing d;
         if (reply.kind == RenderReply::Kind::image) {
-            CaseResult names = newRow({view.backend, view.path, "", "", 0});
+            const std::string& backend = cx_.backends[view.backend].name;
             d.imagePath = cx_.images.png(
-                pc_.c.id, rowImageBase(names) + "-" + variantName(view.variant), reply.image);
+                pc_.c.id, rowImageBase(backend, view.path) + "-" + variantName(view.variant),
+                reply.image);
             d.image = std::move(reply.image);
             return d;
         }

@@ -23,7 +23,7 @@ struct CaseRunContext {
     const std::vector<PreparedCase>& cases;
     const std::vector<BackendSlot>& backends;
     // By BackendSlot index; null for a backend that did not start.
-    const std::vector<BackendWorker*>& workers;
+    const std::vector<std::unique_ptr<BackendWorker>>& workers;
     const Baseline& baseline;
     ImageStore& images;
     ImageScales scales;

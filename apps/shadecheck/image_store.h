@@ -31,10 +31,9 @@ class ImageStore {
     std::string exr(const std::string& caseId, const std::string& name, int width, int height,
                     const std::vector<std::string>& channels, const std::vector<float>& values);
 
-    const std::string& runFolder() const { return runFolder_; }
-
   private:
-    // The folder of `rel` made; "" (reported) if it cannot be.
+    // images/<case>/<file>, relative to the run folder, its folder made (a folder that
+    // cannot be made shows as the write's own error).
     std::string prepare(const std::string& caseId, const std::string& file);
     void report(const std::string& message);
 

@@ -9,14 +9,14 @@ constexpr int kZoomRadius = 8;  // a 16 x 16 pixel region around the worst pixel
 constexpr int kZoomScale = 12;  // each pixel 12 x 12 screen pixels
 }  // namespace
 
-std::string rowImageBase(const CaseResult& r) {
-    return r.backend + (r.path.empty() ? "" : "-" + r.path);
+std::string rowImageBase(const std::string& backend, const std::string& path) {
+    return backend + (path.empty() ? "" : "-" + path);
 }
 
 void writeRowImages(ImageStore& store, const ImageScales& scales, const BandImage& band,
                     const Image& driver, const PixelJudgement& j, CaseResult& r) {
     const std::string& id = r.caseId;
-    const std::string base = rowImageBase(r);
+    const std::string base = rowImageBase(r.backend, r.path);
     const Image heatmap = errorHeatmap(j, scales.heatmapLsb);
     r.driverImage = store.png(id, base, driver);
     r.heatmapImage = store.png(id, base + "-heatmap", heatmap);

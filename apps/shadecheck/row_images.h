@@ -19,7 +19,7 @@ struct ImageScales {
 };
 
 // The name a row's images start with: "backend" or "backend-path".
-std::string rowImageBase(const CaseResult& r);
+std::string rowImageBase(const std::string& backend, const std::string& path);
 
 // Writes the row's images and sets their paths in `r` (r.caseId, backend, path and status
 // set): a passing row gets its driver image, heatmap and mask only.

@@ -73,8 +73,7 @@ Result<std::vector<PreparedCase>> loadCases(const RunOptions& o, std::ostream& e
 // it started.
 struct Backends {
     std::vector<BackendSlot> slots;
-    std::vector<std::unique_ptr<BackendWorker>> owned;
-    std::vector<BackendWorker*> workers;  // by slot; null where it did not start
+    std::vector<std::unique_ptr<BackendWorker>> workers;  // by slot; null where it did not start
 };
 
 // Starts the workers, up to --jobs at once (a context can take a tenth of a second or
@@ -90,7 +89,7 @@ Backends startBackends(const RunOptions& o, const std::vector<PreparedCase>& cas
         started[k] =
             BackendWorker::start(o.backends[k], o.makeBackend, cases, kStartTimeoutSeconds);
     });
-    b.owned.resize(n);
+    b.workers.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
         BackendSlot slot{o.backends[k], std::nullopt, ""};
         Result<std::unique_ptr<BackendWorker>>& w = *started[k];
@@ -99,13 +98,12 @@ Backends startBackends(const RunOptions& o, const std::vector<PreparedCase>& cas
             out << "backend " << terminalSafe(slot.name) << ": "
                 << terminalSafe(slot.info->renderer) << ", " << terminalSafe(slot.info->version)
                 << "\n";
-            b.owned[k] = std::move(*w);
+            b.workers[k] = std::move(*w);
         } else {
             slot.startFailure = formatError(w.error());
             out << "skip " << terminalSafe(slot.name) << ": " << terminalSafe(slot.startFailure)
                 << "\n";
         }
-        b.workers.push_back(b.owned[k].get());
         b.slots.push_back(std::move(slot));
     }
     return b;
