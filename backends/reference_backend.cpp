@@ -26,7 +26,7 @@ class ReferenceBackend final : public Backend {
     Result<Image> render(const Case& c, const SceneGeometry& geometry,
                          const std::string& path) override {
         if (path != kCpuPath) return Error{unknownPathReason(info_, path)};
-        return renderReference(c, geometry, info_.precision).nominalImage();
+        return renderNominal(c, geometry, info_.precision);
     }
     // The nominal value unrounded; the reference keeps no depth image, so none is given.
     Result<FloatReadback> renderFloat(const Case& c, const SceneGeometry& geometry,

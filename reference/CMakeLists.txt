@@ -15,6 +15,7 @@ add_library(shadecheck_reference STATIC
     probe_measure.cpp
     probes.cpp
     raster.cpp
+    raster_setup.cpp
     shade.cpp
     fragment.cpp
     vertex_stage.cpp

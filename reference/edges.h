@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstddef>
-#include <functional>
 #include <tuple>
 
 namespace shadecheck {
@@ -22,13 +21,6 @@ struct WindowVertex {
 struct EdgeKey {
     double ax, ay, bx, by;
     bool operator==(const EdgeKey&) const = default;
-};
-struct EdgeKeyHash {
-    std::size_t operator()(const EdgeKey& k) const {
-        std::size_t h = 0;
-        for (double d : {k.ax, k.ay, k.bx, k.by}) h = h * 1000003u ^ std::hash<double>()(d);
-        return h;
-    }
 };
 inline EdgeKey edgeKey(const WindowVertex& a, const WindowVertex& b) {
     if (std::tie(a.x, a.y) < std::tie(b.x, b.y)) return {a.x, a.y, b.x, b.y};

@@ -11,6 +11,12 @@ BandImage renderReference(const Case& c, const SceneGeometry& geometry,
     return rasterize(c, geometry, runVertexStage(c, geometry, precision), precision);
 }
 
+Image renderNominal(const Case& c, const SceneGeometry& geometry,
+                    const PrecisionProfile& precision) {
+    return rasterizeNominal(c, geometry, runVertexStage(c, geometry, precision, Bands::off),
+                            precision);
+}
+
 BandImage renderPerturbedReference(const Case& c, const SceneGeometry& geometry,
                                    const PrecisionProfile& precision) {
     if (c.perturbations.empty()) return renderReference(c, geometry, precision);

@@ -14,6 +14,11 @@ namespace shadecheck {
 BandImage renderReference(const Case& c, const SceneGeometry& geometry,
                           const PrecisionProfile& precision);
 
+// The correctly rounded nominal image alone: the pixels of renderReference(...).nominalImage(),
+// without the band's interval arithmetic, shared edges or band pass.
+Image renderNominal(const Case& c, const SceneGeometry& geometry,
+                    const PrecisionProfile& precision);
+
 // renderReference of the case and profile a negative case's reference is drawn from (every
 // perturbation applied, perturbation.h), mirrored top to bottom under viewport_flip_y; the
 // same as renderReference for a case without perturbations. No perturbable key changes the

@@ -6,19 +6,19 @@
 #include <limits>
 #include <optional>
 #include <tuple>
-#include <unordered_map>
 
 #include "depth_order.h"
 #include "edges.h"
 #include "fragment.h"
 #include "parallel.h"
+#include "raster_setup.h"
 #include "vertex_stage.h"
 
 namespace shadecheck {
 
 namespace {
 
-enum class Pass { findSharedEdges, nominal, band };
+enum class Pass { nominal, band };
 
 // A band of image rows, in GL window coordinates (y up): [begin, end).
 struct Rows {
@@ -28,25 +28,36 @@ struct Rows {
 
 class Rasterizer {
   public:
-    Rasterizer(const Case& c, const VertexStage& stage, const PrecisionProfile& precision)
-        : c_(c),
-          fragments_(c, stage.lights, precision),
-          band_(c.width, c.height),
-          storedDepth_(band_.size(), 1.0),
-          definiteKey_(band_.size()),
-          anyFragment_(band_.size(), 0) {
-        // A vertex may land up to half a subpixel step away in each axis, plus the float
-        // error of the transform at this viewport size.
-        positionError_ = std::ldexp(0.5, -precision.subpixelBits) +
-                         precision.relativeError * std::max(c.width, c.height);
+    Rasterizer(const Case& c, const VertexStage& stage, const PrecisionProfile& precision,
+               Bands bands)
+        : c_(c), fragments_(c, stage.lights, precision), bands_(bands) {
+        band_.width = c.width;
+        band_.height = c.height;
+        band_.nominal.resize(band_.size() * 4);
+        storedDepth_.assign(band_.size(), 1.0);
+        if (bands == Bands::on) {
+            band_.lo.resize(band_.size() * 4);
+            band_.hi.resize(band_.size() * 4);
+            band_.widest.assign(band_.size(), Cause::none);
+            band_.coverageAmbiguous.assign(band_.size(), 0);
+            definiteKey_.resize(band_.size());
+            anyFragment_.assign(band_.size(), 0);
+        }
+        positionError_ = vertexPositionError(c, precision);
         edgeTolerance_ = 2.0 * positionError_;
         depthTolerance_ = c.render.depthTest ? precision.relativeError : 0.0;
         ordered_ = ordersFragments(c.render);
-        for (std::size_t p = 0; p < band_.size(); ++p)
-            for (int k = 0; k < 4; ++k)
-                band_.nominal[p * 4 + k] = band_.lo[p * 4 + k] = band_.hi[p * 4 + k] =
-                    background(k);
+        for (int k = 0; k < 4; ++k) {
+            const float b = background(k);
+            for (std::size_t p = 0; p < band_.size(); ++p) band_.nominal[p * 4 + k] = b;
+            if (bands == Bands::on)
+                for (std::size_t p = 0; p < band_.size(); ++p)
+                    band_.lo[p * 4 + k] = band_.hi[p * 4 + k] = b;
+        }
     }
+
+    // Pixels beyond its edges a triangle may still cover.
+    double margin() const { return edgeTolerance_ + 1.0; }
 
     void beginPass(Pass pass) { pass_ = pass; }
 
@@ -60,50 +71,8 @@ class Rasterizer {
         trace->depthTolerance = depthTolerance_;
     }
 
-    // One primitive: clipped, its facing chosen, and rasterized as a fan. The first pass
-    // finds the edges that triangles share; the second decides the nominal image and the
-    // nearest fragment that surely covers each pixel; the third widens each pixel's band by
-    // every fragment that may be the visible one.
-    // `sequence` is the primitive's place in the draw order; only rows in [rows.begin,
-    // rows.end) are touched, so threads given disjoint rows share the rasterizer.
-    void triangle(const std::array<const ClipVertex*, 3>& tri, const Object& object,
-                  std::size_t sequence, Rows rows) {
-        // Most triangles lie within the near and far planes: those need no clipping, and
-        // no copies of their vertices.
-        auto inside = [](const ClipVertex* v) {
-            return v->clip.w + v->clip.z >= 0.0 && v->clip.w - v->clip.z >= 0.0;
-        };
-        std::vector<ClipVertex> clipped;
-        std::vector<const ClipVertex*> poly(tri.begin(), tri.end());
-        if (!std::all_of(tri.begin(), tri.end(), inside)) {
-            clipped = clipNearFar({*tri[0], *tri[1], *tri[2]}, c_.render.texcoordInterpolation);
-            if (clipped.empty()) return;
-            poly.clear();
-            for (const ClipVertex& v : clipped) poly.push_back(&v);
-        }
-        std::vector<Vec4d> win;
-        for (const ClipVertex* v : poly)
-            win.push_back(windowFromClip(v->clip, c_.width, c_.height));
-        double area = 0.0;
-        for (std::size_t i = 0; i < win.size(); ++i) {
-            const Vec4d& a = win[i];
-            const Vec4d& b = win[(i + 1) % win.size()];
-            area += a.x * b.y - b.x * a.y;
-        }
-        // The facing, from the clipped polygon's signed area (2.6.1): counter-clockwise is
-        // front unless glFrontFace says clockwise.
-        bool counterClockwise = area > 0.0, clockwise = area < 0.0;
-        bool front = (c_.render.frontFace == FrontFace::ccw ? counterClockwise : clockwise) ||
-                     !c_.lightModel.twoSide;
-        for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
-            auto wv = [&](std::size_t k) {
-                return WindowVertex{win[k].x, win[k].y, win[k].z, win[k].w, poly[k]};
-            };
-            rasterize({wv(0), wv(i), wv(i + 1)}, object, front, sequence, rows);
-        }
-    }
-
     BandImage finish() {
+        if (bands_ == Bands::off) return std::move(band_);
         // Nothing surely covers an ambiguous pixel: the background may show. Without an
         // order of fragments (EQUAL, NOTEQUAL), every fragment may fail the test.
         for (std::size_t p = 0; p < band_.size(); ++p)
@@ -139,27 +108,55 @@ class Rasterizer {
         return static_cast<float>(std::clamp(v, 0.0, 1.0));
     }
 
+    // What a fragment's inputs carry (the rest stays zero): the interpolated color unless
+    // Phong lights the pixel, with its band ends only for the band; the eye-space position
+    // and normal where Phong does; the texture coordinates where the object samples a
+    // texture; the inputs one pixel right and up (their values only) for the band's slopes
+    // and a texture's level of detail.
+    struct Needs {
+        bool shade = true, shadeBands = true, eye = true, texcoord = true, derivatives = true;
+    };
+    Needs needsOf(const Object& o) const {
+        if (trace_) return {};
+        const bool phong = c_.render.lighting && c_.render.shadeModel == ShadeModel::phong;
+        const bool band = pass_ == Pass::band;
+        const bool textured = o.texture.has_value() || o.normalMap.has_value();
+        return {!phong, band, phong, textured, band || textured};
+    }
+
     // The fragment's inputs at window barycentrics b: perspective-correct, weighted by
     // 1/w (lecture section 9); texture coordinates screen-linear where the case asks for
-    // the affine artefact.
-    FragmentInputs interpolate(const std::array<WindowVertex, 3>& v, const double (&b)[3],
-                               bool front) const {
+    // the affine artefact. A flat triangle takes its provoking vertex's color as it is.
+    FragmentInputs interpolate(const SetupTriangle& t, const double (&b)[3],
+                               const Needs& needs) const {
+        const auto& v = t.v;
         double w[3] = {b[0] * v[0].invW, b[1] * v[1].invW, b[2] * v[2].invW};
         double sum = w[0] + w[1] + w[2];
         for (double& x : w) x /= sum;
         const double(&tw)[3] =
             c_.render.texcoordInterpolation == TexcoordInterpolation::affine ? b : w;
+        const bool blend = needs.shade && !t.provoking;
         FragmentInputs f;
         for (int i = 0; i < 3; ++i) {
             const ClipVertex& a = *v[i].attributes;
-            const Shade& s = front ? a.front : a.back;
-            addWeighted(f.shade, s, w[i]);
-            f.pEye += a.pEye * w[i];
-            f.nEye += a.nEye * w[i];
-            f.texcoord.x += tw[i] * a.texcoord.x;
-            f.texcoord.y += tw[i] * a.texcoord.y;
+            if (blend) {
+                const Shade& s = t.front ? a.front : a.back;
+                if (needs.shadeBands)
+                    addWeighted(f.shade, s, w[i]);
+                else
+                    addWeightedValues(f.shade, s, w[i]);
+            }
+            if (needs.eye) {
+                f.pEye += a.pEye * w[i];
+                f.nEye += a.nEye * w[i];
+            }
+            if (needs.texcoord) {
+                f.texcoord.x += tw[i] * a.texcoord.x;
+                f.texcoord.y += tw[i] * a.texcoord.y;
+            }
             f.weights[static_cast<std::size_t>(i)] = w[i];
         }
+        if (needs.shade && t.provoking) f.shade = t.front ? t.provoking->front : t.provoking->back;
         return f;
     }
 
@@ -180,15 +177,24 @@ class Rasterizer {
     struct Neighbourhood {
         FragmentInputs f, fx, fy;
     };
-    Neighbourhood neighbourhood(const std::array<WindowVertex, 3>& v, const double (&b)[3],
-                                double area, int x, int y, const Object& object, bool front) const {
-        auto at = [&](double px, double py) {
-            double bb[3] = {edge(v[1], v[2], px, py) / area, edge(v[2], v[0], px, py) / area,
-                            edge(v[0], v[1], px, py) / area};
-            return interpolate(v, bb, front);
-        };
-        Neighbourhood n{interpolate(v, b, front), at(x + 1.5, y + 0.5), at(x + 0.5, y + 1.5)};
-        if (object.normalMap) tangentFrame(v, n.f);
+    Neighbourhood neighbourhood(const SetupTriangle& t, const double (&b)[3], int x, int y,
+                                const Needs& needs) const {
+        Neighbourhood n;
+        n.f = interpolate(t, b, needs);
+        if (needs.derivatives) {
+            Needs values = needs;
+            values.shadeBands = false;
+            auto at = [&](double px, double py) {
+                const auto& v = t.v;
+                double bb[3] = {edge(v[1], v[2], px, py) / t.area,
+                                edge(v[2], v[0], px, py) / t.area,
+                                edge(v[0], v[1], px, py) / t.area};
+                return interpolate(t, bb, values);
+            };
+            n.fx = at(x + 1.5, y + 0.5);
+            n.fy = at(x + 0.5, y + 1.5);
+        }
+        if (t.object->normalMap) tangentFrame(t.v, n.f);
         return n;
     }
 
@@ -200,103 +206,74 @@ class Rasterizer {
         bool byRule = true;      // the reference's own decision, with the tie rule
     };
 
-    void rasterize(std::array<WindowVertex, 3> v, const Object& object, bool front,
-                   std::size_t sequence, Rows rows) {
-        double area = edge(v[0], v[1], v[2].x, v[2].y);
-        if (area == 0.0 || !std::isfinite(area)) return;
-        if (area < 0.0) {
-            std::swap(v[1], v[2]);
-            area = -area;
-        }
-        const std::array<std::pair<int, int>, 3> edges = {{{1, 2}, {2, 0}, {0, 1}}};
-        if (pass_ == Pass::findSharedEdges) {
-            for (const auto& [a, b] : edges) {
-                EdgeUse& use = edgeUses_[edgeKey(v[a], v[b])];
-                ++(forward(v[a], v[b]) ? use.forward : use.backward);
-            }
-            return;
-        }
-        double edgeLength[3];
-        bool shared[3];
-        for (int e = 0; e < 3; ++e) {
-            const WindowVertex& a = v[edges[e].first];
-            const WindowVertex& b = v[edges[e].second];
-            edgeLength[e] = std::hypot(b.x - a.x, b.y - a.y);
-            auto it = edgeUses_.find(edgeKey(a, b));
-            shared[e] = it != edgeUses_.end() && it->second.sealed();
-        }
-        const bool exactDepth = v[0].z == v[1].z && v[1].z == v[2].z;
-        double margin = edgeTolerance_ + 1.0;
-        auto lowest = [&](double a, double b, double c) {
-            return std::floor(std::min({a, b, c}) - margin);
-        };
-        auto highest = [&](double a, double b, double c) {
-            return std::ceil(std::max({a, b, c}) + margin);
-        };
-        // The bounding box within the viewport (clamped before the conversion to int).
-        auto pixel = [](double coordinate, int size) {
-            return static_cast<int>(std::clamp(coordinate, 0.0, static_cast<double>(size - 1)));
-        };
-        int x0 = pixel(lowest(v[0].x, v[1].x, v[2].x), c_.width);
-        int x1 = pixel(highest(v[0].x, v[1].x, v[2].x), c_.width);
-        int y0 = std::max(pixel(lowest(v[0].y, v[1].y, v[2].y), c_.height), rows.begin);
-        int y1 = std::min(pixel(highest(v[0].y, v[1].y, v[2].y), c_.height), rows.end - 1);
-
+  public:
+    // The triangle's pixels in rows [rows.begin, rows.end): threads given disjoint rows
+    // share the rasterizer. The nominal pass decides the nominal image and the nearest
+    // fragment that surely covers each pixel; the band pass widens each pixel's band by
+    // every fragment that may be the visible one.
+    void rasterize(const SetupTriangle& t, Rows rows) {
+        const auto& v = t.v;
+        const Object& object = *t.object;
+        const Needs needs = needsOf(object);
+        const int y0 = std::max(t.y0, rows.begin), y1 = std::min(t.y1, rows.end - 1);
         for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) {
+            for (int x = t.x0; x <= t.x1; ++x) {
                 double px = x + 0.5, py = y + 0.5;  // the pixel center (GL 2.1 section 3.5.1)
                 double e[3];
                 Coverage cov;
                 for (int k = 0; k < 3 && cov.may; ++k) {
-                    const WindowVertex& a = v[edges[k].first];
-                    const WindowVertex& b = v[edges[k].second];
+                    const WindowVertex& a = v[kTriangleEdges[k].first];
+                    const WindowVertex& b = v[kTriangleEdges[k].second];
                     e[k] = edge(a, b, px, py);
-                    double distance = e[k] / edgeLength[k];
+                    double distance = e[k] / t.edgeLength[k];
                     bool ruleInside = e[k] > 0.0 || (e[k] == 0.0 && ownsEdge(a, b));
                     cov.may = distance >= -edgeTolerance_;
                     cov.ambiguous = cov.ambiguous || distance < edgeTolerance_;
                     cov.surely =
-                        cov.surely && (shared[k] ? ruleInside : distance >= edgeTolerance_);
+                        cov.surely && (t.shared[k] ? ruleInside : distance >= edgeTolerance_);
                     cov.byRule = cov.byRule && ruleInside;
                 }
                 if (!cov.may) continue;
-                double b[3] = {e[0] / area, e[1] / area, e[2] / area};
+                double b[3] = {e[0] / t.area, e[1] / t.area, e[2] / t.area};
                 // Window z from the plane through the three vertices (GL 2.1 section
                 // 3.5.1), written from vertex 0, so that a constant z is exactly that
                 // constant and two such triangles at one depth tie exactly.
                 double depth = v[0].z + b[1] * (v[1].z - v[0].z) + b[2] * (v[2].z - v[0].z);
                 if (c_.render.depthTest && !(depth >= 0.0 && depth <= 1.0)) continue;
                 std::size_t p = band_.index(x, c_.height - 1 - y);
-                auto inputs = [&] { return neighbourhood(v, b, area, x, y, object, front); };
-                const DepthKey k = depthKey(c_.render, depth, exactDepth, sequence);
+                auto inputs = [&] { return neighbourhood(t, b, x, y, needs); };
+                const DepthKey k = depthKey(c_.render, depth, t.exactDepth, t.sequence);
                 const bool traced = trace_ && x == tracedX_ && y == tracedY_;
                 if (pass_ == Pass::nominal) {
-                    const bool wrote = nominalFragment(p, depth, k, cov, inputs, object, front);
+                    const bool wrote = nominalFragment(p, depth, k, cov, inputs, object, t.front);
                     if (traced) nominalWins_.push_back(wrote);
                 } else {
                     Neighbourhood n = inputs();
                     std::optional<FragmentBand> fb =
-                        bandFragment(p, depth, k, cov, n, object, front);
-                    if (traced)
-                        record(v, b, e, edgeLength, depth, cov, n, fb, object, front, sequence);
+                        bandFragment(p, depth, k, cov, n, object, t.front);
+                    if (traced) record(t, b, e, depth, cov, n, fb);
                 }
             }
     }
 
+  private:
     // The traced pixel's fragment, as this pass saw it.
-    void record(const std::array<WindowVertex, 3>& v, const double (&b)[3], const double (&e)[3],
-                const double (&edgeLength)[3], double depth, const Coverage& cov,
-                const Neighbourhood& n, const std::optional<FragmentBand>& fb, const Object& object,
-                bool front, std::size_t sequence) {
+    void record(const SetupTriangle& tri, const double (&b)[3], const double (&e)[3], double depth,
+                const Coverage& cov, const Neighbourhood& n,
+                const std::optional<FragmentBand>& fb) {
         TracedFragment t;
-        t.sequence = sequence;
-        t.objectIndex = static_cast<std::size_t>(&object - c_.objects.data());
-        t.front = front;
+        t.sequence = tri.sequence;
+        t.objectIndex = static_cast<std::size_t>(tri.object - c_.objects.data());
+        t.front = tri.front;
         for (std::size_t i = 0; i < 3; ++i) {
-            t.window[i] = {v[i].x, v[i].y, v[i].z, v[i].invW};
-            t.vertices[i] = *v[i].attributes;
+            t.window[i] = {tri.v[i].x, tri.v[i].y, tri.v[i].z, tri.v[i].invW};
+            t.vertices[i] = *tri.v[i].attributes;
+            if (tri.provoking) {
+                t.vertices[i].front = tri.provoking->front;
+                t.vertices[i].back = tri.provoking->back;
+            }
             t.barycentric[i] = b[i];
-            t.edgeDistance[i] = e[i] / edgeLength[i];
+            t.edgeDistance[i] = e[i] / tri.edgeLength[i];
         }
         t.depth = depth;
         t.ambiguous = cov.ambiguous;
@@ -322,7 +299,8 @@ class Rasterizer {
     template <class Inputs>
     bool nominalFragment(std::size_t p, double depth, const DepthKey& k, const Coverage& cov,
                          Inputs inputs, const Object& object, bool front) {
-        if (cov.surely && ordered_ && passesClear(depth) && k < definiteKey_[p])
+        if (bands_ == Bands::on && cov.surely && ordered_ && passesClear(depth) &&
+            k < definiteKey_[p])
             definiteKey_[p] = k;
         if (!cov.byRule) return false;
         if (c_.render.depthTest) {
@@ -391,12 +369,12 @@ class Rasterizer {
     std::vector<double> storedDepth_;    // the nominal image's depth buffer, cleared to 1
     std::vector<DepthKey> definiteKey_;  // the winning surely covering fragment's key
     std::vector<std::uint8_t> anyFragment_;
-    std::unordered_map<EdgeKey, EdgeUse, EdgeKeyHash> edgeUses_;
     double positionError_ = 0.0;
     double edgeTolerance_ = 0.0;
     double depthTolerance_ = 0.0;
     bool ordered_ = true;
-    Pass pass_ = Pass::findSharedEdges;
+    Bands bands_;
+    Pass pass_ = Pass::nominal;
     RasterTrace* trace_ = nullptr;  // traceAt: the one pixel's record
     int tracedX_ = -1, tracedY_ = -1;
     std::vector<bool> nominalWins_;  // per traced fragment, in draw order
@@ -406,52 +384,32 @@ class Rasterizer {
 
 namespace {
 
-// The three passes over every primitive; with a trace, the nominal and band passes draw only
-// the traced pixel's row.
+// The nominal pass and, with bands, the band pass over every set-up triangle; with a trace,
+// only the traced pixel's row.
 BandImage drawPasses(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
-                     const PrecisionProfile& precision, RasterTrace* trace) {
-    Rasterizer raster(c, stage, precision);
+                     const PrecisionProfile& precision, RasterTrace* trace, Bands bands) {
+    Rasterizer raster(c, stage, precision, bands);
     if (trace) raster.traceAt(trace, trace->x, trace->y);
-    // Every primitive in draw order, over the given rows.
-    auto draw = [&](Rows rows) {
-        std::size_t sequence = 0;
-        for (const Draw& d : geometry.draws)
-            for (std::size_t i = d.firstVertex; i + 2 < d.firstVertex + d.vertexCount; i += 3) {
-                std::array<const ClipVertex*, 3> tri = {&stage.vertices[i], &stage.vertices[i + 1],
-                                                        &stage.vertices[i + 2]};
-                // Flat shading: the provoking vertex, GL's last (section 2.14.7), or the
-                // first where the API being judged takes that one.
-                std::optional<std::array<ClipVertex, 3>> flat;
-                if (c.render.shadeModel == ShadeModel::flat) {
-                    flat.emplace();
-                    const ClipVertex& provoking =
-                        *tri[precision.provokingVertex == PrecisionProfile::ProvokingVertex::last
-                                 ? 2
-                                 : 0];
-                    for (std::size_t k = 0; k < 3; ++k) {
-                        (*flat)[k] = *tri[k];
-                        (*flat)[k].front = provoking.front;
-                        (*flat)[k].back = provoking.back;
-                        tri[k] = &(*flat)[k];
-                    }
-                }
-                raster.triangle(tri, c.objects[d.objectIndex], sequence++, rows);
-            }
+    const TriangleSetup setup =
+        setUpTriangles(c, geometry, stage, precision, raster.margin(), bands == Bands::on);
+    const int height = setup.stripHeight;
+    auto drawStrip = [&](std::size_t s, Rows rows) {
+        for (std::uint32_t t : setup.strips[s]) raster.rasterize(setup.triangles[t], rows);
     };
-    // The shared edges are found once; the nominal and band passes split the rows between
-    // the cores, each strip's pixels written by one thread only.
-    raster.beginPass(Pass::findSharedEdges);
-    draw({0, c.height});
     for (Pass pass : {Pass::nominal, Pass::band}) {
+        if (pass == Pass::band && bands == Bands::off) break;
         raster.beginPass(pass);
         if (trace) {
-            draw({trace->y, trace->y + 1});
+            drawStrip(static_cast<std::size_t>(trace->y / height), {trace->y, trace->y + 1});
             continue;
         }
-        parallelFor(static_cast<std::size_t>(c.height), 16,
-                    [&](std::size_t begin, std::size_t end) {
-                        draw({static_cast<int>(begin), static_cast<int>(end)});
-                    });
+        // The strips go to the cores as each finishes its last: each strip's pixels are
+        // written by one thread only.
+        const std::size_t strips = setup.strips.size();
+        forEachParallel(strips, workerCount(strips, 1), [&](std::size_t s) {
+            const int begin = static_cast<int>(s) * height;
+            drawStrip(s, {begin, std::min(begin + height, c.height)});
+        });
     }
     return raster.finish();
 }
@@ -460,7 +418,12 @@ BandImage drawPasses(const Case& c, const SceneGeometry& geometry, const VertexS
 
 BandImage rasterize(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
                     const PrecisionProfile& precision) {
-    return drawPasses(c, geometry, stage, precision, nullptr);
+    return drawPasses(c, geometry, stage, precision, nullptr, Bands::on);
+}
+
+Image rasterizeNominal(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
+                       const PrecisionProfile& precision) {
+    return drawPasses(c, geometry, stage, precision, nullptr, Bands::off).nominalImage();
 }
 
 RasterTrace traceReferencePixel(const Case& c, const SceneGeometry& geometry,
@@ -470,7 +433,7 @@ RasterTrace traceReferencePixel(const Case& c, const SceneGeometry& geometry,
     trace.x = x;
     trace.y = y;
     if (x < 0 || y < 0 || x >= c.width || y >= c.height) return trace;
-    drawPasses(c, geometry, stage, precision, &trace);
+    drawPasses(c, geometry, stage, precision, &trace, Bands::on);
     return trace;
 }
 

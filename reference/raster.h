@@ -20,6 +20,11 @@ namespace shadecheck {
 BandImage rasterize(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
                     const PrecisionProfile& precision);
 
+// The nominal image alone (rasterize(...).nominalImage() without the band's work): `stage`
+// may be run with Bands::off.
+Image rasterizeNominal(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
+                       const PrecisionProfile& precision);
+
 // --- A trace of one pixel (shadecheck explain): what the rasterizer did there.
 
 // One fragment the rasterizer considered at the traced pixel, in draw order.

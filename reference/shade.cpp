@@ -17,6 +17,14 @@ Shade shadeFrom(const VertexColor<double>& nominal, const VertexColor<Interval>&
     return s;
 }
 
+Shade shadeFrom(const VertexColor<double>& nominal) {
+    const auto i = [](double v) { return Interval(v); };
+    return shadeFrom(nominal,
+                     {{i(nominal.primary.x), i(nominal.primary.y), i(nominal.primary.z)},
+                      i(nominal.alpha),
+                      {i(nominal.secondary.x), i(nominal.secondary.y), i(nominal.secondary.z)}});
+}
+
 Shade exactShade(const Color<double>& rgba) {
     Shade s;
     for (int k = 0; k < 4; ++k) s[k] = {rgba[k], {rgba[k], rgba[k], 0.0}};
@@ -38,6 +46,10 @@ void addWeighted(Shade& sum, const Shade& s, double w) {
         sum[k].band.lo += w * s[k].band.lo;
         sum[k].band.hi += w * s[k].band.hi;
     }
+}
+
+void addWeightedValues(Shade& sum, const Shade& s, double w) {
+    for (int k = 0; k < kShadeChannels; ++k) sum[k].value += w * s[k].value;
 }
 
 }  // namespace shadecheck

@@ -25,6 +25,8 @@ using Shade = std::array<ShadeChannel, kShadeChannels>;
 
 // The lit color of a vertex: the nominal value, and the band around it (which holds it).
 Shade shadeFrom(const VertexColor<double>& nominal, const VertexColor<Interval>& band);
+// The lit color of a vertex whose band is not computed: the band is the value itself.
+Shade shadeFrom(const VertexColor<double>& nominal);
 // A color known exactly (lighting off): its band is the value itself; no secondary color.
 Shade exactShade(const Color<double>& rgba);
 
@@ -32,5 +34,7 @@ Shade exactShade(const Color<double>& rgba);
 Shade lerp(const Shade& a, const Shade& b, double t);
 // sum += w s, each channel's value and band ends (a weighted sum of the vertices' shades).
 void addWeighted(Shade& sum, const Shade& s, double w);
+// sum += w s, each channel's value only (the band ends stay as they are).
+void addWeightedValues(Shade& sum, const Shade& s, double w);
 
 }  // namespace shadecheck

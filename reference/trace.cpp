@@ -25,7 +25,7 @@ VertexTrace vertexTrace(const Case& c, const VertexStage& stage, const Object& o
     t.index = index;
     const double eps = precision.relativeError;
     t.eye = eyeVertex(v, stage.camera.eyeFromWorld, normalMatrix(stage.camera.eyeFromWorld), eps);
-    const ClipVertex& cv = stage.vertices[index];
+    const ClipVertex& cv = stage.at(index);
     t.shade = front ? cv.front : cv.back;
     t.clip = cv.clip;
     t.lit = c.render.lighting && c.render.shadeModel != ShadeModel::phong;

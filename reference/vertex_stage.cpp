@@ -1,6 +1,8 @@
 #include "vertex_stage.h"
 
 #include <algorithm>
+#include <cstring>
+#include <utility>
 
 #include "parallel.h"
 
@@ -79,8 +81,57 @@ std::vector<ClipVertex> clipNearFar(std::vector<ClipVertex> poly, TexcoordInterp
     return poly;
 }
 
+namespace {
+
+// The distinct vertices of the geometry, per object: an open-addressing table over each
+// vertex's bytes (equal bytes in one object transform and light alike).
+class DistinctVertices {
+  public:
+    explicit DistinctVertices(std::size_t count) {
+        std::size_t capacity = 16;
+        while (capacity < 2 * count) capacity *= 2;
+        slots_.assign(capacity, Slot{});
+        mask_ = capacity - 1;
+    }
+
+    // The first vertex equal to geometry vertex i of `object`: i itself if there is none.
+    std::size_t first(const std::vector<Vertex>& all, std::size_t i, std::size_t object) {
+        for (std::size_t h = hash(all[i], object) & mask_;; h = (h + 1) & mask_) {
+            Slot& slot = slots_[h];
+            if (slot.vertex == kEmpty) {
+                slot = {i, object};
+                return i;
+            }
+            if (slot.object == object &&
+                std::memcmp(&all[slot.vertex], &all[i], sizeof(Vertex)) == 0)
+                return slot.vertex;
+        }
+    }
+
+  private:
+    static constexpr std::size_t kEmpty = ~std::size_t{0};
+    struct Slot {
+        std::size_t vertex = kEmpty;
+        std::size_t object = 0;
+    };
+    static std::size_t hash(const Vertex& v, std::size_t object) {
+        std::uint64_t words[sizeof(Vertex) / 8];
+        std::memcpy(words, &v, sizeof(Vertex));
+        std::uint64_t h = object * 0x9e3779b97f4a7c15ull;
+        for (std::uint64_t w : words) {
+            h = (h ^ w) * 0xff51afd7ed558ccdull;
+            h ^= h >> 32;
+        }
+        return static_cast<std::size_t>(h);
+    }
+    std::vector<Slot> slots_;
+    std::size_t mask_ = 0;
+};
+
+}  // namespace
+
 VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
-                           const PrecisionProfile& precision) {
+                           const PrecisionProfile& precision, Bands bands) {
     VertexStage out;
     out.camera = cameraMatrices(c.camera, c.width, c.height);
     for (const Light& l : c.lights) {
@@ -89,26 +140,38 @@ VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
     }
     const glm::dmat4& eyeFromWorld = out.camera.eyeFromWorld;
     const glm::dmat3 normalFromWorld = normalMatrix(eyeFromWorld);
+    const glm::dmat4 normal4(normalFromWorld);  // the normal as a direction: w = 0
     const double eps = precision.relativeError;
     const bool perVertexLighting = c.render.lighting && c.render.shadeModel != ShadeModel::phong;
     const LightingOptions options = LightingOptions::of(c.render);
 
-    out.vertices.resize(geometry.vertices.size());
-    // Which object each vertex belongs to.
-    std::vector<std::size_t> objectOf(geometry.vertices.size(), 0);
+    // Each distinct vertex once, with the object it belongs to.
+    const std::vector<Vertex>& all = geometry.vertices;
+    out.vertexOf.resize(all.size());
+    std::vector<std::size_t> firstOf;           // per distinct vertex: its geometry vertex
+    std::vector<std::size_t> objectOfDistinct;  // and its object
+    DistinctVertices distinct(all.size());
     for (const Draw& d : geometry.draws)
-        std::fill_n(objectOf.begin() + static_cast<std::ptrdiff_t>(d.firstVertex), d.vertexCount,
-                    d.objectIndex);
+        for (std::size_t i = d.firstVertex; i < d.firstVertex + d.vertexCount; ++i) {
+            const std::size_t first = distinct.first(all, i, d.objectIndex);
+            if (first == i) {
+                out.vertexOf[i] = static_cast<std::uint32_t>(firstOf.size());
+                firstOf.push_back(i);
+                objectOfDistinct.push_back(d.objectIndex);
+            } else {
+                out.vertexOf[i] = out.vertexOf[first];
+            }
+        }
+    out.vertices.resize(firstOf.size());
     // Each vertex on its own: the vertices are split between the cores.
-    parallelFor(geometry.vertices.size(), 1024, [&](std::size_t begin, std::size_t end) {
+    parallelFor(firstOf.size(), 1024, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
-            const Object& object = c.objects[objectOf[i]];
+            const Object& object = c.objects[objectOfDistinct[i]];
             const Material& back = object.backMaterial ? *object.backMaterial : object.material;
-            const Vertex& vx = geometry.vertices[i];
+            const Vertex& vx = all[firstOf[i]];
             ClipVertex& v = out.vertices[i];
-            const EyeVertex eye = eyeVertex(vx, eyeFromWorld, normalFromWorld, eps);
-            v.pEye = eye.p;
-            v.nEye = eye.n;
+            v.pEye = transform<double>(eyeFromWorld, vx.position, 1.0, 0.0);
+            v.nEye = unit(transform<double>(normal4, vx.normal, 0.0, 0.0));
             v.clip = transform(out.camera.clipFromEye, Vec4d{v.pEye.x, v.pEye.y, v.pEye.z, 1.0});
             v.texcoord = {vx.texcoord[0], vx.texcoord[1]};
             if (!perVertexLighting) {
@@ -116,10 +179,13 @@ VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
                 continue;
             }
             auto light = [&](const Material& m, double sign) {
-                return shadeFrom(lightVertex<double>(m, c.lightModel, out.lights, v.pEye,
-                                                     v.nEye * sign, 0.0, options),
-                                 lightVertex<Interval>(m, c.lightModel, out.lights, eye.pBand,
-                                                       eye.nBand * Interval(sign), eps, options));
+                VertexColor<double> nominal = lightVertex<double>(
+                    m, c.lightModel, out.lights, v.pEye, v.nEye * sign, 0.0, options);
+                if (bands == Bands::off) return shadeFrom(nominal);
+                const Vec3<Interval> p = transform<Interval>(eyeFromWorld, vx.position, 1.0, eps);
+                const Vec3<Interval> n = unit(transform<Interval>(normal4, vx.normal, 0.0, eps));
+                return shadeFrom(nominal, lightVertex<Interval>(m, c.lightModel, out.lights, p,
+                                                                n * Interval(sign), eps, options));
             };
             v.front = light(object.material, 1.0);
             v.back = c.lightModel.twoSide ? light(back, -1.0) : v.front;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "camera.h"
@@ -35,8 +36,18 @@ std::vector<ClipVertex> clipNearFar(
 struct VertexStage {
     CameraMatrices camera;
     std::vector<EyeSpaceLight> lights;  // in eye space
-    std::vector<ClipVertex> vertices;   // one per geometry vertex
+    // One per distinct vertex of an object: the triangles of a mesh share most of their
+    // vertices (a torus's grid point is in six), and each is transformed and lit once.
+    std::vector<ClipVertex> vertices;
+    std::vector<std::uint32_t> vertexOf;  // per geometry vertex, into `vertices`
+
+    const ClipVertex& at(std::size_t geometryVertex) const {
+        return vertices[vertexOf[geometryVertex]];
+    }
 };
+
+// Whether the vertex stage computes the band (Interval lighting) beside the nominal value.
+enum class Bands : bool { off, on };
 
 // A vertex as the lighting equation takes it: its eye-space position and unit normal
 // (GL_NORMALIZE), nominal and as the band's intervals.
@@ -47,7 +58,8 @@ struct EyeVertex {
 EyeVertex eyeVertex(const Vertex& v, const glm::dmat4& eyeFromWorld,
                     const glm::dmat3& normalFromWorld, double eps);
 
+// With Bands::off each Shade's band is left empty: only the nominal values are computed.
 VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
-                           const PrecisionProfile& precision);
+                           const PrecisionProfile& precision, Bands bands = Bands::on);
 
 }  // namespace shadecheck

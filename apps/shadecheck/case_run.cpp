@@ -94,9 +94,7 @@ class CaseRunner {
         for (Variant v : plan_.variants)
             referenceVariants_.push_back(std::async(std::launch::async, [this, v] {
                 VariantDrawing d;
-                d.image =
-                    renderReference(caseForVariant(pc_.c, v), pc_.geometry, PrecisionProfile{})
-                        .nominalImage();
+                d.image = renderNominal(caseForVariant(pc_.c, v), pc_.geometry, PrecisionProfile{});
                 d.imagePath =
                     cx_.images.png(pc_.c.id, std::string("reference-") + variantName(v), *d.image);
                 return d;

@@ -1,4 +1,5 @@
 // shadecheck: the command line (DESIGN.md fixes its subcommands and options).
+#include <malloc.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -91,6 +92,13 @@ int renderCase(const std::string& path, const std::string& backendName, std::str
 }  // namespace
 
 int main(int argc, char** argv) {
+    // The reference allocates images, depth buffers and vertex arrays of tens of MB for each
+    // case. glibc would map each from the kernel and unmap it on free, so every case paid
+    // for its pages again (page faults were a third of the reference's time): keep freed
+    // memory in the heap, for the next case to reuse. Peak memory is unchanged.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+
     // Everything on stderr is lines of text that may quote case files, keys, file names and
     // driver strings: made terminalSafe on the way (stdout is made so where it is printed).
     TerminalSafeBuffer safeErr(*std::cerr.rdbuf());

@@ -1,0 +1,234 @@
+#include "raster_setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "camera.h"
+#include "parallel.h"
+
+namespace shadecheck {
+
+double vertexPositionError(const Case& c, const PrecisionProfile& precision) {
+    return std::ldexp(0.5, -precision.subpixelBits) +
+           precision.relativeError * std::max(c.width, c.height);
+}
+
+namespace {
+
+// A primitive of the geometry: three consecutive vertices drawn with one object's state.
+struct Primitive {
+    std::size_t firstVertex = 0;
+    const Object* object = nullptr;
+};
+
+class Setup {
+  public:
+    Setup(const Case& c, const VertexStage& stage, const PrecisionProfile& precision, double margin)
+        : c_(c), stage_(stage), precision_(precision), margin_(margin) {}
+
+    // The primitive's fan triangles appended to `out`; vertices clipping makes go to `store`.
+    void primitive(const Primitive& p, std::size_t sequence, std::vector<SetupTriangle>& out,
+                   std::deque<ClipVertex>& store) const {
+        const std::array<const ClipVertex*, 3> tri = {&stage_.at(p.firstVertex),
+                                                      &stage_.at(p.firstVertex + 1),
+                                                      &stage_.at(p.firstVertex + 2)};
+        // Flat shading: the provoking vertex, GL's last (section 2.14.7), or the first where
+        // the API being judged takes that one. Clipping keeps its color on every new vertex.
+        const ClipVertex* provoking = nullptr;
+        if (c_.render.shadeModel == ShadeModel::flat)
+            provoking =
+                tri[precision_.provokingVertex == PrecisionProfile::ProvokingVertex::last ? 2 : 0];
+        // Most triangles lie within the near and far planes: those need no clipping, and no
+        // copies of their vertices. A triangle clipped by two planes has at most 5 vertices.
+        std::array<const ClipVertex*, 8> poly{};
+        std::size_t n = 3;
+        std::copy(tri.begin(), tri.end(), poly.begin());
+        auto inside = [](const ClipVertex* v) {
+            return v->clip.w + v->clip.z >= 0.0 && v->clip.w - v->clip.z >= 0.0;
+        };
+        if (!std::all_of(tri.begin(), tri.end(), inside)) {
+            std::vector<ClipVertex> clipped =
+                clipNearFar({*tri[0], *tri[1], *tri[2]}, c_.render.texcoordInterpolation);
+            n = std::min(clipped.size(), poly.size());
+            for (std::size_t i = 0; i < n; ++i) {
+                store.push_back(clipped[i]);
+                poly[i] = &store.back();
+            }
+            if (n < 3) return;
+        }
+        std::array<Vec4d, 8> win{};
+        for (std::size_t i = 0; i < n; ++i)
+            win[i] = windowFromClip(poly[i]->clip, c_.width, c_.height);
+        double area = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec4d& a = win[i];
+            const Vec4d& b = win[(i + 1) % n];
+            area += a.x * b.y - b.x * a.y;
+        }
+        // The facing, from the clipped polygon's signed area (2.6.1): counter-clockwise is
+        // front unless glFrontFace says clockwise.
+        const bool counterClockwise = area > 0.0, clockwise = area < 0.0;
+        const bool front = (c_.render.frontFace == FrontFace::ccw ? counterClockwise : clockwise) ||
+                           !c_.lightModel.twoSide;
+        auto wv = [&](std::size_t k) {
+            return WindowVertex{win[k].x, win[k].y, win[k].z, win[k].w, poly[k]};
+        };
+        for (std::size_t i = 1; i + 1 < n; ++i) {
+            SetupTriangle t;
+            t.v = {wv(0), wv(i), wv(i + 1)};
+            t.front = front;
+            t.object = p.object;
+            t.sequence = sequence;
+            t.provoking = provoking;
+            if (triangle(t)) out.push_back(t);
+        }
+    }
+
+  private:
+    // Orders the triangle counter-clockwise and finds the pixels it may reach; false for a
+    // triangle of no area.
+    bool triangle(SetupTriangle& t) const {
+        auto& v = t.v;
+        t.area = edge(v[0], v[1], v[2].x, v[2].y);
+        if (t.area == 0.0 || !std::isfinite(t.area)) return false;
+        if (t.area < 0.0) {
+            std::swap(v[1], v[2]);
+            t.area = -t.area;
+        }
+        for (int e = 0; e < 3; ++e) {
+            const WindowVertex& a = v[kTriangleEdges[e].first];
+            const WindowVertex& b = v[kTriangleEdges[e].second];
+            t.edgeLength[e] = std::hypot(b.x - a.x, b.y - a.y);
+        }
+        t.exactDepth = v[0].z == v[1].z && v[1].z == v[2].z;
+        // The bounding box within the viewport (clamped before the conversion to int); a
+        // triangle wholly outside reaches no pixel, but its edges still count as shared.
+        const double lowX = std::floor(std::min({v[0].x, v[1].x, v[2].x}) - margin_);
+        const double highX = std::ceil(std::max({v[0].x, v[1].x, v[2].x}) + margin_);
+        const double lowY = std::floor(std::min({v[0].y, v[1].y, v[2].y}) - margin_);
+        const double highY = std::ceil(std::max({v[0].y, v[1].y, v[2].y}) + margin_);
+        auto pixel = [](double coordinate, int size) {
+            return static_cast<int>(std::clamp(coordinate, 0.0, static_cast<double>(size - 1)));
+        };
+        if (highX < 0.0 || highY < 0.0 || lowX > c_.width - 1 || lowY > c_.height - 1) {
+            t.y0 = 1, t.y1 = 0;  // no row
+            return true;
+        }
+        t.x0 = pixel(lowX, c_.width);
+        t.x1 = pixel(highX, c_.width);
+        t.y0 = pixel(lowY, c_.height);
+        t.y1 = pixel(highY, c_.height);
+        return true;
+    }
+
+    const Case& c_;
+    const VertexStage& stage_;
+    const PrecisionProfile& precision_;
+    double margin_;
+};
+
+// How often triangles, wound counter-clockwise on screen, run along each edge each way: an
+// open-addressing table over the edges' window-space ends. A slot names the first edge of
+// its key as (triangle, edge), so it holds no copy of the key.
+class EdgeTable {
+  public:
+    explicit EdgeTable(const std::vector<SetupTriangle>& triangles) : triangles_(triangles) {
+        std::size_t capacity = 16;
+        while (capacity < 2 * 3 * triangles.size()) capacity *= 2;
+        slots_.resize(capacity);
+        mask_ = capacity - 1;
+    }
+
+    // The slot of triangle t's edge e, counted once more in its direction.
+    std::size_t add(std::size_t t, int e) {
+        const auto [a, b] = ends(t, e);
+        const EdgeKey key = edgeKey(a, b);
+        for (std::size_t h = hash(key) & mask_;; h = (h + 1) & mask_) {
+            Slot& s = slots_[h];
+            if (s.edge == 0) s.edge = static_cast<std::uint32_t>(3 * t + e + 1);
+            const auto [sa, sb] = ends((s.edge - 1) / 3, static_cast<int>((s.edge - 1) % 3));
+            if (edgeKey(sa, sb) == key) {
+                ++(forward(a, b) ? s.use.forward : s.use.backward);
+                return h;
+            }
+        }
+    }
+    bool sealed(std::size_t slot) const { return slots_[slot].use.sealed(); }
+
+  private:
+    struct Slot {
+        std::uint32_t edge = 0;  // 3 triangle + edge + 1; 0: empty
+        EdgeUse use;
+    };
+    std::pair<const WindowVertex&, const WindowVertex&> ends(std::size_t t, int e) const {
+        return {triangles_[t].v[kTriangleEdges[e].first],
+                triangles_[t].v[kTriangleEdges[e].second]};
+    }
+    static std::size_t hash(const EdgeKey& k) {
+        std::uint64_t h = 0;
+        for (double d : {k.ax, k.ay, k.bx, k.by}) {
+            d += 0.0;  // -0 and +0 are one coordinate
+            std::uint64_t bits;
+            std::memcpy(&bits, &d, sizeof bits);
+            h = (h ^ bits) * 0xff51afd7ed558ccdull;
+            h ^= h >> 29;
+        }
+        return static_cast<std::size_t>(h);
+    }
+    const std::vector<SetupTriangle>& triangles_;
+    std::vector<Slot> slots_;
+    std::size_t mask_ = 0;
+};
+
+void markSharedEdges(std::vector<SetupTriangle>& triangles) {
+    EdgeTable table(triangles);
+    std::vector<std::size_t> slots(3 * triangles.size());
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+        for (int e = 0; e < 3; ++e) slots[3 * t + e] = table.add(t, e);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+        for (int e = 0; e < 3; ++e) triangles[t].shared[e] = table.sealed(slots[3 * t + e]);
+}
+
+}  // namespace
+
+TriangleSetup setUpTriangles(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
+                             const PrecisionProfile& precision, double margin,
+                             bool findSharedEdges) {
+    std::vector<Primitive> primitives;
+    for (const Draw& d : geometry.draws)
+        for (std::size_t i = d.firstVertex; i + 2 < d.firstVertex + d.vertexCount; i += 3)
+            primitives.push_back({i, &c.objects[d.objectIndex]});
+
+    // The primitives in contiguous chunks, one a thread, joined in draw order.
+    const Setup setup(c, stage, precision, margin);
+    const std::size_t chunks = workerCount(primitives.size(), 4096);
+    std::vector<std::vector<SetupTriangle>> parts(chunks);
+    TriangleSetup out;
+    out.clipped.resize(chunks);
+    forEachParallel(chunks, chunks, [&](std::size_t k) {
+        const std::size_t begin = primitives.size() * k / chunks;
+        const std::size_t end = primitives.size() * (k + 1) / chunks;
+        parts[k].reserve(end - begin);
+        for (std::size_t i = begin; i < end; ++i)
+            setup.primitive(primitives[i], i, parts[k], out.clipped[k]);
+    });
+    std::size_t total = 0;
+    for (const auto& p : parts) total += p.size();
+    out.triangles.reserve(total);
+    for (auto& p : parts) out.triangles.insert(out.triangles.end(), p.begin(), p.end());
+
+    if (findSharedEdges) markSharedEdges(out.triangles);
+
+    const int strips = (c.height + out.stripHeight - 1) / out.stripHeight;
+    out.strips.resize(static_cast<std::size_t>(strips));
+    for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+        const SetupTriangle& tri = out.triangles[t];
+        if (tri.y0 > tri.y1) continue;
+        for (int s = tri.y0 / out.stripHeight; s <= tri.y1 / out.stripHeight; ++s)
+            out.strips[static_cast<std::size_t>(s)].push_back(static_cast<std::uint32_t>(t));
+    }
+    return out;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,58 @@
+// Triangle setup, once per triangle before any pixel is drawn: each primitive clipped against
+// the near and far planes (GL 2.1 section 2.12), taken to window coordinates, given its
+// facing from its signed area (2.6.1) and drawn as a fan; the edges that the triangles of a
+// mesh share; and, for each strip of rows, the triangles that reach it, in draw order, so
+// that threads given disjoint strips rasterize without touching each other's pixels.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "case.h"
+#include "edges.h"
+#include "geometry.h"
+#include "precision.h"
+#include "vertex_stage.h"
+
+namespace shadecheck {
+
+// How far (pixels) a vertex may land from where the reference puts it: half a subpixel step
+// in each axis, plus the float error of the transform at this viewport size.
+double vertexPositionError(const Case& c, const PrecisionProfile& precision);
+
+// A triangle ready to rasterize: counter-clockwise on screen, positive area.
+struct SetupTriangle {
+    std::array<WindowVertex, 3> v{};
+    double area = 0.0;  // the edge function of v0 -> v1 at v2: twice the area
+    std::array<double, 3> edgeLength{};
+    // Edge k (v1 -> v2, v2 -> v0, v0 -> v1) is run the other way by another triangle: a
+    // shared edge, whose pixels the tie rule gives to exactly one of the two.
+    std::array<bool, 3> shared{};
+    bool front = true;                   // its facing, for two-sided lighting
+    bool exactDepth = false;             // window z is the same at its three vertices
+    int x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // the pixels it may reach, inclusive (GL window y)
+    const Object* object = nullptr;
+    std::size_t sequence = 0;               // its primitive's place in the draw order
+    const ClipVertex* provoking = nullptr;  // flat shading: whose color it takes
+};
+
+// The edges of triangle k: (v1, v2), (v2, v0), (v0, v1).
+constexpr std::array<std::pair<int, int>, 3> kTriangleEdges = {{{1, 2}, {2, 0}, {0, 1}}};
+
+struct TriangleSetup {
+    std::vector<SetupTriangle> triangles;  // in draw order
+    int stripHeight = 16;
+    std::vector<std::vector<std::uint32_t>> strips;  // per strip of rows: triangle indices
+    std::vector<std::deque<ClipVertex>> clipped;     // the vertices clipping made
+};
+
+// Every primitive of the geometry set up. `margin`: pixels beyond its edges a triangle may
+// still reach (the snapping tolerance). `findSharedEdges`: whether to mark shared edges
+// (the band needs them; the nominal image does not).
+TriangleSetup setUpTriangles(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
+                             const PrecisionProfile& precision, double margin,
+                             bool findSharedEdges);
+
+}  // namespace shadecheck
