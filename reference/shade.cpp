@@ -13,7 +13,7 @@ Shade shadeFrom(const VertexColor<double>& nominal, const VertexColor<Interval>&
                                         band.secondary.z};
     Shade s;
     for (int k = 0; k < kShadeChannels; ++k)
-        s[k] = {n[k], {std::min(b[k].lo, n[k]), std::max(b[k].hi, n[k]), 0.0}};
+        s[k] = {n[k], {std::min(b[k].lo, n[k]), std::max(b[k].hi, n[k])}};
     return s;
 }
 
@@ -27,7 +27,7 @@ Shade shadeFrom(const VertexColor<double>& nominal) {
 
 Shade exactShade(const Color<double>& rgba) {
     Shade s;
-    for (int k = 0; k < 4; ++k) s[k] = {rgba[k], {rgba[k], rgba[k], 0.0}};
+    for (int k = 0; k < 4; ++k) s[k] = {rgba[k], {rgba[k], rgba[k]}};
     return s;
 }
 
@@ -36,7 +36,7 @@ Shade lerp(const Shade& a, const Shade& b, double t) {
     Shade r;
     for (int k = 0; k < kShadeChannels; ++k)
         r[k] = {mix(a[k].value, b[k].value),
-                {mix(a[k].band.lo, b[k].band.lo), mix(a[k].band.hi, b[k].band.hi), 0.0}};
+                {mix(a[k].band.lo, b[k].band.lo), mix(a[k].band.hi, b[k].band.hi)}};
     return r;
 }
 

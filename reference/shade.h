@@ -18,8 +18,11 @@ using Color = std::array<T, 4>;
 // One channel: the nominal value and the band of values an implementation may hold there.
 // The band is a range, not a computation: interpolating it interpolates each end.
 struct ShadeChannel {
+    struct Range {
+        double lo = 0.0, hi = 0.0;
+    };
     double value = 0.0;
-    Interval band;
+    Range band;
 };
 using Shade = std::array<ShadeChannel, kShadeChannels>;
 

@@ -34,8 +34,8 @@ TEST(Shade, ShadeFromLightingTakesTheChannelsInOrderAndABandThatHoldsTheValue) {
 
 TEST(Shade, InterpolationMovesTheValueAndEachEndOfTheBand) {
     Shade a, b;
-    a[0] = {0.0, {0.0, 0.5, 0.0}};
-    b[0] = {1.0, {0.5, 1.0, 0.0}};
+    a[0] = {0.0, {0.0, 0.5}};
+    b[0] = {1.0, {0.5, 1.0}};
     const Shade m = lerp(a, b, 0.25);
     EXPECT_DOUBLE_EQ(m[0].value, 0.25);
     EXPECT_DOUBLE_EQ(m[0].band.lo, 0.125);
