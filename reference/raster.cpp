@@ -124,11 +124,11 @@ class Rasterizer {
         return {!phong, band, phong, textured, band || textured};
     }
 
-    // The fragment's inputs at window barycentrics b: perspective-correct, weighted by
-    // 1/w (lecture section 9); texture coordinates screen-linear where the case asks for
-    // the affine artefact. A flat triangle takes its provoking vertex's color as it is.
-    FragmentInputs interpolate(const SetupTriangle& t, const double (&b)[3],
-                               const Needs& needs) const {
+    // The fragment's inputs at window barycentrics b, added into f (zero): perspective-correct,
+    // weighted by 1/w (lecture section 9); texture coordinates screen-linear where the case asks
+    // for the affine artefact. A flat triangle takes its provoking vertex's color as it is.
+    void interpolate(const SetupTriangle& t, const double (&b)[3], const Needs& needs,
+                     FragmentInputs& f) const {
         const auto& v = t.v;
         double w[3] = {b[0] * v[0].invW, b[1] * v[1].invW, b[2] * v[2].invW};
         double sum = w[0] + w[1] + w[2];
@@ -136,7 +136,6 @@ class Rasterizer {
         const double(&tw)[3] =
             c_.render.texcoordInterpolation == TexcoordInterpolation::affine ? b : w;
         const bool blend = needs.shade && !t.provoking;
-        FragmentInputs f;
         for (int i = 0; i < 3; ++i) {
             const ClipVertex& a = *v[i].attributes;
             if (blend) {
@@ -157,7 +156,6 @@ class Rasterizer {
             f.weights[static_cast<std::size_t>(i)] = w[i];
         }
         if (needs.shade && t.provoking) f.shade = t.front ? t.provoking->front : t.provoking->back;
-        return f;
     }
 
     // The triangle's dp/du and dp/dv in eye space: p = p0 + T (u - u0) + B (v - v0) on
@@ -180,19 +178,19 @@ class Rasterizer {
     Neighbourhood neighbourhood(const SetupTriangle& t, const double (&b)[3], int x, int y,
                                 const Needs& needs) const {
         Neighbourhood n;
-        n.f = interpolate(t, b, needs);
+        interpolate(t, b, needs, n.f);
         if (needs.derivatives) {
             Needs values = needs;
             values.shadeBands = false;
-            auto at = [&](double px, double py) {
+            auto at = [&](double px, double py, FragmentInputs& f) {
                 const auto& v = t.v;
                 double bb[3] = {edge(v[1], v[2], px, py) / t.area,
                                 edge(v[2], v[0], px, py) / t.area,
                                 edge(v[0], v[1], px, py) / t.area};
-                return interpolate(t, bb, values);
+                interpolate(t, bb, values, f);
             };
-            n.fx = at(x + 1.5, y + 0.5);
-            n.fy = at(x + 0.5, y + 1.5);
+            at(x + 1.5, y + 0.5, n.fx);
+            at(x + 0.5, y + 1.5, n.fy);
         }
         if (t.object->normalMap) tangentFrame(t.v, n.f);
         return n;
@@ -216,6 +214,9 @@ class Rasterizer {
         const Object& object = *t.object;
         const Needs needs = needsOf(object);
         const int y0 = std::max(t.y0, rows.begin), y1 = std::min(t.y1, rows.end - 1);
+        // The edge tolerance as a value of each edge function: distance times length.
+        const double reach[3] = {edgeTolerance_ * t.edgeLength[0], edgeTolerance_ * t.edgeLength[1],
+                                 edgeTolerance_ * t.edgeLength[2]};
         for (int y = y0; y <= y1; ++y)
             for (int x = t.x0; x <= t.x1; ++x) {
                 double px = x + 0.5, py = y + 0.5;  // the pixel center (GL 2.1 section 3.5.1)
@@ -225,12 +226,10 @@ class Rasterizer {
                     const WindowVertex& a = v[kTriangleEdges[k].first];
                     const WindowVertex& b = v[kTriangleEdges[k].second];
                     e[k] = edge(a, b, px, py);
-                    double distance = e[k] / t.edgeLength[k];
                     bool ruleInside = e[k] > 0.0 || (e[k] == 0.0 && ownsEdge(a, b));
-                    cov.may = distance >= -edgeTolerance_;
-                    cov.ambiguous = cov.ambiguous || distance < edgeTolerance_;
-                    cov.surely =
-                        cov.surely && (t.shared[k] ? ruleInside : distance >= edgeTolerance_);
+                    cov.may = e[k] >= -reach[k];
+                    cov.ambiguous = cov.ambiguous || e[k] < reach[k];
+                    cov.surely = cov.surely && (t.shared[k] ? ruleInside : e[k] >= reach[k]);
                     cov.byRule = cov.byRule && ruleInside;
                 }
                 if (!cov.may) continue;
