@@ -117,7 +117,14 @@ LightTerms<T> lightTerms(const EyeSpaceLight& el, const Material& m, const Light
     T specularCosine = options.specular == SpecularModel::phong
                            ? max(dot(n * (T(2.0) * nDotL) - toLight, toEye), 0.0)
                            : max(dot(n, unit(toLight + toEye)), 0.0);
-    T specular = selectIfGreater(nDotL, 0.0, pow(specularCosine, m.shininess), T(0.0));
+    // A black specular color (the material's or the light's, in each channel) adds nothing:
+    // no power is taken.
+    const bool specularBlack = m.specular.x * l.specular.x == 0.0 &&
+                               m.specular.y * l.specular.y == 0.0 &&
+                               m.specular.z * l.specular.z == 0.0;
+    T specular = specularBlack
+                     ? T(0.0)
+                     : selectIfGreater(nDotL, 0.0, pow(specularCosine, m.shininess), T(0.0));
 
     Vec3<T> ambient = liftRgb<T>(m.ambient, eps) * liftRgb<T>(l.ambient, eps);
     Vec3<T> diffuseTerm = liftRgb<T>(m.diffuse, eps) * liftRgb<T>(l.diffuse, eps) * diffuse;

@@ -217,6 +217,12 @@ class Rasterizer {
         // The edge tolerance as a value of each edge function: distance times length.
         const double reach[3] = {edgeTolerance_ * t.edgeLength[0], edgeTolerance_ * t.edgeLength[1],
                                  edgeTolerance_ * t.edgeLength[2]};
+        // Flat shading without a texture gives every fragment of the triangle one color and
+        // one band (the provoking vertex's, with no slope): each is evaluated once.
+        const bool constant =
+            t.provoking && !object.texture && !object.normalMap && trace_ == nullptr;
+        std::optional<Rgba> flatColor;
+        std::optional<FragmentBand> flatBand;
         for (int y = y0; y <= y1; ++y)
             for (int x = t.x0; x <= t.x1; ++x) {
                 double px = x + 0.5, py = y + 0.5;  // the pixel center (GL 2.1 section 3.5.1)
@@ -244,13 +250,27 @@ class Rasterizer {
                 const DepthKey k = depthKey(c_.render, depth, t.exactDepth, t.sequence);
                 const bool traced = trace_ && x == tracedX_ && y == tracedY_;
                 if (pass_ == Pass::nominal) {
-                    const bool wrote = nominalFragment(p, depth, k, cov, inputs, object, t.front);
+                    auto color = [&] {
+                        if (flatColor) return *flatColor;
+                        const Neighbourhood n = inputs();
+                        const Rgba c = fragments_.nominal(object, t.front, n.f, n.fx, n.fy);
+                        if (constant) flatColor = c;
+                        return c;
+                    };
+                    const bool wrote = nominalFragment(p, depth, k, cov, color);
                     if (traced) nominalWins_.push_back(wrote);
                 } else {
-                    Neighbourhood n = inputs();
-                    std::optional<FragmentBand> fb =
-                        bandFragment(p, depth, k, cov, n, object, t.front);
-                    if (traced) record(t, b, e, depth, cov, n, fb);
+                    std::optional<Neighbourhood> n;
+                    auto bandOf = [&] {
+                        if (flatBand) return *flatBand;
+                        n = inputs();
+                        const FragmentBand fb =
+                            fragments_.band(object, t.front, n->f, n->fx, n->fy, positionError_);
+                        if (constant) flatBand = fb;
+                        return fb;
+                    };
+                    std::optional<FragmentBand> fb = bandFragment(p, depth, k, cov, bandOf);
+                    if (traced) record(t, b, e, depth, cov, n ? *n : inputs(), fb);
                 }
             }
     }
@@ -295,9 +315,9 @@ class Rasterizer {
     // The nominal image follows GL in draw order: the depth test against the stored depth,
     // which a passing fragment replaces (4.1.6, the depth mask open). Whether this fragment
     // wrote the nominal value.
-    template <class Inputs>
+    template <class Color>
     bool nominalFragment(std::size_t p, double depth, const DepthKey& k, const Coverage& cov,
-                         Inputs inputs, const Object& object, bool front) {
+                         Color color) {
         if (bands_ == Bands::on && cov.surely && ordered_ && passesClear(depth) &&
             k < definiteKey_[p])
             definiteKey_[p] = k;
@@ -306,9 +326,8 @@ class Rasterizer {
             if (!depthPasses(c_.render.depthFunc, depth, storedDepth_[p])) return false;
             storedDepth_[p] = depth;
         }
-        Neighbourhood n = inputs();
-        Rgba color = fragments_.nominal(object, front, n.f, n.fx, n.fy);
-        for (int ch = 0; ch < 4; ++ch) band_.nominal[p * 4 + ch] = static_cast<float>(color[ch]);
+        const Rgba c = color();
+        for (int ch = 0; ch < 4; ++ch) band_.nominal[p * 4 + ch] = static_cast<float>(c[ch]);
         return true;
     }
 
@@ -328,14 +347,14 @@ class Rasterizer {
         return k.order <= definite.order + depthTolerance_;
     }
 
-    // The fragment's band where it may be the visible one, else nothing.
+    // The fragment's band (bandOf()) where it may be the visible one, else nothing.
+    template <class BandOf>
     std::optional<FragmentBand> bandFragment(std::size_t p, double depth, const DepthKey& k,
-                                             const Coverage& cov, const Neighbourhood& n,
-                                             const Object& object, bool front) {
+                                             const Coverage& cov, BandOf bandOf) {
         // This fragment may be the visible one: it may cover the pixel and nothing that
         // surely covers it is nearer.
         if (!mayBeVisible(depth, k, definiteKey_[p])) return std::nullopt;
-        FragmentBand fb = fragments_.band(object, front, n.f, n.fx, n.fy, positionError_);
+        const FragmentBand fb = bandOf();
         if (cov.ambiguous) band_.coverageAmbiguous[p] = 1;
         for (int ch = 0; ch < 4; ++ch) {
             float l = static_cast<float>(fb.lo[ch]), h = static_cast<float>(fb.hi[ch]);
