@@ -62,6 +62,55 @@ TEST(Lighting, BlinnPhongSpecularWithInfiniteViewer) {
     EXPECT_NEAR(c.primary.z, 0.25 * s, 1e-12);
 }
 
+TEST(Lighting, ABlackSpecularColorAddsNothingEvenWhereThePowerIsOne) {
+    // n . h = 1 and shininess 0: (n . h)^0 = 1, so only a black specular color (the
+    // material's, or the light's) makes the term 0; then c = d_m (n . l) = d_m, exactly,
+    // for the nominal value and for each end of the band.
+    for (bool blackMaterial : {true, false}) {
+        Material m;
+        m.ambient = {0, 0, 0, 1};
+        m.diffuse = {0.5, 0.25, 0.75, 1};
+        m.specular = blackMaterial ? Vec4d{0, 0, 0, 1} : Vec4d{1, 1, 1, 1};
+        m.shininess = 0.0;
+        LightModel model;
+        model.ambient = {0, 0, 0, 1};
+        Light l = Light::defaults(0);
+        l.position = {0, 0, 1, 0};
+        if (!blackMaterial) l.specular = {0, 0, 0, 1};
+        const EyeSpaceLight e = eyeSpace(l);
+        const LightTerms<double> t =
+            lightTerms<double>(e, m, model, Vec3d{0, 0, -5}, Vec3d{0, 0, 1}, 0.0, {});
+        EXPECT_EQ(t.specular.x, 0.0);
+        EXPECT_EQ(t.specular.y, 0.0);
+        EXPECT_EQ(t.specular.z, 0.0);
+        const LightTerms<Interval> b = lightTerms<Interval>(
+            e, m, model, Vec3<Interval>{0.0, 0.0, -5.0}, Vec3<Interval>{0.0, 0.0, 1.0}, 1e-6, {});
+        EXPECT_EQ(b.specular.x.lo, 0.0);
+        EXPECT_EQ(b.specular.x.hi, 0.0);
+        const VertexColor<double> c = light(m, model, {l}, {0, 0, -5}, {0, 0, 1});
+        EXPECT_EQ(c.primary.x, 0.5);
+        EXPECT_EQ(c.primary.y, 0.25);
+        EXPECT_EQ(c.primary.z, 0.75);
+    }
+}
+
+TEST(Lighting, ASpecularColorBlackInOneChannelStillLightsTheOthers) {
+    // As above with s_m = (0, 0.5, 0.5): red has no specular, green and blue add 0.5.
+    Material m;
+    m.ambient = {0, 0, 0, 1};
+    m.diffuse = {0.5, 0.25, 0.75, 1};
+    m.specular = {0, 0.5, 0.5, 1};
+    m.shininess = 0.0;
+    LightModel model;
+    model.ambient = {0, 0, 0, 1};
+    Light l = Light::defaults(0);
+    l.position = {0, 0, 1, 0};
+    const VertexColor<double> c = light(m, model, {l}, {0, 0, -5}, {0, 0, 1});
+    EXPECT_EQ(c.primary.x, 0.5);
+    EXPECT_EQ(c.primary.y, 0.75);
+    EXPECT_EQ(c.primary.z, 1.0);  // 1.25, clamped
+}
+
 TEST(Lighting, SeparateSpecularGoesToTheSecondaryColor) {
     Material m;
     m.specular = {1, 1, 1, 1};

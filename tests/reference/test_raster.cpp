@@ -189,6 +189,31 @@ TEST(Raster, TrianglesBehindTheEyeAreClippedAtTheNearPlane) {
 namespace shadecheck {
 namespace {
 
+TEST(Raster, EachFlatTriangleHasItsOwnProvokingColor) {
+    // Two triangles of one quad, unlit, drawn flat: the lower right one's last vertex is
+    // red, the upper left one's blue; each pixel has its triangle's color, none the other's.
+    Case c = orthoCase(8, 8);
+    c.render.shadeModel = ShadeModel::flat;
+    c.objects.push_back(quad({2, 2}, {0, 0, 0}, {1, 1, 1, 1}));
+    SceneGeometry g;
+    auto vtx = [](float x, float y, float r, float b) {
+        return Vertex{{x, y, 0}, {0, 0, 1}, {0, 0}, {r, 0, b, 1}};
+    };
+    g.vertices = {vtx(-1, -1, 0, 1), vtx(1, -1, 0, 1), vtx(1, 1, 1, 0),
+                  vtx(-1, -1, 1, 0), vtx(1, 1, 1, 0),  vtx(-1, 1, 0, 1)};
+    g.draws = {{0, 6, 0}};
+    const Image image = renderNominal(c, g, PrecisionProfile{});
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) {
+            // Image row 0 is the top; the diagonal runs from (-1, -1) to (1, 1).
+            const double wx = x + 0.5, wy = 7.5 - y;
+            if (std::abs(wx - wy) < 1e-9) continue;
+            const bool lowerRight = wx > wy;
+            EXPECT_EQ(image.pixel(x, y)[0], lowerRight ? 255 : 0) << x << "," << y;
+            EXPECT_EQ(image.pixel(x, y)[2], lowerRight ? 0 : 255) << x << "," << y;
+        }
+}
+
 TEST(Raster, FlatShadingTakesTheProvokingVertexOfTheAPI) {
     // One triangle, unlit, red, green and blue corners: GL colors it with the last vertex,
     // Vulkan by default with the first.
