@@ -5,6 +5,7 @@ add_library(shadecheck_reference STATIC
     case.cpp
     analytic.cpp
     analytic_shapes.cpp
+    case_limits.cpp
     case_parser.cpp
     geometry.cpp
     image.cpp

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -53,10 +52,10 @@ void readLight(TableReader& r, Light& l) {
         else
             l.spotCutoff = *v;
     }
-    const double inf = std::numeric_limits<double>::max();
-    r.number("constant_attenuation", l.constantAttenuation, 0.0, inf, "it must be >= 0");
-    r.number("linear_attenuation", l.linearAttenuation, 0.0, inf, "it must be >= 0");
-    r.number("quadratic_attenuation", l.quadraticAttenuation, 0.0, inf, "it must be >= 0");
+    const double most = kMaxMagnitude;
+    r.number("constant_attenuation", l.constantAttenuation, 0.0, most, "it must be in [0, 1e6]");
+    r.number("linear_attenuation", l.linearAttenuation, 0.0, most, "it must be in [0, 1e6]");
+    r.number("quadratic_attenuation", l.quadraticAttenuation, 0.0, most, "it must be in [0, 1e6]");
     if (l.position.w != 0.0 && l.constantAttenuation == 0.0 && l.linearAttenuation == 0.0 &&
         l.quadraticAttenuation == 0.0)
         r.error(r.has("constant_attenuation") ? "constant_attenuation" : "position",
@@ -71,21 +70,21 @@ void readLight(TableReader& r, Light& l) {
 void readShape(TableReader& r, Object& o, const std::string& shapeName) {
     if (shapeName == "torus") {
         Torus t;
-        r.number("R1", t.R1, 1e-9, 1e9, "R1 must be > 0");
-        r.number("R2", t.R2, 1e-9, 1e9, "R2 must be > 0");
+        r.number("R1", t.R1, 1e-9, kMaxMagnitude, "R1 must be in (0, 1e6]");
+        r.number("R2", t.R2, 1e-9, kMaxMagnitude, "R2 must be in (0, 1e6]");
         r.integer("N1", t.N1, 3, 4096);
         r.integer("N2", t.N2, 3, 4096);
         o.shape = t;
     } else if (shapeName == "sphere") {
         Sphere s;
-        r.number("radius", s.radius, 1e-9, 1e9, "the radius must be > 0");
+        r.number("radius", s.radius, 1e-9, kMaxMagnitude, "the radius must be in (0, 1e6]");
         r.integer("slices", s.slices, 3, 4096);
         r.integer("stacks", s.stacks, 2, 4096);
         o.shape = s;
     } else if (shapeName == "quad") {
         Quad q;
         std::vector<double> v;
-        if (r.numbers("size", v, 2, 0, 1e-9, 1e9)) q.size = {v[0], v[1]};
+        if (r.numbers("size", v, 2, 0, 1e-9, kMaxMagnitude)) q.size = {v[0], v[1]};
         r.choice<Diagonal>(
             "diagonal", q.diagonal,
             {{"bl-tr", Diagonal::bottomLeftToTopRight}, {"tl-br", Diagonal::topLeftToBottomRight}});
@@ -93,7 +92,7 @@ void readShape(TableReader& r, Object& o, const std::string& shapeName) {
     } else if (shapeName == "plane") {
         PlaneGrid p;
         std::vector<double> v;
-        if (r.numbers("size", v, 2, 0, 1e-9, 1e9)) p.size = {v[0], v[1]};
+        if (r.numbers("size", v, 2, 0, 1e-9, kMaxMagnitude)) p.size = {v[0], v[1]};
         if (r.numbers("cells", v, 2, 0, 1, 4096)) {
             if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
                 r.error("cells", "'" + r.where("cells") + "' must hold integers");
@@ -238,8 +237,8 @@ void readCamera(TableReader& r, Camera& cam) {
         Perspective p;
         r.number("fovy", p.fovyDegrees, 1e-6, 179.999,
                  "the field of view must be in (0, 180) degrees");
-        r.number("near", p.near, 1e-9, 1e9, "near must be > 0");
-        r.number("far", p.far, 1e-9, 1e9, "far must be > 0");
+        r.number("near", p.near, 1e-9, kMaxMagnitude, "near must be in (0, 1e6]");
+        r.number("far", p.far, 1e-9, kMaxMagnitude, "far must be in (0, 1e6]");
         if (p.far <= p.near)
             r.error(r.has("far") ? "far" : "near", "far must be greater than near");
         for (const char* k : {"left", "right", "bottom", "top"})
@@ -247,13 +246,13 @@ void readCamera(TableReader& r, Camera& cam) {
         cam.projection = p;
     } else {
         Orthographic o;
-        const double big = 1e9;
-        r.number("left", o.left, -big, big, "it must be finite");
-        r.number("right", o.right, -big, big, "it must be finite");
-        r.number("bottom", o.bottom, -big, big, "it must be finite");
-        r.number("top", o.top, -big, big, "it must be finite");
-        r.number("near", o.near, -big, big, "it must be finite");
-        r.number("far", o.far, -big, big, "it must be finite");
+        const double big = kMaxMagnitude;
+        r.number("left", o.left, -big, big, "it must be in [-1e6, 1e6]");
+        r.number("right", o.right, -big, big, "it must be in [-1e6, 1e6]");
+        r.number("bottom", o.bottom, -big, big, "it must be in [-1e6, 1e6]");
+        r.number("top", o.top, -big, big, "it must be in [-1e6, 1e6]");
+        r.number("near", o.near, -big, big, "it must be in [-1e6, 1e6]");
+        r.number("far", o.far, -big, big, "it must be in [-1e6, 1e6]");
         if (o.left == o.right) r.error("right", "left and right must differ");
         if (o.bottom == o.top) r.error("top", "bottom and top must differ");
         if (o.near == o.far) r.error("far", "near and far must differ");
@@ -427,6 +426,7 @@ Case readCase(const toml::table& root, const std::string& path, const std::strin
         r.error(*frontFaceAt,
                 "'render.front_face' is unused: the suite never culls, so the front face "
                 "matters only to two-sided lighting (light_model.two_side = true)");
+    for (const LimitBreach& b : limitBreaches(c)) r.error(b.key, b.message);
     readPerturbations(r, c, errors);
     r.finish();
     return c;

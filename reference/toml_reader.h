@@ -13,6 +13,7 @@
 
 #include <toml++/toml.h>
 
+#include "case_limits.h"
 #include "result.h"
 #include "vec.h"
 
@@ -109,7 +110,8 @@ class TableReader {
     }
     // An array of `count` numbers (or, with alternativeCount, that many), each in [lo, hi].
     bool numbers(const std::string& key, std::vector<double>& out, std::size_t count,
-                 std::size_t alternativeCount = 0, double lo = -1e30, double hi = 1e30) {
+                 std::size_t alternativeCount = 0, double lo = -kMaxMagnitude,
+                 double hi = kMaxMagnitude) {
         const toml::node* n = node(key);
         if (!n) return false;
         const toml::array* a = n->as_array();

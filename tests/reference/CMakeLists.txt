@@ -1,5 +1,6 @@
 add_executable(test_reference
     test_camera.cpp
+    test_case_limits.cpp
     test_case_parser.cpp
     test_fragment.cpp
     test_geometry.cpp
