@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -89,6 +91,20 @@ int renderCase(const std::string& path, const std::string& backendName, std::str
     return 0;
 }
 
+// Seconds for a timeout: a finite number in (0, 86400], a day. CLI11's PositiveNumber lets
+// "nan" through (nan <= 0 is false), and 1e10 s overflows the worker's clock arithmetic.
+CLI::Validator timeoutSeconds() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0 || v > 86400.0)
+                return "a timeout is a number of seconds in (0, 86400], not " + text;
+            return "";
+        },
+        "SECONDS in (0, 86400]");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -145,7 +161,7 @@ int main(int argc, char** argv) {
                      "Judge against the correctly rounded nominal value, not the band");
     runCmd->add_option("--timeout", run.timeoutSeconds, "Seconds a backend may take for one case")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(timeoutSeconds());
     runCmd->add_option("--baseline", run.baselineFile,
                        "Known failures, flakes and skips, each with its reason (docs/harness.md)");
     CLI::Option* fraction =
@@ -201,7 +217,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     probeCmd->add_option("--timeout", probeTimeout, "Seconds a backend may take for one probe")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(timeoutSeconds());
 
     try {
         app.parse(argc, argv);

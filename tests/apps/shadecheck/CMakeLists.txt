@@ -61,3 +61,12 @@ add_test(NAME cli.backends_named_twice
                  --out "${CMAKE_CURRENT_BINARY_DIR}/backends-named-twice")
 set_tests_properties(cli.backends_named_twice PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "--backends names gl-llvmpipe twice \\(by 'all' and 'gl-llvmpipe'\\)")
+
+# A timeout is a finite number of seconds up to a day (issue 14, finding 13): nan and 1e10
+# are bad usage before anything runs, with the allowed range named.
+foreach(bad nan 1e10 0 -1 inf)
+    add_test(NAME cli.timeout_${bad}
+             COMMAND shadecheck run --timeout ${bad} --out "${CMAKE_CURRENT_BINARY_DIR}/timeout-${bad}")
+    set_tests_properties(cli.timeout_${bad} PROPERTIES LABELS unit
+        PASS_REGULAR_EXPRESSION "a timeout is a number of seconds in \\(0, 86400\\], not ${bad}")
+endforeach()
