@@ -2,9 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "backend_info_json.h"
@@ -165,6 +168,34 @@ Json differenceJson(const DriverDifference& d) {
 
 // Reading back. nlohmann reports a missing key or a wrong type by throwing; that stays in
 // here and becomes an Error.
+
+// A value as T, where it fits: nlohmann converts with a plain cast, undefined where the
+// value does not fit (1e300 into a count, 1e20 into a pixel coordinate, 1e300 into a float).
+template <class T>
+T fitting(const Json& v, const std::string& what) {
+    if constexpr (std::is_floating_point_v<T>) {
+        if (v.is_null()) return std::numeric_limits<T>::quiet_NaN();
+        const double d = v.get<double>();
+        if (std::abs(d) > static_cast<double>(std::numeric_limits<T>::max()))
+            throw std::runtime_error(what + " is out of range");
+        return static_cast<T>(d);
+    } else {
+        if (v.is_number_unsigned() && std::in_range<T>(v.get<std::uint64_t>()))
+            return static_cast<T>(v.get<std::uint64_t>());
+        if (v.is_number_integer() && !v.is_number_unsigned() &&
+            std::in_range<T>(v.get<std::int64_t>()))
+            return static_cast<T>(v.get<std::int64_t>());
+        throw std::runtime_error(what + " must be an integer from " +
+                                 std::to_string(std::numeric_limits<T>::min()) + " to " +
+                                 std::to_string(std::numeric_limits<T>::max()));
+    }
+}
+// A count: a missing key is 0.
+std::size_t readCount(const Json& j, const char* key) {
+    auto it = j.find(key);
+    return it == j.end() ? 0 : fitting<std::size_t>(*it, key);
+}
+
 double readNumber(const Json& j, const char* key) {
     auto it = j.find(key);
     if (it == j.end()) return 0.0;
@@ -176,11 +207,7 @@ template <class T, std::size_t N>
 void readArray(const Json& j, std::array<T, N>& out) {
     if (j.size() != N) throw std::runtime_error("expected " + std::to_string(N) + " values");
     for (std::size_t i = 0; i < N; ++i) {
-        if constexpr (std::is_floating_point_v<T>) {
-            out[i] = j[i].is_null() ? std::nanf("") : j[i].get<T>();
-        } else {
-            out[i] = j[i].get<T>();
-        }
+        out[i] = fitting<T>(j[i], "a value");
     }
 }
 
@@ -202,8 +229,8 @@ CaseResult readResult(const Json& j) {
     }
     if (!known) throw std::runtime_error("unknown status \"" + status + "\"");
     r.reason = j.value("reason", "");
-    r.judgement.pixels = j.value("pixels", std::size_t{0});
-    r.judgement.pixelsOutsideBand = j.value("pixels_outside_band", std::size_t{0});
+    r.judgement.pixels = readCount(j, "pixels");
+    r.judgement.pixelsOutsideBand = readCount(j, "pixels_outside_band");
     r.judgement.maxErrorLsb = readNumber(j, "max_error_lsb");
     r.judgement.meanErrorLsb = readNumber(j, "mean_error_lsb");
     r.judgement.exact = j.value("exact", false);
@@ -215,13 +242,14 @@ CaseResult readResult(const Json& j) {
     if (auto images = j.find("images"); images != j.end())
         for (const auto& [key, member] : kImages) r.*member = images->value(key, "");
     if (auto w = j.find("worst_pixel"); w != j.end()) {
-        r.judgement.worst.x = w->at("x").get<int>();
-        r.judgement.worst.y = w->at("y").get<int>();
+        r.judgement.worst.x = fitting<int>(w->at("x"), "worst_pixel.x");
+        r.judgement.worst.y = fitting<int>(w->at("y"), "worst_pixel.y");
         readArray(w->at("nominal"), r.judgement.worst.nominal);
         readArray(w->at("lo"), r.judgement.worst.lo);
         readArray(w->at("hi"), r.judgement.worst.hi);
         readArray(w->at("driver"), r.judgement.worst.driver);
-        r.judgement.worst.errorLsb = static_cast<float>(readNumber(*w, "error_lsb"));
+        r.judgement.worst.errorLsb =
+            w->contains("error_lsb") ? fitting<float>(w->at("error_lsb"), "error_lsb") : 0.0f;
         r.judgement.worst.cause = readCause(w->value("cause", causeName(Cause::none)));
         r.worstTrace = w->value("trace", "");
     }
@@ -259,17 +287,17 @@ DriverDifference readDifference(const Json& j) {
     d.caseId = j.at("case").get<std::string>();
     d.a = j.at("a").get<std::string>();
     d.b = j.at("b").get<std::string>();
-    d.pixelsDiffering = j.value("pixels_differing", std::size_t{0});
+    d.pixelsDiffering = readCount(j, "pixels_differing");
     d.stats = readStats(j.value("stats", Json::object()));
     for (const Json& w : j.value("within_bands", Json::array()))
         d.withinBands.push_back({readCause(w.value("cause", causeName(Cause::none))),
-                                 w.value("pixels", std::size_t{0}), readNumber(w, "max_lsb")});
+                                 readCount(w, "pixels"), readNumber(w, "max_lsb")});
     const Json outside = j.value("outside_band", Json::object());
-    d.pixelsOutsideBand = outside.value("pixels", std::size_t{0});
+    d.pixelsOutsideBand = readCount(outside, "pixels");
     d.outsideBand = readStats(outside);
     if (auto w = outside.find("worst"); w != outside.end()) {
-        d.worstX = w->at("x").get<int>();
-        d.worstY = w->at("y").get<int>();
+        d.worstX = fitting<int>(w->at("x"), "worst.x");
+        d.worstY = fitting<int>(w->at("y"), "worst.y");
         d.worstOutside = w->value("outside", "");
     }
     return d;

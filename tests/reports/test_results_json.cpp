@@ -298,5 +298,36 @@ TEST(ResultsJson, ReadingNamesWhatIsWrong) {
     EXPECT_EQ(minimal->results[0].caseId, "a");
 }
 
+TEST(ResultsJson, NumbersThatDoNotFitTheirFieldAreErrorsNotCasts) {
+    // nlohmann would cast each of these with undefined behaviour (issue 14, finding 13).
+    auto row = [](const std::string& fields) {
+        return R"({"schema": 1, "backends": [], "results": [{"case": "a", "backend": "b",
+                   "status": "fail", )" +
+               fields + "}]}";
+    };
+    const std::string worst = R"("nominal": [0, 0, 0, 1], "lo": [0, 0, 0, 1], "hi": [0, 0, 0, 1],
+                                 "driver": [0, 0, 0, 1])";
+    for (const std::string& bad :
+         {row(R"("pixels": 1e300)"), row(R"("pixels": -1)"), row(R"("pixels": 2.5)"),
+          row(R"("pixels_outside_band": 18446744073709551616)"),
+          row(R"("worst_pixel": {"x": 1e20, "y": 0, )" + worst + "}"),
+          row(R"("worst_pixel": {"x": 0, "y": 2147483648, )" + worst + "}"),
+          row(R"("worst_pixel": {"x": 0, "y": 0, "error_lsb": 1e300, )" + worst + "}"),
+          row(R"("worst_pixel": {"x": 0, "y": 0, "nominal": [1e300, 0, 0, 1],
+                 "lo": [0, 0, 0, 1], "hi": [0, 0, 0, 1], "driver": [0, 0, 0, 1]})")}) {
+        Result<RunReport> r = parseResultsJson(bad);
+        EXPECT_FALSE(r.ok()) << bad;
+        if (!r.ok()) {
+            EXPECT_NE(r.error().message.find("results[0]"), std::string::npos);
+        }
+    }
+    Result<RunReport> fits = parseResultsJson(
+        row(R"("pixels": 18446744073709551615, "worst_pixel": {"x": 2147483647, "y": 0, )" + worst +
+            "}"));
+    ASSERT_TRUE(fits.ok()) << fits.error().message;
+    EXPECT_EQ(fits->results[0].judgement.pixels, 18446744073709551615u);
+    EXPECT_EQ(fits->results[0].judgement.worst.x, 2147483647);
+}
+
 }  // namespace
 }  // namespace shadecheck
