@@ -15,6 +15,8 @@ add_library(shadecheck_harness STATIC
     progress.cpp
     row_images.cpp
     run.cpp
+    staged_folder.cpp
+    stop_signals.cpp
     terminal_text.cpp
     variant.cpp
     worker.cpp

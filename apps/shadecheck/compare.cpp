@@ -8,6 +8,8 @@
 #include "number_format.h"
 #include "output_folder.h"
 #include "report_files.h"
+#include "staged_folder.h"
+#include "stop_signals.h"
 #include "terminal_text.h"
 
 namespace shadecheck {
@@ -85,7 +87,17 @@ int compareRuns(const std::string& dirA, const std::string& dirB, const std::str
             return 2;
         }
     Comparison c = compareReports(*a, *b);
-    Result<void> written = writeCompareFiles(outDir, c, dirA, dirB);
+    // Written into a temporary folder beside --out (so its links to A and B are the same)
+    // that replaces --out when complete.
+    StopActions stop;
+    SignalStop signals(stop);
+    Result<std::unique_ptr<StagedFolder>> folder =
+        StagedFolder::create(outDir, "compare.json", stop);
+    Result<void> written = folder ? (*folder)->write([&](const std::string& staging) {
+        return writeCompareFiles(staging, c, dirA, dirB);
+    })
+                                  : Result<void>(folder.error());
+    if (written) written = (*folder)->commit();
     if (!written) {
         err << formatError(written.error()) << "\n";
         return 2;

@@ -50,12 +50,14 @@ std::string ImageStore::prepare(const std::string& caseId, const std::string& fi
 }
 
 void ImageStore::report(const std::string& message) {
+    failed_ = true;
     std::lock_guard<std::mutex> lock(errMutex_);
     err_ << message << "\n";
 }
 
 std::string ImageStore::png(const std::string& caseId, const std::string& name,
                             const Image& image) {
+    std::shared_lock<std::shared_mutex> lock = writing();
     std::string rel = prepare(caseId, fileName(name) + ".png");
     Result<void> w = writePng((fs::path(runFolder_) / rel).string(), image);
     if (w) return rel;
@@ -66,6 +68,7 @@ std::string ImageStore::png(const std::string& caseId, const std::string& name,
 std::string ImageStore::exr(const std::string& caseId, const std::string& name, int width,
                             int height, const std::vector<std::string>& channels,
                             const std::vector<float>& values) {
+    std::shared_lock<std::shared_mutex> lock = writing();
     std::string rel = prepare(caseId, fileName(name) + ".exr");
     Result<void> w =
         writeExr((fs::path(runFolder_) / rel).string(), width, height, channels, values);

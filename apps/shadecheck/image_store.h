@@ -4,8 +4,10 @@
 // once on the error stream and leaves its path empty.
 #pragma once
 
+#include <atomic>
 #include <iosfwd>
 #include <mutex>
+#include <shared_mutex>
 #include <string>
 #include <vector>
 
@@ -22,24 +24,33 @@ std::string fileName(const std::string& name);
 
 class ImageStore {
   public:
-    ImageStore(std::string runFolder, std::ostream& err)
-        : runFolder_(std::move(runFolder)), err_(err) {}
+    // `writing`, where given, is held shared while each file is written (StagedFolder).
+    ImageStore(std::string runFolder, std::ostream& err, std::shared_mutex* writing = nullptr)
+        : runFolder_(std::move(runFolder)), err_(err), writing_(writing) {}
 
     // The path relative to the run folder, or "" if the file could not be written.
     std::string png(const std::string& caseId, const std::string& name, const Image& image);
     // An OpenEXR file of width * height pixels with `channels` (writeExr, image_io.h).
     std::string exr(const std::string& caseId, const std::string& name, int width, int height,
                     const std::vector<std::string>& channels, const std::vector<float>& values);
+    // Whether a file could not be written (a full disk): the run is then not whole.
+    bool failed() const { return failed_; }
 
   private:
     // images/<case>/<file>, relative to the run folder, its folder made (a folder that
     // cannot be made shows as the write's own error).
     std::string prepare(const std::string& caseId, const std::string& file);
     void report(const std::string& message);
+    std::shared_lock<std::shared_mutex> writing() {
+        return writing_ ? std::shared_lock<std::shared_mutex>(*writing_)
+                        : std::shared_lock<std::shared_mutex>();
+    }
 
     std::string runFolder_;
     std::ostream& err_;
+    std::shared_mutex* writing_;
     std::mutex errMutex_;
+    std::atomic<bool> failed_ = false;
 };
 
 }  // namespace shadecheck

@@ -1,4 +1,5 @@
 // shadecheck: the command line (DESIGN.md fixes its subcommands and options).
+#include <signal.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -91,6 +92,9 @@ int renderCase(const std::string& path, const std::string& backendName, std::str
 }  // namespace
 
 int main(int argc, char** argv) {
+    // A file past the size limit (ulimit -f) is a write error, EFBIG, that the command
+    // reports and cleans up after, not the end of the process by SIGXFSZ.
+    signal(SIGXFSZ, SIG_IGN);
     // Everything on stderr is lines of text that may quote case files, keys, file names and
     // driver strings: made terminalSafe on the way (stdout is made so where it is printed).
     TerminalSafeBuffer safeErr(*std::cerr.rdbuf());

@@ -7,6 +7,8 @@
 
 #include "output_folder.h"
 #include "report_files.h"
+#include "staged_folder.h"
+#include "stop_signals.h"
 #include "terminal_text.h"
 
 namespace shadecheck {
@@ -50,6 +52,26 @@ Result<RunReport> mergeReports(const std::vector<RunReport>& shards) {
     return merged;
 }
 
+namespace {
+
+// The merged run's files and the shards' images (their paths relative to the run folder
+// kept) in `dir`.
+Result<void> writeMergedRun(const std::string& dir, const RunReport& merged,
+                            const std::vector<std::string>& shardDirs) {
+    if (Result<void> w = writeRunFiles(dir, merged); !w) return w;
+    for (const std::string& shard : shardDirs) {
+        fs::path images = fs::path(shard) / "images";
+        if (!fs::is_directory(images)) continue;
+        std::error_code ec;
+        fs::copy(images, fs::path(dir) / "images",
+                 fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+        if (ec) return Error{ec.message(), {images.string()}};
+    }
+    return {};
+}
+
+}  // namespace
+
 int mergeRuns(const std::vector<std::string>& shardDirs, const std::string& outDir,
               std::ostream& out, std::ostream& err) {
     if (Result<void> apart = checkOutputApart(outDir, shardDirs); !apart) {
@@ -70,22 +92,19 @@ int mergeRuns(const std::vector<std::string>& shardDirs, const std::string& outD
         err << formatError(merged.error()) << "\n";
         return 2;
     }
-    Result<void> written = writeRunFiles(outDir, *merged);
+    // Written into a temporary folder that replaces --out when complete.
+    StopActions stop;
+    SignalStop signals(stop);
+    Result<std::unique_ptr<StagedFolder>> folder =
+        StagedFolder::create(outDir, "results.json", stop);
+    Result<void> written = folder ? (*folder)->write([&](const std::string& staging) {
+        return writeMergedRun(staging, *merged, shardDirs);
+    })
+                                  : Result<void>(folder.error());
+    if (written) written = (*folder)->commit();
     if (!written) {
         err << formatError(written.error()) << "\n";
         return 2;
-    }
-    // The images keep their paths relative to the run folder.
-    for (const std::string& dir : shardDirs) {
-        fs::path images = fs::path(dir) / "images";
-        if (!fs::is_directory(images)) continue;
-        std::error_code ec;
-        fs::copy(images, fs::path(outDir) / "images",
-                 fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
-        if (ec) {
-            err << images.string() << ": " << ec.message() << "\n";
-            return 2;
-        }
     }
     bool unexpected = false;
     for (const CaseResult& r : merged->results) unexpected = unexpected || isUnexpected(r.status);

@@ -29,7 +29,7 @@ const char* failureStatus(RenderReply::Kind kind) {
 }  // namespace
 
 ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSeconds,
-                   const BackendFactory& makeBackend) {
+                   const BackendFactory& makeBackend, StopActions* stop) {
     const std::vector<Probe> probes = probeCatalogue();
     // Tessellated before the fork: the worker shares them.
     std::vector<PreparedCase> cases;
@@ -38,7 +38,7 @@ ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSecon
     ProbeRun run;
     for (const std::string& name : backends) {
         Result<std::unique_ptr<BackendWorker>> worker =
-            BackendWorker::start(name, makeBackend, cases, kStartTimeoutSeconds);
+            BackendWorker::start(name, makeBackend, cases, kStartTimeoutSeconds, stop);
         if (!worker) {
             run.skipped.emplace_back(name, formatError(worker.error()));
             continue;

@@ -13,9 +13,10 @@
 namespace shadecheck {
 
 // Runs every probe on every path of each backend, one backend after another (probes are
-// small). A backend that cannot start is in `skipped` with its reason.
+// small). A backend that cannot start is in `skipped` with its reason. `stop` as for
+// BackendWorker::start.
 ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSeconds,
-                   const BackendFactory& makeBackend = createBackend);
+                   const BackendFactory& makeBackend = createBackend, StopActions* stop = nullptr);
 
 // The subcommand: runs the probes, writes DIR/probe.json and DIR/probe.html (each whole or
 // not at all), prints a line per backend and path. Exit 0 when every measured figure is

@@ -19,6 +19,8 @@
 #include "progress.h"
 #include "report_files.h"
 #include "run_report.h"
+#include "staged_folder.h"
+#include "stop_signals.h"
 #include "terminal_text.h"
 #include "worker.h"
 
@@ -79,7 +81,7 @@ struct Backends {
 // Starts the workers, up to --jobs at once (a context can take a tenth of a second or
 // more). None when no case is selected: a backend no case needs is never started.
 Backends startBackends(const RunOptions& o, const std::vector<PreparedCase>& cases,
-                       std::ostream& out) {
+                       StopActions& stop, std::ostream& out) {
     Backends b;
     if (cases.empty()) return b;
     const std::size_t n = o.backends.size();
@@ -87,7 +89,7 @@ Backends startBackends(const RunOptions& o, const std::vector<PreparedCase>& cas
     out.flush();  // a forked child must not inherit unwritten output
     forEachParallel(n, o.jobs, [&](std::size_t k) {
         started[k] =
-            BackendWorker::start(o.backends[k], o.makeBackend, cases, kStartTimeoutSeconds);
+            BackendWorker::start(o.backends[k], o.makeBackend, cases, kStartTimeoutSeconds, &stop);
     });
     b.workers.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
@@ -144,6 +146,10 @@ int summarize(const RunReport& report, const std::string& outDir, std::ostream& 
 }  // namespace
 
 int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
+    // Before any thread starts: SIGINT and SIGTERM stop the workers and remove the
+    // temporary folder (stop_signals.h).
+    StopActions stop;
+    SignalStop signals(stop);
     RunReport report;
     report.toolVersion = SHADECHECK_VERSION;
     const ImageScales scales;
@@ -160,16 +166,18 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
         err << formatError(cases.error()) << "\n";
         return 2;
     }
-    std::error_code ec;
-    fs::create_directories(o.outDir, ec);
-    if (ec) {
-        err << formatError(Error{ec.message(), {o.outDir}}) << "\n";
+    // Written into a temporary folder that replaces --out when the run is complete.
+    Result<std::unique_ptr<StagedFolder>> folder =
+        StagedFolder::create(o.outDir, "results.json", stop);
+    if (!folder) {
+        err << formatError(folder.error()) << "\n";
         return 2;
     }
+    std::error_code ec;
     fs::path absolute = fs::absolute(o.outDir, ec);
     if (!ec) report.runFolder = absolute.lexically_normal().generic_string();
 
-    Backends backends = startBackends(o, *cases, out);
+    Backends backends = startBackends(o, *cases, stop, out);
     for (const BackendSlot& s : backends.slots) {
         if (s.info)
             report.backends.push_back(*s.info);
@@ -180,7 +188,7 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
     for (std::size_t i = 0; i < cases->size(); ++i)
         plans.push_back(planCase(i, (*cases)[i].c, backends.slots, *baseline));
 
-    ImageStore images(o.outDir, err);
+    ImageStore images((*folder)->path(), err, &(*folder)->writing());
     const CaseRunContext context{*cases, backends.slots,   backends.workers, *baseline, images,
                                  scales, o.timeoutSeconds, o.strict,         o.jobs};
     Progress progress(out, o.progressLine, rowCount(plans));
@@ -199,14 +207,22 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
             report.artefacts.push_back(std::move(a));
         for (DriverDifference& d : outcome.differences)
             report.driverDifferences.push_back(std::move(d));
+        if (images.failed()) break;  // a full disk: the run cannot be whole
     }
     progress.finish();
+    if (images.failed()) {
+        err << "the run stopped: an image could not be written; " << o.outDir << " is as it was\n";
+        return 2;
+    }
     backends = {};  // the workers stop
     // The probes, when the run is whole: small, one worker per backend after the cases.
     if (o.filter.empty() && o.fraction == 1)
-        report.probes = runProbes(o.backends, o.timeoutSeconds, o.makeBackend);
-    if (Result<void> w = writeRunFiles(o.outDir, report); !w) {
-        err << formatError(w.error()) << "\n";
+        report.probes = runProbes(o.backends, o.timeoutSeconds, o.makeBackend, &stop);
+    Result<void> written =
+        (*folder)->write([&](const std::string& dir) { return writeRunFiles(dir, report); });
+    if (written) written = (*folder)->commit();
+    if (!written) {
+        err << formatError(written.error()) << "\n";
         return 2;
     }
     return summarize(report, o.outDir, out);

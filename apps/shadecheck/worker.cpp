@@ -164,9 +164,11 @@ std::string describeAsJson(const Backend& backend) {
 Result<std::unique_ptr<BackendWorker>> BackendWorker::start(const std::string& backendName,
                                                             const BackendFactory& factory,
                                                             const std::vector<PreparedCase>& cases,
-                                                            double startTimeoutSeconds) {
+                                                            double startTimeoutSeconds,
+                                                            StopActions* stop) {
     std::unique_ptr<BackendWorker> w(new BackendWorker(backendName, factory, cases));
     w->startTimeoutSeconds_ = startTimeoutSeconds;
+    w->stopActions_ = stop;
     Result<void> ok = w->spawn(startTimeoutSeconds);
     if (!ok) return ok.error();
     return w;
@@ -187,6 +189,12 @@ Result<void> BackendWorker::spawn(double startTimeoutSeconds) {
         return Error{std::string("fork: ") + std::strerror(errno)};
     }
     if (pid == 0) {
+        // A process group of its own, so that one kill stops the driver's processes too,
+        // and the signals a SignalStop blocked in the parent as they are by default.
+        setpgid(0, 0);
+        sigset_t none;
+        sigemptyset(&none);
+        sigprocmask(SIG_SETMASK, &none, nullptr);
         // Keep only the standard streams and this worker's socket: a copy of another
         // worker's socket here would keep that worker from seeing its parent hang up.
         int fd = fds[1];
@@ -198,8 +206,13 @@ Result<void> BackendWorker::spawn(double startTimeoutSeconds) {
         childMain(fd, name_, factory_, cases_);
     }
     close(fds[1]);
+    setpgid(pid, pid);  // as the child does: whichever runs first
     pid_ = pid;
     fd_ = fds[0];
+    if (stopActions_)
+        stopId_ = stopActions_->add([pid] {
+            if (::kill(-pid, SIGKILL) != 0) ::kill(pid, SIGKILL);
+        });
 
     auto deadline = std::chrono::steady_clock::now() +
                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -244,12 +257,27 @@ void BackendWorker::stop(bool kill) {
     if (fd_ >= 0) close(fd_);
     fd_ = -1;
     if (pid_ > 0) {
-        if (kill) ::kill(pid_, SIGKILL);
+        if (kill && ::kill(-pid_, SIGKILL) != 0) ::kill(pid_, SIGKILL);
+        forgetStopAction();  // before the reaping frees the process id for another
         int status = 0;
         waitpid(pid_, &status, 0);
         lastStatus_ = status;
     }
     pid_ = -1;
+}
+
+void BackendWorker::forgetStopAction() {
+    if (stopActions_ && stopId_ != 0) stopActions_->remove(stopId_);
+    stopId_ = 0;
+}
+
+bool BackendWorker::childAlive() {
+    int status = 0;
+    if (pid_ <= 0 || waitpid(pid_, &status, WNOHANG) != pid_) return pid_ > 0;
+    forgetStopAction();
+    lastStatus_ = status;
+    pid_ = -1;  // reaped
+    return false;
 }
 
 std::string BackendWorker::reapReason() {
@@ -271,6 +299,7 @@ RenderReply BackendWorker::renderFloat(const RenderRequest& r, double timeoutSec
 
 RenderReply BackendWorker::request(const RenderRequest& r, bool asFloat, double timeoutSeconds) {
     RenderReply reply;
+    if (fd_ >= 0 && !childAlive()) stop(false);  // died while idle: no case's doing
     if (fd_ < 0) {
         // A fresh child gets the start-up limit, not the case's: a driver that takes longer
         // to start than to draw must not turn one crash into a crash of every later case.

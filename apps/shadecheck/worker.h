@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "backend.h"
+#include "stop_signals.h"
 #include "variant.h"
 
 namespace shadecheck {
@@ -42,11 +43,14 @@ struct RenderReply {
 
 class BackendWorker {
   public:
-    // Forks a child that starts the backend; an error says why it could not start.
+    // Forks a child that starts the backend; an error says why it could not start. The
+    // child leads a process group of its own (its driver's processes with it); `stop`,
+    // where given, kills that group on SIGINT or SIGTERM (stop_signals.h).
     static Result<std::unique_ptr<BackendWorker>> start(const std::string& backendName,
                                                         const BackendFactory& factory,
                                                         const std::vector<PreparedCase>& cases,
-                                                        double startTimeoutSeconds);
+                                                        double startTimeoutSeconds,
+                                                        StopActions* stop = nullptr);
     ~BackendWorker();
     BackendWorker(const BackendWorker&) = delete;
     BackendWorker& operator=(const BackendWorker&) = delete;
@@ -54,7 +58,9 @@ class BackendWorker {
     const BackendInfo& info() const { return info_; }
 
     // Renders what `request` asks within the time limit. After a crash or a timeout the
-    // child is gone; the next call starts a fresh one.
+    // child is gone; the next call starts a fresh one. A child found dead before the request
+    // is sent (killed while idle, between cases) is replaced first, with the start-up limit:
+    // its death is no case's doing.
     RenderReply render(const RenderRequest& request, double timeoutSeconds);
     // The same through Backend::renderFloat: the reply's floatImage instead of its image.
     RenderReply renderFloat(const RenderRequest& request, double timeoutSeconds);
@@ -65,6 +71,8 @@ class BackendWorker {
     Result<void> spawn(double startTimeoutSeconds);
     RenderReply request(const RenderRequest& request, bool asFloat, double timeoutSeconds);
     void stop(bool kill);
+    bool childAlive();
+    void forgetStopAction();
     std::string reapReason();
 
     std::string name_;
@@ -75,6 +83,8 @@ class BackendWorker {
     int fd_ = -1;
     int lastStatus_ = 0;                 // the wait status of the last child reaped
     double startTimeoutSeconds_ = 60.0;  // for the first child and every restart
+    StopActions* stopActions_ = nullptr;
+    StopActions::Id stopId_ = 0;  // the action that kills this child's group
 };
 
 }  // namespace shadecheck
