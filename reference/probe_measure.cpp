@@ -108,14 +108,16 @@ ProbeFigure measureColor(const Probe& probe, const SceneGeometry& geometry,
                 if (distanceToInteger(v * 255.0) < 1e-3) ++onGrid;
                 f.bandAllows =
                     std::max(f.bandAllows, 255.0 * std::max(hi - exact[ch], exact[ch] - lo));
+                // Written as "not inside": a NaN compares false with both bounds, and lies
+                // outside every band.
                 const double slack = kFloatReadbackSlack;
-                if (v < lo - slack || v > hi + slack) {
+                if (!(v >= lo - slack && v <= hi + slack)) {
                     ++f.outsideBand;
                     f.beyondBand = std::max(f.beyondBand, 255.0 * std::max(lo - v, v - hi));
                 }
                 if (split) {
                     const double wlo = weightsBand.lo[i * 4 + ch], whi = weightsBand.hi[i * 4 + ch];
-                    if (v < wlo - slack || v > whi + slack) {
+                    if (!(v >= wlo - slack && v <= whi + slack)) {
                         ++f.outsideWeightsBand;
                         f.beyondWeightsBand =
                             std::max(f.beyondWeightsBand, 255.0 * std::max(wlo - v, v - whi));
@@ -167,7 +169,7 @@ Result<ProbeFigure> measureDepth(const Probe& probe, const SceneGeometry& geomet
             const double d = image.depth[image.index(x, row)];
             errors.add((d - exact) * unit);
             f.bandAllows = std::max(f.bandAllows, allowed * unit);
-            if (std::abs(d - exact) > allowed) {
+            if (!(std::abs(d - exact) <= allowed)) {  // NaN too
                 ++f.outsideBand;
                 f.beyondBand = std::max(f.beyondBand, (std::abs(d - exact) - allowed) * unit);
             }
