@@ -89,6 +89,17 @@ int renderCase(const std::string& path, const std::string& backendName, std::str
     return 0;
 }
 
+// run, merge and compare handle SIGINT and SIGTERM while they work (stop_signals.h); one
+// that comes after their work is done stays blocked, pending, and the process ends with
+// the command's own exit code rather than half way through its last lines.
+void blockStopSignalsHereafter() {
+    sigset_t stop;
+    sigemptyset(&stop);
+    sigaddset(&stop, SIGINT);
+    sigaddset(&stop, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop, nullptr);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -210,8 +221,14 @@ int main(int argc, char** argv) {
     if (*list) return listCases(casesDir, allowTexturesOutside, err);
     if (*render)
         return renderCase(casePath, backendName, renderPath, imagePath, allowTexturesOutside, err);
-    if (*compareCmd) return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, err);
-    if (*mergeCmd) return mergeRuns(shardDirs, mergeOut, std::cout, err);
+    if (*compareCmd) {
+        blockStopSignalsHereafter();
+        return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, err);
+    }
+    if (*mergeCmd) {
+        blockStopSignalsHereafter();
+        return mergeRuns(shardDirs, mergeOut, std::cout, err);
+    }
     if (*explainCmd) {
         explain.casesDir = casesDir;
         return explainPixel(explain, std::cout, err);
@@ -231,5 +248,6 @@ int main(int argc, char** argv) {
     }
     run.backends = *names;
     run.progressLine = isatty(STDOUT_FILENO) != 0;
+    blockStopSignalsHereafter();
     return runCases(run, std::cout, err);
 }

@@ -62,3 +62,12 @@ add_test(NAME cli.backends_named_twice
                  --out "${CMAKE_CURRENT_BINARY_DIR}/backends-named-twice")
 set_tests_properties(cli.backends_named_twice PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "--backends names gl-llvmpipe twice \\(by 'all' and 'gl-llvmpipe'\\)")
+
+# `shadecheck run` killed at seeded random moments and stopped by a full disk: the run folder
+# is whole or untouched (issue 14, findings 6, 7). Runs the binary itself.
+add_executable(test_run_kill test_run_kill.cpp)
+target_link_libraries(test_run_kill PRIVATE shadecheck_harness GTest::gtest_main
+                                            nlohmann_json::nlohmann_json)
+target_compile_definitions(test_run_kill PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
+add_dependencies(test_run_kill shadecheck)
+gtest_discover_tests(test_run_kill PROPERTIES LABELS unit TIMEOUT 120)
