@@ -4,7 +4,7 @@ add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test
                             test_worker_profile.cpp test_probe.cpp test_plan.cpp
                             test_image_store.cpp test_row_images.cpp test_run_textures.cpp
                             test_terminal_text.cpp test_output_folder.cpp test_backend_list.cpp
-                            test_faults.cpp)
+                            test_faults.cpp test_staged_folder.cpp)
 target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
                                            nlohmann_json::nlohmann_json)
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
