@@ -97,6 +97,10 @@ Result<std::pair<int, int>> parsePixel(const std::string& text) {
 }
 
 int explainPixel(const ExplainOptions& o, std::ostream& out, std::ostream& err) {
+    // Before any thread starts: SIGINT and SIGTERM kill the worker (in a process group of
+    // its own) and end the process (stop_signals.h).
+    StopActions stop;
+    SignalStop signals(stop);
     Result<std::pair<int, int>> pixel = parsePixel(o.pixel);
     if (!pixel) {
         err << formatError(pixel.error()) << "\n";
@@ -134,7 +138,7 @@ int explainPixel(const ExplainOptions& o, std::ostream& out, std::ostream& err) 
     // The driver's profile judges it, as in `run`; one that cannot start is reported.
     out.flush();  // the worker forks: its child must not inherit unwritten output
     Result<std::unique_ptr<BackendWorker>> worker =
-        BackendWorker::start(o.backend, o.makeBackend, cases, o.timeoutSeconds);
+        BackendWorker::start(o.backend, o.makeBackend, cases, o.timeoutSeconds, &stop);
     PrecisionProfile precision;
     std::string path = o.path;
     if (worker) {

@@ -70,7 +70,9 @@ ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSecon
 
 int probeCommand(const std::vector<std::string>& backends, const std::string& outDir,
                  double timeoutSeconds, std::ostream& out, std::ostream& err) {
-    const ProbeRun run = runProbes(backends, timeoutSeconds);
+    StopActions stop;  // SIGINT and SIGTERM kill the workers (stop_signals.h)
+    SignalStop signals(stop);
+    const ProbeRun run = runProbes(backends, timeoutSeconds, createBackend, &stop);
     for (const auto& [name, reason] : run.skipped) out << name << ": skipped: " << reason << "\n";
     for (const ProbeRow& r : run.rows) {
         out << r.backend << " " << r.path << " " << r.probe << ": ";
