@@ -40,8 +40,7 @@ Result<void> replaceable(const fs::path& target, const std::string& marker) {
                      {target.string()}};
     if (fs::is_empty(target, ec) || fs::exists(target / marker, ec)) return {};
     return Error{"is a folder without " + marker +
-                     ", not one this tool wrote: it is not replaced (choose another --out: "
-                     "nothing was written)",
+                     ": it is not replaced (choose another --out: nothing was written)",
                  {target.string()}};
 }
 

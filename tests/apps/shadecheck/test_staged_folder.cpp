@@ -5,11 +5,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "compare.h"
+#include "merge.h"
 #include "results_json.h"
 #include "staged_folder.h"
 
@@ -39,11 +41,12 @@ class StagedFolderTest : public ::testing::Test {
         s << in.rdbuf();
         return s.str();
     }
-    // The names in dir_ other than "out".
+    // The names in dir_ other than "out", sorted.
     std::vector<std::string> besideOut() {
         std::vector<std::string> names;
         for (const fs::directory_entry& e : fs::directory_iterator(dir_))
             if (e.path().filename() != "out") names.push_back(e.path().filename().string());
+        std::sort(names.begin(), names.end());
         return names;
     }
     std::string out() { return (dir_ / "out").string(); }
@@ -119,6 +122,20 @@ TEST_F(StagedFolderTest, CompareDoesNotReplaceARunFolder) {
     EXPECT_NE(err.str().find("without compare.json"), std::string::npos) << err.str();
     EXPECT_EQ(read("out/results.json"), "old");
     EXPECT_EQ(read("out/images/old.png"), "old image");
+}
+
+// merge's --out onto an earlier merge: replaced as a whole, so no image of it stays.
+TEST_F(StagedFolderTest, MergeReplacesItsFolderAsAWhole) {
+    for (const char* shard : {"s1", "s2"}) {
+        fs::create_directories(dir_ / shard);
+        write(std::string(shard) + "/results.json", resultsJson(RunReport{}));
+    }
+    std::ostringstream out, err;
+    EXPECT_EQ(mergeRuns({(dir_ / "s1").string(), (dir_ / "s2").string()}, this->out(), out, err), 0)
+        << err.str();
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "images" / "old.png"));
+    EXPECT_TRUE(fs::exists(dir_ / "out" / "junit.xml"));
+    EXPECT_EQ(besideOut(), (std::vector<std::string>{"s1", "s2"}));
 }
 
 }  // namespace
