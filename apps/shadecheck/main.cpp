@@ -1,5 +1,6 @@
 // shadecheck: the command line (DESIGN.md fixes its subcommands and options).
 #include <malloc.h>
+#include <signal.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -105,6 +106,17 @@ CLI::Validator timeoutSeconds() {
         "SECONDS in (0, 86400]");
 }
 
+// run, merge and compare handle SIGINT and SIGTERM while they work (stop_signals.h); one
+// that comes after their work is done stays blocked, pending, and the process ends with
+// the command's own exit code rather than half way through its last lines.
+void blockStopSignalsHereafter() {
+    sigset_t stop;
+    sigemptyset(&stop);
+    sigaddset(&stop, SIGINT);
+    sigaddset(&stop, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop, nullptr);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -115,6 +127,9 @@ int main(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
 
+    // A file past the size limit (ulimit -f) is a write error, EFBIG, that the command
+    // reports and cleans up after, not the end of the process by SIGXFSZ.
+    signal(SIGXFSZ, SIG_IGN);
     // Everything on stderr is lines of text that may quote case files, keys, file names and
     // driver strings: made terminalSafe on the way (stdout is made so where it is printed).
     TerminalSafeBuffer safeErr(*std::cerr.rdbuf());
@@ -230,8 +245,14 @@ int main(int argc, char** argv) {
     if (*list) return listCases(casesDir, allowTexturesOutside, err);
     if (*render)
         return renderCase(casePath, backendName, renderPath, imagePath, allowTexturesOutside, err);
-    if (*compareCmd) return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, err);
-    if (*mergeCmd) return mergeRuns(shardDirs, mergeOut, std::cout, err);
+    if (*compareCmd) {
+        blockStopSignalsHereafter();
+        return compareRuns(compareDirs[0], compareDirs[1], compareOut, std::cout, err);
+    }
+    if (*mergeCmd) {
+        blockStopSignalsHereafter();
+        return mergeRuns(shardDirs, mergeOut, std::cout, err);
+    }
     if (*explainCmd) {
         explain.casesDir = casesDir;
         return explainPixel(explain, std::cout, err);
@@ -251,5 +272,6 @@ int main(int argc, char** argv) {
     }
     run.backends = *names;
     run.progressLine = isatty(STDOUT_FILENO) != 0;
+    blockStopSignalsHereafter();
     return runCases(run, std::cout, err);
 }

@@ -3,7 +3,8 @@ add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test
                             test_compare.cpp test_merge.cpp test_progress.cpp
                             test_worker_profile.cpp test_probe.cpp test_plan.cpp
                             test_image_store.cpp test_row_images.cpp test_run_textures.cpp
-                            test_terminal_text.cpp test_output_folder.cpp test_backend_list.cpp)
+                            test_terminal_text.cpp test_output_folder.cpp test_backend_list.cpp
+                            test_faults.cpp test_staged_folder.cpp)
 target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
                                            nlohmann_json::nlohmann_json)
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
@@ -70,3 +71,12 @@ foreach(bad nan 1e10 0 -1 inf)
     set_tests_properties(cli.timeout_${bad} PROPERTIES LABELS unit
         PASS_REGULAR_EXPRESSION "a timeout is a number of seconds in \\(0, 86400\\], not ${bad}")
 endforeach()
+
+# `shadecheck run` killed at seeded random moments and stopped by a full disk: the run folder
+# is whole or untouched (issue 14, findings 6, 7). Runs the binary itself.
+add_executable(test_run_kill test_run_kill.cpp)
+target_link_libraries(test_run_kill PRIVATE shadecheck_harness GTest::gtest_main
+                                            nlohmann_json::nlohmann_json)
+target_compile_definitions(test_run_kill PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
+add_dependencies(test_run_kill shadecheck)
+gtest_discover_tests(test_run_kill PROPERTIES LABELS unit TIMEOUT 120)
