@@ -12,7 +12,7 @@ packages=(
     vulkan-validationlayers
     libopenimageio-dev openimageio-tools
     libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-    libre2-dev
+    libre2-dev libssl-dev
     # tests and benchmarks
     libgtest-dev libgmock-dev libbenchmark-dev
     # the browser test of the HTML report (tests/reports/test_browser_report.cpp)

@@ -1,9 +1,26 @@
 # The command-line program and the harness behind `run`.
+
+# The reference's version, for the reference cache (reference_cache.h): the hash of the
+# reference's sources, of the variants' code that changes a case before the reference draws
+# it, and of the compiler and its flags, computed again whenever one of them changes.
+include(${PROJECT_SOURCE_DIR}/cmake/SourceHash.cmake)
+file(GLOB reference_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reference/*.cpp
+     ${PROJECT_SOURCE_DIR}/reference/*.h)
+set(reference_version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/reference_version.h)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+source_hash(${reference_version_header} NAME kReferenceVersion BASE ${PROJECT_SOURCE_DIR}
+    INPUTS ${reference_sources} ${CMAKE_CURRENT_SOURCE_DIR}/variant.cpp
+           ${CMAKE_CURRENT_SOURCE_DIR}/variant.h
+    EXTRA "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}")
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
 add_library(shadecheck_harness STATIC
     artefacts.cpp
     backend_list.cpp
     baseline.cpp
+    cache_entry.cpp
     case_run.cpp
+    content_hash.cpp
     compare.cpp
     driver_pairs.cpp
     explain.cpp
@@ -13,16 +30,19 @@ add_library(shadecheck_harness STATIC
     plan.cpp
     probe.cpp
     progress.cpp
+    reference_cache.cpp
+    ${reference_version_header}
     row_images.cpp
     run.cpp
     terminal_text.cpp
     variant.cpp
     worker.cpp
 )
-target_include_directories(shadecheck_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(shadecheck_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+    PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(shadecheck_harness
     PUBLIC shadecheck_backends shadecheck_reports shadecheck_image_io
-    PRIVATE nlohmann_json::nlohmann_json PkgConfig::RE2)
+    PRIVATE nlohmann_json::nlohmann_json PkgConfig::RE2 OpenSSL::Crypto)
 target_compile_definitions(shadecheck_harness PRIVATE SHADECHECK_VERSION="${SHADECHECK_VERSION}")
 
 add_executable(shadecheck main.cpp)

@@ -80,11 +80,12 @@ class CaseRunner {
     };
 
     // The bands, the reference's image, its variants and the analytic truth, each on a
-    // thread of its own while the drivers draw (in their own processes).
+    // thread of its own while the drivers draw (in their own processes), each from the
+    // reference cache where the case is unchanged.
     void startReference() {
         for (const PrecisionProfile& p : plan_.bands)
             bands_.push_back(std::async(std::launch::async, [this, p] {
-                                 return renderPerturbedReference(pc_.c, pc_.geometry, p);
+                                 return cx_.cache.band(pc_, p);
                              }).share());
         if (!bands_.empty())
             referencePath_ = std::async(std::launch::async, [this] {
@@ -94,16 +95,14 @@ class CaseRunner {
         for (Variant v : plan_.variants)
             referenceVariants_.push_back(std::async(std::launch::async, [this, v] {
                 VariantDrawing d;
-                d.image =
-                    renderReference(caseForVariant(pc_.c, v), pc_.geometry, PrecisionProfile{})
-                        .nominalImage();
+                d.image = cx_.cache.variantImage(pc_, v);
                 d.imagePath =
                     cx_.images.png(pc_.c.id, std::string("reference-") + variantName(v), *d.image);
                 return d;
             }));
         if (plan_.analyticTruth)
             truth_ = std::async(std::launch::async, [this] {
-                         Image truth = renderAnalytic(pc_.c);
+                         Image truth = cx_.cache.analyticTruth(pc_);
                          std::string path = cx_.images.png(pc_.c.id, "analytic", truth);
                          return std::pair{std::move(truth), std::move(path)};
                      }).share();

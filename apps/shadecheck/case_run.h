@@ -12,6 +12,7 @@
 #include "baseline.h"
 #include "image_store.h"
 #include "plan.h"
+#include "reference_cache.h"
 #include "row_images.h"
 #include "run_report.h"
 #include "worker.h"
@@ -26,6 +27,7 @@ struct CaseRunContext {
     const std::vector<std::unique_ptr<BackendWorker>>& workers;
     const Baseline& baseline;
     ImageStore& images;
+    ReferenceCache& cache;  // the reference's products, from the disk where unchanged
     ImageScales scales;
     double timeoutSeconds = 60.0;  // per render
     bool strict = false;           // --strict: only the correctly rounded value passes

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -15,6 +16,7 @@
 #include "image_io.h"
 #include "merge.h"
 #include "probe.h"
+#include "reference_cache.h"
 #include "run.h"
 #include "terminal_text.h"
 
@@ -154,6 +156,14 @@ int main(int argc, char** argv) {
     runCmd->add_flag("--ctest-measurements", run.ctestMeasurements,
                      "Print <DartMeasurementFile> tags with the images of each failure (CDash)");
     runCmd->add_flag(outsideFlag, run.allowTexturesOutsideCases, outsideHelp);
+    run.cacheDir = defaultCacheFolder(std::getenv("XDG_CACHE_HOME"), std::getenv("HOME"));
+    CLI::Option* cacheOption =
+        runCmd->add_option("--cache", run.cacheDir, "The reference cache's folder")
+            ->capture_default_str();
+    bool noCache = false;
+    runCmd
+        ->add_flag("--no-cache", noCache, "Compute the reference's work anew, and store none of it")
+        ->excludes(cacheOption);
 
     std::vector<std::string> compareDirs;
     std::string compareOut;
@@ -226,6 +236,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     run.backends = *names;
+    if (noCache) run.cacheDir.clear();
     run.progressLine = isatty(STDOUT_FILENO) != 0;
     return runCases(run, std::cout, err);
 }

@@ -181,8 +181,9 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
         plans.push_back(planCase(i, (*cases)[i].c, backends.slots, *baseline));
 
     ImageStore images(o.outDir, err);
-    const CaseRunContext context{*cases, backends.slots,   backends.workers, *baseline, images,
-                                 scales, o.timeoutSeconds, o.strict,         o.jobs};
+    ReferenceCache cache(o.cacheDir, err);
+    const CaseRunContext context{*cases, backends.slots, backends.workers, *baseline, images,
+                                 cache,  scales,         o.timeoutSeconds, o.strict,  o.jobs};
     Progress progress(out, o.progressLine, rowCount(plans));
     for (const CasePlan& plan : plans) {
         progress.caseStarted((*cases)[plan.caseIndex].c.id);
@@ -201,6 +202,7 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
             report.driverDifferences.push_back(std::move(d));
     }
     progress.finish();
+    if (cache.on()) out << cache.summary() << "\n";
     backends = {};  // the workers stop
     // The probes, when the run is whole: small, one worker per backend after the cases.
     if (o.filter.empty() && o.fraction == 1)

@@ -26,6 +26,9 @@ struct RunOptions {
     bool ctestMeasurements = false;  // print CDash's <DartMeasurementFile> tags for failures
     bool progressLine = false;       // one updating line (a terminal), not a line per result
     bool allowTexturesOutsideCases = false;  // texture files from anywhere, not only casesDir
+    // --cache DIR: the reference cache's folder (reference_cache.h); empty: no cache
+    // (--no-cache, and the library's default: only the command line picks the user's).
+    std::string cacheDir;
     BackendFactory makeBackend = createBackend;
 };
 
