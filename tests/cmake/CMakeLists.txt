@@ -5,3 +5,10 @@ add_test(NAME build.warning_flags
                  "-DGENERATOR=${CMAKE_GENERATOR}" -DCXX=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_warning_flags.cmake)
 set_tests_properties(build.warning_flags PROPERTIES LABELS unit TIMEOUT 120)
+
+# The reference's version, which keys the reference cache, follows every byte of its sources.
+add_test(NAME build.source_hash
+         COMMAND "${CMAKE_COMMAND}" -DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/write_source_hash.cmake
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/source-hash
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_source_hash.cmake)
+set_tests_properties(build.source_hash PROPERTIES LABELS unit TIMEOUT 60)

@@ -1,7 +1,8 @@
 # One ctest test per case and backend: `shadecheck run` on that case alone, so that a
 # failure names its case, and the test's folder keeps its report. The project's baseline
 # (baseline.txt here) names the known failures, and a failing test prints CDash's
-# measurement tags, so that CDash shows its driver image, heatmap and mask.
+# measurement tags, so that CDash shows its driver image, heatmap and mask. The reference
+# cache lies in the build folder (not the user's): one test's bands serve the next.
 set(SHADECHECK_CONFORMANCE_BACKENDS "gl-llvmpipe;gl-softpipe;gl-zink;vk-lavapipe" CACHE STRING
     "Backends that get a ctest test per case")
 # A build folder configured before vk-lavapipe joined still holds the old default in its
@@ -28,6 +29,7 @@ foreach(case_file IN LISTS case_files)
                          --backends "${backend}"
                          --baseline "${SHADECHECK_BASELINE}"
                          --ctest-measurements
+                         --cache "${CMAKE_BINARY_DIR}/reference-cache"
                          --out "${CMAKE_BINARY_DIR}/conformance/${backend}/${case_id}")
         set_tests_properties("${test_name}" PROPERTIES LABELS "conformance;${backend}" TIMEOUT 300)
         if(backend STREQUAL "vk-lavapipe")

@@ -3,7 +3,8 @@ add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test
                             test_compare.cpp test_merge.cpp test_progress.cpp
                             test_worker_profile.cpp test_probe.cpp test_plan.cpp
                             test_image_store.cpp test_row_images.cpp test_run_textures.cpp
-                            test_terminal_text.cpp test_output_folder.cpp test_backend_list.cpp)
+                            test_terminal_text.cpp test_output_folder.cpp test_backend_list.cpp
+                            test_cache_entry.cpp test_reference_cache.cpp test_run_cache.cpp)
 target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
                                            nlohmann_json::nlohmann_json)
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
@@ -61,3 +62,11 @@ add_test(NAME cli.backends_named_twice
                  --out "${CMAKE_CURRENT_BINARY_DIR}/backends-named-twice")
 set_tests_properties(cli.backends_named_twice PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "--backends names gl-llvmpipe twice \\(by 'all' and 'gl-llvmpipe'\\)")
+
+# The reference cache's options on the command line: the default folder, --cache, --no-cache.
+add_test(NAME cli.run_cache_options
+         COMMAND "${CMAKE_COMMAND}" -DSHADECHECK=$<TARGET_FILE:shadecheck>
+                 -DCASES=${PROJECT_SOURCE_DIR}/cases
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/cache-options
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cache_options.cmake)
+set_tests_properties(cli.run_cache_options PROPERTIES LABELS unit TIMEOUT 120)
