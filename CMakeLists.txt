@@ -42,6 +42,7 @@ add_subdirectory(reference)
 add_subdirectory(backends)
 add_subdirectory(reports)
 add_subdirectory(apps/shadecheck)
+add_subdirectory(apps/microbench)
 
 enable_testing()
 add_subdirectory(tests)
