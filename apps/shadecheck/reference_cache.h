@@ -39,7 +39,7 @@ std::string builtReferenceVersion();
 // (the XDG base directory rule), else $HOME/.cache/shadecheck; "" when neither is set.
 std::string defaultCacheFolder(const char* xdgCacheHome, const char* home);
 
-// 1 GiB: a default run's entries take a few hundred MB (docs/harness.md).
+// 1 GiB: a default run's entries take about 40 MB (docs/harness.md).
 inline constexpr std::uintmax_t kDefaultCacheLimitBytes = std::uintmax_t{1} << 30;
 
 class ReferenceCache {
