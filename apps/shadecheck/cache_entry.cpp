@@ -20,7 +20,14 @@ void putU64(std::string& out, std::uint64_t v) {
     for (int i = 0; i < 8; ++i) out += static_cast<char>((v >> (8 * i)) & 0xff);
 }
 void putFloats(std::string& out, const std::vector<float>& values) {
-    for (float f : values) putU32(out, std::bit_cast<std::uint32_t>(f));
+    const std::size_t at = out.size();
+    out.resize(at + 4 * values.size());
+    char* bytes = out.data() + at;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const auto v = std::bit_cast<std::uint32_t>(values[i]);
+        for (std::size_t b = 0; b < 4; ++b)
+            bytes[4 * i + b] = static_cast<char>((v >> (8 * b)) & 0xff);
+    }
 }
 void putBytes(std::string& out, const void* data, std::size_t size) {
     out.append(static_cast<const char*>(data), size);

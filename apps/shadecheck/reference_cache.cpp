@@ -90,12 +90,17 @@ std::optional<Digest> cacheKey(const std::string& referenceVersion, const Prepar
     }
     h.add(static_cast<int>(product));
     switch (product) {
-        case CacheProduct::band:
-            // Every number of the profile; its reasons are text only (plan.h's bandKey).
-            h.add(profile.subpixelBits).add(profile.subtexelBits).add(profile.filteredValueBits);
-            h.add(profile.colorBits).add(profile.relativeError);
-            h.add(static_cast<int>(profile.provokingVertex));
+        case CacheProduct::band: {
+            // Every number of the profile; its reasons are text only (plan.h's bandKey). The
+            // binding names every member: a member added to PrecisionProfile stops this from
+            // compiling until it is keyed too.
+            const auto& [subpixel, subtexel, filteredValue, color, relativeError, provoking,
+                         reasons] = profile;
+            h.add(subpixel).add(subtexel).add(filteredValue).add(color).add(relativeError);
+            h.add(static_cast<int>(provoking));
+            static_cast<void>(reasons);
             break;
+        }
         case CacheProduct::variantImage:
             h.add(variantName(variant));
             break;
