@@ -8,9 +8,10 @@ shadecheck_discover_tests(test_vulkan LABELS unit vulkan)
 # Every case under the validation layer. The run's own verdicts (a case outside its band)
 # are the conformance tests' business: this test passes when the run finishes and fails on
 # any validation message, crash or timeout. Without Vulkan the backend is skipped and the
-# test passes.
+# test passes. The reference cache lies in the build folder, as the conformance tests' does.
 add_test(NAME vulkan.validation
          COMMAND shadecheck run --cases ${PROJECT_SOURCE_DIR}/cases --backends vk-lavapipe
+                 --cache ${CMAKE_BINARY_DIR}/reference-cache
                  --out ${CMAKE_BINARY_DIR}/vulkan-validation)
 set_tests_properties(vulkan.validation PROPERTIES
     LABELS "vulkan;validation"
