@@ -308,6 +308,22 @@ TEST_F(ReferenceCacheTest, PastTheLimitTheEntriesUsedLongestAgoGo) {
         tiny.entryPath(*cacheKey("version-a", pc, CacheProduct::analyticTruth, {}, {}))));
 }
 
+TEST_F(ReferenceCacheTest, ADeadWritersTemporaryFileGoesAndOtherFilesStay) {
+    fs::create_directories(dir_ / "cache");
+    const std::string entry = std::string(64, 'a') + ".entry";
+    const fs::path stale = dir_ / "cache" / ("." + entry + ".tmp-123-456");
+    const fs::path writing = dir_ / "cache" / ("." + entry + ".tmp-124-457");
+    const fs::path other = dir_ / "cache" / "notes.txt";
+    for (const fs::path& p : {stale, writing, other}) std::ofstream(p) << "x";
+    const auto now = fs::file_time_type::clock::now();
+    fs::last_write_time(stale, now - std::chrono::hours(2));
+    fs::last_write_time(other, now - std::chrono::hours(2));
+    ReferenceCache c = cache("version-a", 1);  // the limit is no reason to remove them
+    EXPECT_FALSE(fs::exists(stale));
+    EXPECT_TRUE(fs::exists(writing));  // another process may be writing it now
+    EXPECT_TRUE(fs::exists(other));    // not the cache's
+}
+
 TEST(ReferenceCacheFolder, XdgCacheHomeWhenAbsoluteElseHome) {
     EXPECT_EQ(defaultCacheFolder("/x/cache", "/home/u"), "/x/cache/shadecheck");
     EXPECT_EQ(defaultCacheFolder("relative", "/home/u"), "/home/u/.cache/shadecheck");
