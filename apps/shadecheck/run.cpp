@@ -189,8 +189,9 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
         plans.push_back(planCase(i, (*cases)[i].c, backends.slots, *baseline));
 
     ImageStore images((*folder)->path(), err, &(*folder)->writing());
-    const CaseRunContext context{*cases, backends.slots,   backends.workers, *baseline, images,
-                                 scales, o.timeoutSeconds, o.strict,         o.jobs};
+    ReferenceCache cache(o.cacheDir, err);
+    const CaseRunContext context{*cases, backends.slots, backends.workers, *baseline, images,
+                                 cache,  scales,         o.timeoutSeconds, o.strict,  o.jobs};
     Progress progress(out, o.progressLine, rowCount(plans));
     for (const CasePlan& plan : plans) {
         progress.caseStarted((*cases)[plan.caseIndex].c.id);
@@ -214,6 +215,7 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
         err << "the run stopped: an image could not be written; " << o.outDir << " is as it was\n";
         return 2;
     }
+    if (cache.on()) out << cache.summary() << "\n";
     backends = {};  // the workers stop
     // The probes, when the run is whole: small, one worker per backend after the cases.
     if (o.filter.empty() && o.fraction == 1)

@@ -4,7 +4,8 @@ add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test
                             test_worker_profile.cpp test_probe.cpp test_plan.cpp
                             test_image_store.cpp test_row_images.cpp test_run_textures.cpp
                             test_terminal_text.cpp test_output_folder.cpp test_backend_list.cpp
-                            test_faults.cpp test_staged_folder.cpp)
+                            test_faults.cpp test_staged_folder.cpp
+                            test_cache_entry.cpp test_reference_cache.cpp test_run_cache.cpp)
 target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
                                            nlohmann_json::nlohmann_json)
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
@@ -80,3 +81,11 @@ target_link_libraries(test_run_kill PRIVATE shadecheck_harness GTest::gtest_main
 target_compile_definitions(test_run_kill PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
 add_dependencies(test_run_kill shadecheck)
 gtest_discover_tests(test_run_kill PROPERTIES LABELS unit TIMEOUT 120)
+
+# The reference cache's options on the command line: the default folder, --cache, --no-cache.
+add_test(NAME cli.run_cache_options
+         COMMAND "${CMAKE_COMMAND}" -DSHADECHECK=$<TARGET_FILE:shadecheck>
+                 -DCASES=${PROJECT_SOURCE_DIR}/cases
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/cache-options
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cache_options.cmake)
+set_tests_properties(cli.run_cache_options PROPERTIES LABELS unit TIMEOUT 120)
