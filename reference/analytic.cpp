@@ -155,17 +155,68 @@ AnalyticHit castRay(const Case& c, const Vec3d& originWorld, const Vec3d& direct
     return castPrepared(c, prepare(c), originWorld, directionWorld, tMin, tMax);
 }
 
+namespace {
+
+// The rays through the pixel centers of a case, from the near (z = -1) to the far (z = 1)
+// plane in normalized device coordinates: that segment, t in [0, 1], is what clipping keeps.
+class PixelRays {
+  public:
+    struct Ray {
+        Vec3d originWorld, directionWorld, directionEye;
+        bool valid = false;
+    };
+
+    explicit PixelRays(const Case& c)
+        : c_(c), cam_(cameraMatrices(c.camera, c.width, c.height)), prepared_(prepare(c)) {
+        // The camera inverted: window -> normalized device -> eye -> world (GL 2.1 2.11).
+        eyeFromClip_ = inverse(cam_.clipFromEye);
+        worldFromEye_ = inverse(cam_.eyeFromWorld);
+    }
+
+    // A degenerate camera sees nothing.
+    bool sees() const { return eyeFromClip_ && worldFromEye_; }
+    const CameraMatrices& camera() const { return cam_; }
+
+    // The ray through window point (px, py), y up.
+    Ray at(double px, double py) const {
+        double xd = 2.0 * px / c_.width - 1.0, yd = 2.0 * py / c_.height - 1.0;
+        std::optional<Vec3d> nearEye = unproject(xd, yd, -1.0);
+        std::optional<Vec3d> farEye = unproject(xd, yd, 1.0);
+        if (!nearEye || !farEye) return Ray{};
+        Vec3d directionEye = *farEye - *nearEye;
+        return Ray{transformPoint(*worldFromEye_, *nearEye),
+                   transformDirection(*worldFromEye_, directionEye), directionEye, true};
+    }
+
+    AnalyticHit cast(const Ray& r) const {
+        return r.valid ? castPrepared(c_, prepared_, r.originWorld, r.directionWorld, 0.0, 1.0)
+                       : AnalyticHit{};
+    }
+
+  private:
+    std::optional<Vec3d> unproject(double xd, double yd, double zd) const {
+        Vec4d v = transform(*eyeFromClip_, Vec4d{xd, yd, zd, 1.0});
+        if (v.w == 0.0) return std::nullopt;
+        return Vec3d{v.x / v.w, v.y / v.w, v.z / v.w};
+    }
+
+    const Case& c_;
+    CameraMatrices cam_;
+    std::vector<PreparedObject> prepared_;
+    std::optional<glm::dmat4> eyeFromClip_, worldFromEye_;
+};
+
+}  // namespace
+
 Image renderAnalytic(const Case& c) {
     if (c.width <= 0 || c.height <= 0) return Image{};
     Image image(c.width, c.height);
     for (int y = 0; y < c.height; ++y)
         for (int x = 0; x < c.width; ++x) store(image, x, y, clamp01(c.background));
 
-    // The camera inverted: window -> normalized device -> eye -> world (GL 2.1 2.11).
-    CameraMatrices cam = cameraMatrices(c.camera, c.width, c.height);
-    std::optional<glm::dmat4> eyeFromClip = inverse(cam.clipFromEye);
-    std::optional<glm::dmat4> worldFromEye = inverse(cam.eyeFromWorld);
-    if (!eyeFromClip || !worldFromEye) return image;  // a degenerate camera sees nothing
+    PixelRays rays(c);
+    if (!rays.sees()) return image;
+    const CameraMatrices& cam = rays.camera();
     glm::dmat3 normalEyeFromWorld = normalMatrix(cam.eyeFromWorld);
 
     // The lights in eye space, as glLightfv stores them (the reference's own construction).
@@ -174,47 +225,32 @@ Image renderAnalytic(const Case& c) {
         EyeLight e = eyeLight(l, cam.eyeFromWorld);
         lights.push_back({l, e.position, e.spotDirection});
     }
-    std::vector<PreparedObject> prepared = prepare(c);
-
-    auto unproject = [&](double xd, double yd, double zd) -> std::optional<Vec3d> {
-        Vec4d v = transform(*eyeFromClip, Vec4d{xd, yd, zd, 1.0});
-        if (v.w == 0.0) return std::nullopt;
-        return Vec3d{v.x / v.w, v.y / v.w, v.z / v.w};
-    };
-
-    // The ray through a pixel center (x + 0.5, y + 0.5), in normalized device coordinates
-    // from the near (z = -1) to the far (z = 1) plane: that segment, t in [0, 1], is what
-    // clipping keeps.
-    struct Ray {
-        Vec3d originWorld, directionWorld, directionEye;
-        bool valid = false;
-    };
-    auto rayAt = [&](double px, double py) {
-        double xd = 2.0 * px / c.width - 1.0, yd = 2.0 * py / c.height - 1.0;
-        std::optional<Vec3d> nearEye = unproject(xd, yd, -1.0);
-        std::optional<Vec3d> farEye = unproject(xd, yd, 1.0);
-        if (!nearEye || !farEye) return Ray{};
-        Vec3d directionEye = *farEye - *nearEye;
-        return Ray{transformPoint(*worldFromEye, *nearEye),
-                   transformDirection(*worldFromEye, directionEye), directionEye, true};
-    };
-    auto cast = [&](const Ray& r) {
-        return r.valid ? castPrepared(c, prepared, r.originWorld, r.directionWorld, 0.0, 1.0)
-                       : AnalyticHit{};
-    };
     for (int y = 0; y < c.height; ++y)
         for (int x = 0; x < c.width; ++x) {
-            Ray ray = rayAt(x + 0.5, y + 0.5);
-            AnalyticHit hit = cast(ray);
+            PixelRays::Ray ray = rays.at(x + 0.5, y + 0.5);
+            AnalyticHit hit = rays.cast(ray);
             if (!hit.hit) continue;
             // The neighbours' hits give the texture's scale factor; only textures need them.
             bool needsNeighbours = c.objects[hit.object].texture.has_value();
-            AnalyticHit right = needsNeighbours ? cast(rayAt(x + 1.5, y + 0.5)) : AnalyticHit{};
-            AnalyticHit up = needsNeighbours ? cast(rayAt(x + 0.5, y + 1.5)) : AnalyticHit{};
+            AnalyticHit right =
+                needsNeighbours ? rays.cast(rays.at(x + 1.5, y + 0.5)) : AnalyticHit{};
+            AnalyticHit up = needsNeighbours ? rays.cast(rays.at(x + 0.5, y + 1.5)) : AnalyticHit{};
             store(image, x, y,
                   shade(c, hit, right, up, cam, normalEyeFromWorld, lights, ray.directionEye));
         }
     return image;
+}
+
+std::vector<std::uint8_t> analyticCoverage(const Case& c) {
+    if (c.width <= 0 || c.height <= 0) return {};
+    std::vector<std::uint8_t> covered(static_cast<std::size_t>(c.width) * c.height, 0);
+    PixelRays rays(c);
+    if (!rays.sees()) return covered;
+    for (int y = 0; y < c.height; ++y)
+        for (int x = 0; x < c.width; ++x)
+            if (rays.cast(rays.at(x + 0.5, y + 0.5)).hit)  // row 0 is the top
+                covered[static_cast<std::size_t>(c.height - 1 - y) * c.width + x] = 1;
+    return covered;
 }
 
 }  // namespace shadecheck

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "analytic_shapes.h"
 #include "case.h"
@@ -32,5 +34,10 @@ AnalyticHit castRay(const Case& c, const Vec3d& originWorld, const Vec3d& direct
 // The case ray-cast through every pixel center (x + 0.5, y + 0.5) between the near and far
 // planes, lit per pixel with lightVertex<double>; texturing is not applied. Row 0 is the top.
 Image renderAnalytic(const Case& c);
+
+// Which pixels the exact surfaces cover: 1 where the ray through the pixel center, as
+// renderAnalytic casts it, hits an object between the near and far planes, else 0; width x
+// height entries, row 0 the top, as Image.
+std::vector<std::uint8_t> analyticCoverage(const Case& c);
 
 }  // namespace shadecheck

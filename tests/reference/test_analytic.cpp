@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "analytic.h"
 #include "pipeline.h"
@@ -226,6 +227,68 @@ TEST(AnalyticImage, AgreesWithTheReferenceOnAPerspectiveQuad) {
         EXPECT_GT(compared, 300);
     }
     EXPECT_GT(centerRed[0], centerRed[1] + 5);
+}
+
+// --- (e) Coverage: which pixels the exact surface covers, against the closed form.
+
+// Pixel (x, y) of a 16 x 16 orthographic view of [-1, 1]^2, row 0 the top: its center in
+// world x and y.
+double centerX(int x) {
+    return (2 * x + 1) / 16.0 - 1.0;
+}
+double centerY(int y) {
+    return 1.0 - (2 * y + 1) / 16.0;
+}
+
+TEST(AnalyticCoverage, ASphereCoversTheCentersWithinItsRadius) {
+    // Radius 0.7: 256 r^2 = 125.44 while 256 (x^2 + y^2) is a sum of two odd squares, an
+    // integer: no center lies on the outline.
+    Case c = orthoCase(16, 16);
+    Object o;
+    o.shape = Sphere{0.7, 32, 16};
+    c.objects.push_back(o);
+    std::vector<std::uint8_t> covered = analyticCoverage(c);
+    ASSERT_EQ(covered.size(), 256u);
+    int count = 0;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            double r2 = centerX(x) * centerX(x) + centerY(y) * centerY(y);
+            bool inside = r2 < 0.49;
+            count += inside;
+            EXPECT_EQ(covered[y * 16 + x], inside ? 1 : 0) << x << "," << y;
+        }
+    EXPECT_GT(count, 0);
+}
+
+TEST(AnalyticCoverage, ATorusSeenAlongItsAxisCoversTheRingAndNotTheHole) {
+    // The torus turned so that its axis is z, seen along it: a center at distance rho from
+    // the axis is covered when |rho - R1| < R2. R1 = 0.6, R2 = 0.25: 256 rho^2 would have to
+    // be 31.36 or 184.96, and it is an integer.
+    Case c = orthoCase(16, 16);
+    Object o;
+    o.shape = Torus{0.6, 0.25, 32, 16};
+    o.transform.rotateDegrees = 90.0;
+    o.transform.rotateAxis = {1, 0, 0};
+    c.objects.push_back(o);
+    std::vector<std::uint8_t> covered = analyticCoverage(c);
+    ASSERT_EQ(covered.size(), 256u);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            double rho = std::hypot(centerX(x), centerY(y));
+            bool inside = std::abs(rho - 0.6) < 0.25;
+            EXPECT_EQ(covered[y * 16 + x], inside ? 1 : 0) << x << "," << y;
+        }
+}
+
+TEST(AnalyticCoverage, NothingInViewCoversNothingAndAnEmptyImageHasNoPixels) {
+    Case c = orthoCase(8, 4);
+    Object o;
+    o.shape = Sphere{0.5, 32, 16};
+    o.transform.translate = {5, 0, 0};  // outside [-1, 1]^2
+    c.objects.push_back(o);
+    EXPECT_EQ(analyticCoverage(c), std::vector<std::uint8_t>(32, 0));
+    c.width = 0;
+    EXPECT_TRUE(analyticCoverage(c).empty());
 }
 
 }  // namespace
