@@ -250,7 +250,10 @@ std::string reading(const RunReport& report) {
            "|a &minus; b| on the heatmap's scale. <b>Interpolation artefacts</b>: each lit mesh "
            "drawn with Gouraud (smooth) and Phong shading, against each other and the analytic "
            "truth; max, mean and 99th percentile in LSB, and the highlight energy Gouraud "
-           "loses (the positive part of Phong &minus; Gouraud luma, relative to Phong's).</p>"
+           "loses (the positive part of Phong &minus; Gouraud luma, relative to Phong's). "
+           "Against the truth each is also split: the <i>silhouette</i>, pixels the tessellated "
+           "and the exact surface cover differently (or either may: geometry), and the "
+           "<i>interior</i>, pixels both cover (shading).</p>"
            "</section>\n";
 }
 
@@ -348,6 +351,17 @@ std::string statsCells(const DifferenceStats& s) {
            "</td>";
 }
 
+// A difference from the truth, then its interior's and its silhouette's max and mean (blank
+// where the regions are not known).
+std::string truthCells(const DifferenceStats& s, const std::optional<CoverageSplit>& regions) {
+    auto region = [](const RegionStats& r) {
+        return "<td class=\"n\">" + lsb(r.maxLsb) + "</td><td class=\"n\">" + lsb(r.meanLsb) +
+               "</td><td class=\"n\">" + std::to_string(r.pixels) + "</td>";
+    };
+    return statsCells(s) + (regions ? region(regions->interior) + region(regions->silhouette)
+                                    : std::string("<td colspan=\"6\"></td>"));
+}
+
 // Gouraud against Phong against the analytic truth, per source.
 std::string artefacts(const RunReport& report, const std::string& caseId) {
     std::string body;
@@ -361,27 +375,32 @@ std::string artefacts(const RunReport& report, const std::string& caseId) {
         body += "<tr><th>" + esc(a.source) + "</th>";
         if (!a.notExpressible.empty()) {
             body += thumb(a.gouraudImage) + thumb(a.phongImage) +
-                    "<td colspan=\"13\" class=\"muted\">not expressible: " + esc(a.notExpressible) +
+                    "<td colspan=\"25\" class=\"muted\">not expressible: " + esc(a.notExpressible) +
                     "</td></tr>";
             continue;
         }
         // Without an analytic truth (a texture or a normal map), its columns say so.
         std::string truth = a.truthImage.empty()
-                                ? "<td colspan=\"8\" class=\"muted\">no analytic truth (the ray "
+                                ? "<td colspan=\"20\" class=\"muted\">no analytic truth (the ray "
                                   "caster applies no texture or normal map)</td>"
-                                : statsCells(a.gouraudTruth) + statsCells(a.phongTruth);
+                                : truthCells(a.gouraudTruth, a.gouraudTruthRegions) +
+                                      truthCells(a.phongTruth, a.phongTruthRegions);
         body += thumb(a.gouraudImage) + thumb(a.phongImage) + statsCells(a.gouraudPhong) + truth +
                 "<td class=\"n\">" + formatFixed(100.0 * a.highlightEnergyLost, 2) + "%</td></tr>";
     }
     if (body.empty()) return "";
+    const std::string truthHeads =
+        "<th>max</th><th>mean</th><th>p99</th><th></th><th>interior max</th><th>interior "
+        "mean</th><th>interior pixels</th><th>silhouette max</th><th>silhouette "
+        "mean</th><th>silhouette pixels</th>";
     return "<details class=\"artefacts\" open><summary>Interpolation artefacts: Gouraud, Phong, "
            "analytic truth</summary><table class=\"diffs\"><thead><tr><th rowspan=\"2\">source</th>"
            "<th rowspan=\"2\">Gouraud</th><th rowspan=\"2\">Phong</th><th colspan=\"4\">Gouraud "
-           "&minus; Phong</th><th colspan=\"4\">Gouraud &minus; truth</th><th colspan=\"4\">Phong "
+           "&minus; Phong</th><th colspan=\"10\">Gouraud &minus; truth</th><th "
+           "colspan=\"10\">Phong "
            "&minus; truth</th><th rowspan=\"2\">highlight energy Gouraud loses</th></tr><tr>"
-           "<th>max</th><th>mean</th><th>p99</th><th></th><th>max</th><th>mean</th><th>p99</th>"
-           "<th></th><th>max</th><th>mean</th><th>p99</th><th></th></tr></thead><tbody>" +
-           body + "</tbody></table></details>";
+           "<th>max</th><th>mean</th><th>p99</th><th></th>" +
+           truthHeads + truthHeads + "</tr></thead><tbody>" + body + "</tbody></table></details>";
 }
 
 std::string cases(const RunReport& report, const std::vector<CaseRow>& rows,

@@ -126,6 +126,13 @@ Json resultJson(const CaseResult& r) {
     return j;
 }
 
+Json regionJson(const RegionStats& r) {
+    return {{"pixels", r.pixels},
+            {"max_lsb", number(r.maxLsb)},
+            {"mean_lsb", number(r.meanLsb)},
+            {"fraction_over_1_lsb", number(r.fractionOver1Lsb)}};
+}
+
 Json statsJson(const DifferenceStats& d) {
     Json j{{"max_lsb", number(d.maxLsb)},
            {"mean_lsb", number(d.meanLsb)},
@@ -134,13 +141,23 @@ Json statsJson(const DifferenceStats& d) {
     return j;
 }
 
+// A difference from the truth, with its regions where known.
+Json truthJson(const DifferenceStats& d, const std::optional<CoverageSplit>& regions) {
+    Json j = statsJson(d);
+    if (regions)
+        j["regions"] = {{"silhouette", regionJson(regions->silhouette)},
+                        {"interior", regionJson(regions->interior)},
+                        {"background_pixels", regions->backgroundPixels}};
+    return j;
+}
+
 Json artefactsJson(const InterpolationArtefacts& a) {
     Json j{{"case", a.caseId}, {"source", a.source}};
     if (!a.notExpressible.empty()) j["not_expressible"] = a.notExpressible;
     j["images"] = {{"gouraud", a.gouraudImage}, {"phong", a.phongImage}, {"truth", a.truthImage}};
     j["gouraud_phong"] = statsJson(a.gouraudPhong);
-    j["gouraud_truth"] = statsJson(a.gouraudTruth);
-    j["phong_truth"] = statsJson(a.phongTruth);
+    j["gouraud_truth"] = truthJson(a.gouraudTruth, a.gouraudTruthRegions);
+    j["phong_truth"] = truthJson(a.phongTruth, a.phongTruthRegions);
     j["highlight_energy_lost"] = number(a.highlightEnergyLost);
     return j;
 }
@@ -228,6 +245,15 @@ CaseResult readResult(const Json& j) {
     return r;
 }
 
+RegionStats readRegion(const Json& j) {
+    RegionStats r;
+    r.pixels = j.at("pixels").get<std::size_t>();
+    r.maxLsb = readNumber(j, "max_lsb");
+    r.meanLsb = readNumber(j, "mean_lsb");
+    r.fractionOver1Lsb = readNumber(j, "fraction_over_1_lsb");
+    return r;
+}
+
 DifferenceStats readStats(const Json& j) {
     DifferenceStats d;
     d.maxLsb = readNumber(j, "max_lsb");
@@ -235,6 +261,13 @@ DifferenceStats readStats(const Json& j) {
     d.p99Lsb = readNumber(j, "p99_lsb");
     d.image = j.value("image", "");
     return d;
+}
+
+std::optional<CoverageSplit> readRegions(const Json& truth) {
+    auto regions = truth.find("regions");
+    if (regions == truth.end()) return std::nullopt;
+    return CoverageSplit{readRegion(regions->at("silhouette")), readRegion(regions->at("interior")),
+                         regions->at("background_pixels").get<std::size_t>()};
 }
 
 InterpolationArtefacts readArtefacts(const Json& j) {
@@ -250,6 +283,8 @@ InterpolationArtefacts readArtefacts(const Json& j) {
     a.gouraudPhong = readStats(j.value("gouraud_phong", Json::object()));
     a.gouraudTruth = readStats(j.value("gouraud_truth", Json::object()));
     a.phongTruth = readStats(j.value("phong_truth", Json::object()));
+    a.gouraudTruthRegions = readRegions(j.value("gouraud_truth", Json::object()));
+    a.phongTruthRegions = readRegions(j.value("phong_truth", Json::object()));
     a.highlightEnergyLost = readNumber(j, "highlight_energy_lost");
     return a;
 }

@@ -36,7 +36,9 @@ namespace shadecheck {
 //   artefacts[]         case, source ("reference" or "backend path"), not_expressible (only
 //                       when set), images {gouraud, phong, truth}, gouraud_phong,
 //                       gouraud_truth, phong_truth {max_lsb, mean_lsb, p99_lsb, image (only
-//                       when written)}, highlight_energy_lost
+//                       when written), regions (the truth's only, when known) {silhouette,
+//                       interior {pixels, max_lsb, mean_lsb, fraction_over_1_lsb},
+//                       background_pixels}}, highlight_energy_lost
 //   driver_differences[] case, a, b, pixels_differing, stats {as above: every pixel},
 //                       within_bands[] {cause (causeName), pixels, max_lsb}: differing pixels
 //                         both drivers' bands allow, by the cause of the wider band ("none":

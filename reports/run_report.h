@@ -78,6 +78,22 @@ struct SkippedBackend {
     std::string reason;
 };
 
+// A difference summed up over one region of the image (apps/shadecheck/coverage_regions.h).
+struct RegionStats {
+    std::size_t pixels = 0;
+    double maxLsb = 0.0;
+    double meanLsb = 0.0;
+    double fractionOver1Lsb = 0.0;  // of the region's pixels, those off by more than 1 LSB
+};
+
+// An image against the analytic truth, split by coverage: the silhouette (the tessellated and
+// the exact surface cover the pixel differently, or either may: geometry) and the interior
+// (both surely cover: shading); the pixels neither covers are counted apart.
+struct CoverageSplit {
+    RegionStats silhouette, interior;
+    std::size_t backgroundPixels = 0;
+};
+
 // Two images of the same size compared pixel by pixel, in LSB (largest channel).
 struct DifferenceStats {
     double maxLsb = 0.0;
@@ -95,6 +111,8 @@ struct InterpolationArtefacts {
     std::string notExpressible;
     std::string gouraudImage, phongImage, truthImage;
     DifferenceStats gouraudPhong, gouraudTruth, phongTruth;
+    // The differences from the truth split by coverage, where the run knows the regions.
+    std::optional<CoverageSplit> gouraudTruthRegions, phongTruthRegions;
     // The specular highlight energy Gouraud loses: the sum over pixels of the positive part
     // of (Phong - Gouraud) luminance, relative to the sum of Phong's luminance.
     double highlightEnergyLost = 0.0;

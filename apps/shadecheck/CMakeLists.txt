@@ -5,6 +5,7 @@ add_library(shadecheck_harness STATIC
     baseline.cpp
     case_run.cpp
     compare.cpp
+    coverage_regions.cpp
     driver_pairs.cpp
     explain.cpp
     image_store.cpp

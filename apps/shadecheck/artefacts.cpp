@@ -18,11 +18,16 @@ std::string inName(std::string source) {
     return source;
 }
 
-// a against b: the statistics, and their difference map where there is one.
+// a against b: the statistics (and their split by `regions` where given), and their
+// difference map where there is one.
 DifferenceStats compare(ImageStore& store, double heatmapLsb, const std::string& caseId,
-                        const std::string& name, const Image& a, const Image& b) {
+                        const std::string& name, const Image& a, const Image& b,
+                        const CoverageRegions* regions = nullptr,
+                        std::optional<CoverageSplit>* split = nullptr) {
     std::vector<float> d = differenceLsb(a, b);
     DifferenceStats s = differenceStats(d);
+    if (regions && split && !d.empty() && regions->region.size() == d.size())
+        *split = splitByRegion(d, *regions);
     if (!d.empty()) s.image = store.png(caseId, name, lsbHeatmap(d, a.width, a.height, heatmapLsb));
     return s;
 }
@@ -59,7 +64,8 @@ double highlightEnergyLost(const Image& gouraud, const Image& phong) {
 InterpolationArtefacts interpolationArtefacts(ImageStore& store, double heatmapLsb,
                                               const std::string& caseId,
                                               const SourceVariants& drawn, const Image* truth,
-                                              const std::string& truthPath) {
+                                              const std::string& truthPath,
+                                              const CoverageRegions* regions) {
     InterpolationArtefacts a;
     a.caseId = caseId;
     a.source = drawn.source;
@@ -77,8 +83,10 @@ InterpolationArtefacts interpolationArtefacts(ImageStore& store, double heatmapL
     a.gouraudPhong = compare(store, heatmapLsb, caseId, name + "-gouraud-vs-phong", g, p);
     if (truth) {
         a.truthImage = truthPath;
-        a.gouraudTruth = compare(store, heatmapLsb, caseId, name + "-gouraud-vs-truth", g, *truth);
-        a.phongTruth = compare(store, heatmapLsb, caseId, name + "-phong-vs-truth", p, *truth);
+        a.gouraudTruth =
+            compare(store, heatmapLsb, caseId, name + "-gouraud-vs-truth", g, *truth, regions);
+        a.phongTruth =
+            compare(store, heatmapLsb, caseId, name + "-phong-vs-truth", p, *truth, regions);
     }
     a.highlightEnergyLost = highlightEnergyLost(g, p);
     return a;

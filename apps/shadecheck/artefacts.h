@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "coverage_regions.h"
 #include "driver_pairs.h"
 #include "image.h"
 #include "image_store.h"
@@ -36,11 +37,14 @@ struct SourceVariants {
 };
 
 // The artefacts of one source; `truth` (with its path) where the case has an analytic truth.
-// Its difference maps are written to `store` on the heatmap scale.
+// Its difference maps are written to `store` on the heatmap scale. With `regions`
+// (caseRegions of the case), each difference from the truth is also split into silhouette and
+// interior.
 InterpolationArtefacts interpolationArtefacts(ImageStore& store, double heatmapLsb,
                                               const std::string& caseId,
                                               const SourceVariants& drawn, const Image* truth,
-                                              const std::string& truthPath);
+                                              const std::string& truthPath,
+                                              const CoverageRegions* regions = nullptr);
 
 // Every pair of the case's judged driver images (in the given order, a before b), with a
 // difference map where they differ.

@@ -108,6 +108,9 @@ RunReport sampleReport() {
     reference.gouraudPhong = {12.5, 1.25, 9.0, "lighting.torus/gouraud-vs-phong.png"};
     reference.gouraudTruth = {13.5, 1.5, 10.0, "lighting.torus/gouraud-vs-truth.png"};
     reference.phongTruth = {2.0, 0.125, 1.0, "lighting.torus/phong-vs-truth.png"};
+    // Against the truth, split: the silhouette (geometry) and the interior (shading).
+    reference.gouraudTruthRegions =
+        CoverageSplit{{40, 13.5, 4.0, 0.5}, {200, 3.25, 0.75, 0.125}, 1000};
     reference.highlightEnergyLost = 0.0425;
     InterpolationArtefacts fixedFunction;
     fixedFunction.caseId = "lighting.torus";

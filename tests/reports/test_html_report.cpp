@@ -270,6 +270,12 @@ TEST(HtmlReport, ShowsArtefactsAndDriverDifferencesWithTheirNumbersEscaped) {
               std::string::npos);
     EXPECT_NE(section.find("src=\"lighting.torus/gouraud-vs-phong.png\""), std::string::npos);
     EXPECT_NE(section.find("4.25%"), std::string::npos);
+    // Gouraud against the truth: interior max, mean, pixels, then the silhouette's.
+    EXPECT_NE(section.find("<td class=\"n\">3.25</td><td class=\"n\">0.75</td><td "
+                           "class=\"n\">200</td><td class=\"n\">13.50</td><td "
+                           "class=\"n\">4.00</td><td class=\"n\">40</td>"),
+              std::string::npos)
+        << section;
     EXPECT_EQ(section.find("no analytic truth"), std::string::npos);
     // Without a truth image, its columns say why instead of showing zeros.
     RunReport withoutTruth = sampleReport();

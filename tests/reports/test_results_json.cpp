@@ -231,6 +231,14 @@ TEST(ResultsJson, ReadsBackWhatItWrote) {
     ASSERT_EQ(read->artefacts.size(), report.artefacts.size());
     EXPECT_EQ(read->artefacts[1].notExpressible, report.artefacts[1].notExpressible);
     EXPECT_EQ(read->artefacts[0].gouraudPhong.p99Lsb, report.artefacts[0].gouraudPhong.p99Lsb);
+    ASSERT_TRUE(read->artefacts[0].gouraudTruthRegions);
+    EXPECT_FALSE(read->artefacts[0].phongTruthRegions);
+    const CoverageSplit& split = *read->artefacts[0].gouraudTruthRegions;
+    EXPECT_EQ(split.silhouette.pixels, 40u);
+    EXPECT_EQ(split.silhouette.fractionOver1Lsb, 0.5);
+    EXPECT_EQ(split.interior.maxLsb, 3.25);
+    EXPECT_EQ(split.interior.meanLsb, 0.75);
+    EXPECT_EQ(split.backgroundPixels, 1000u);
     ASSERT_EQ(read->driverDifferences.size(), report.driverDifferences.size());
     const DriverDifference &back = read->driverDifferences[0], &d = report.driverDifferences[0];
     EXPECT_EQ(back.pixelsDiffering, d.pixelsDiffering);

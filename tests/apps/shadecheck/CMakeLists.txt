@@ -1,4 +1,4 @@
-add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test_baseline.cpp
+add_executable(test_harness test_artefacts.cpp test_coverage_regions.cpp test_run.cpp test_worker.cpp test_baseline.cpp
                             test_provoking_vertex.cpp test_driver_pairs.cpp test_explain.cpp
                             test_compare.cpp test_merge.cpp test_progress.cpp
                             test_worker_profile.cpp test_probe.cpp test_plan.cpp

@@ -1,0 +1,449 @@
+#include "bench_studies.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "analytic.h"
+#include "artefacts.h"
+#include "bench_scenes.h"
+#include "bench_stats.h"
+#include "coverage_regions.h"
+#include "error_images.h"
+#include "number_format.h"
+#include "pipeline.h"
+#include "variant.h"
+
+namespace shadecheck {
+
+Image referenceNominal(const Case& c, const SceneGeometry& geometry,
+                       const PrecisionProfile& precision) {
+    return renderReference(c, geometry, precision).nominalImage();
+}
+
+std::size_t DriverJobs::add(const Case& c, const std::string& path, int repetitions,
+                            bool keepImage, bool warmUp) {
+    cases_.push_back(c);
+    jobs_.push_back({&cases_.back(), path, repetitions, keepImage, warmUp});
+    return jobs_.size() - 1;
+}
+
+void DriverJobs::run(const BenchSettings& s) {
+    runs.clear();
+    for (const std::string& d : s.drivers)
+        runs.push_back(measureDriver(d, jobs_,
+                                     (std::filesystem::path(s.outDir) / (".scratch-" + d)).string(),
+                                     s.timeoutSeconds));
+}
+
+std::string medianMs(const JobResult& r) {
+    return r.drawn ? csvNumber(median(r.timesMs)) : "";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The median time of `repetitions` calls of f (after one untimed call), in ms, and the last
+// call's result.
+template <class F>
+auto timed(int repetitions, F&& f) {
+    auto value = f();
+    std::vector<double> times;
+    for (int k = 0; k < repetitions; ++k) {
+        auto start = Clock::now();
+        value = f();
+        times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    }
+    return std::pair{median(times), std::move(value)};
+}
+
+std::string num(double v) {
+    return csvNumber(v);
+}
+std::string count(std::size_t v) {
+    return std::to_string(v);
+}
+
+struct Level {
+    int n1, n2;
+};
+
+std::vector<Level> tessellationLevels(bool quick) {
+    if (quick) return {{4, 3}, {16, 8}, {64, 32}};
+    return {{4, 3}, {8, 4}, {16, 8}, {32, 16}, {64, 32}, {128, 64}, {256, 128}, {512, 256}};
+}
+
+int tessellationSize(bool quick) {
+    return quick ? 96 : 256;
+}
+
+// A driver's row name: "backend" or, where a study names the path apart, the backend.
+const std::string kReference = "reference";
+
+// The study-a error columns of an image against the truth.
+std::vector<std::string> errorColumns(const Image& image, const Image& truth,
+                                      const CoverageRegions& regions) {
+    std::vector<float> d = differenceLsb(image, truth);
+    CoverageSplit split = splitByRegion(d, regions);
+    DifferenceStats all = differenceStats(d);
+    return {count(split.interior.pixels),
+            count(split.silhouette.pixels),
+            count(split.backgroundPixels),
+            num(split.interior.maxLsb),
+            num(split.interior.meanLsb),
+            num(split.interior.fractionOver1Lsb),
+            num(split.silhouette.maxLsb),
+            num(split.silhouette.meanLsb),
+            num(split.silhouette.fractionOver1Lsb),
+            num(all.maxLsb),
+            num(all.meanLsb)};
+}
+
+double field(const CsvTable& t, const std::vector<std::string>& row, const char* name) {
+    int k = t.column(name);
+    return k < 0 || row[k].empty() ? std::nan("") : std::stod(row[k]);
+}
+
+}  // namespace
+
+TessellationPlan planTessellation(const BenchSettings& s, DriverJobs& jobs) {
+    TessellationPlan p;
+    const int size = tessellationSize(s.quick);
+    for (Level l : tessellationLevels(s.quick)) {
+        Case c = lectureTorus(l.n1, l.n2, size, size);
+        p.gouraud.push_back(caseForVariant(c, Variant::gouraud));
+        p.phong.push_back(caseForVariant(c, Variant::phong));
+        p.gouraudJob.push_back(jobs.add(p.gouraud.back(), "", s.repetitions, true));
+        p.phongJob.push_back(jobs.add(p.phong.back(), "", s.repetitions, true));
+    }
+    return p;
+}
+
+BenchStudy finishTessellation(const TessellationPlan& p, const BenchSettings& s,
+                              const DriverJobs& jobs) {
+    BenchStudy st;
+    st.id = "a_tessellation";
+    st.title = "a. The lecture's torus, tessellated: time against error";
+    st.what =
+        "The lecture's torus (R1 = 1, R2 = 0.35) from " + std::to_string(p.gouraud.front().width) +
+        " x " + std::to_string(p.gouraud.front().height) +
+        " pixels, at segment counts N1 x N2 in a geometric series (N1 : N2 about 2 : 1), drawn "
+        "Gouraud (smooth) and Phong shaded by each backend (the first of its paths that can "
+        "express the view) and by the reference (its nominal image). time_ms: the median of " +
+        std::to_string(s.repetitions) +
+        " render() calls in process (after one untimed), the drivers each in a forked child. "
+        "Error: per pixel the largest channel's |image - analytic truth| in LSB (the truth ray-"
+        "cast at the pixel centers, lit per pixel), split into the interior (both the "
+        "tessellated and the exact surface surely cover the pixel: shading) and the silhouette "
+        "(they cover it differently, or the tessellated outline passes within the snapping "
+        "distance of its center: geometry). fraction_over_1_lsb: of the region's pixels.";
+    st.table.header = {"backend", "path", "view", "n1", "n2", "triangles", "width", "height",
+                       "repetitions", "time_ms", "interior_pixels", "silhouette_pixels",
+                       "background_pixels", "interior_max_lsb", "interior_mean_lsb",
+                       "interior_fraction_over_1_lsb", "silhouette_max_lsb",
+                       "silhouette_mean_lsb", "silhouette_fraction_over_1_lsb", "max_lsb",
+                       "mean_lsb"};
+    const Image truth = renderAnalytic(p.gouraud.front());  // the same for every level
+    for (std::size_t l = 0; l < p.gouraud.size(); ++l) {
+        const Case& g = p.gouraud[l];
+        const Torus& torus = std::get<Torus>(g.objects[0].shape);
+        const CoverageRegions regions = caseRegions(g);
+        const SceneGeometry geometry = buildGeometry(g);
+        auto row = [&](const std::string& backend, const std::string& path, const char* view,
+                       const std::string& ms, const Image& image) {
+            std::vector<std::string> r = {backend,
+                                          path,
+                                          view,
+                                          std::to_string(torus.N1),
+                                          std::to_string(torus.N2),
+                                          std::to_string(2 * torus.N1 * torus.N2),
+                                          std::to_string(g.width),
+                                          std::to_string(g.height),
+                                          std::to_string(s.repetitions),
+                                          ms};
+            for (std::string& e : errorColumns(image, truth, regions)) r.push_back(std::move(e));
+            st.table.rows.push_back(std::move(r));
+        };
+        for (const auto& [view, c] :
+             {std::pair<const char*, const Case*>{"gouraud", &g}, {"phong", &p.phong[l]}}) {
+            auto [ms, image] = timed(s.repetitions, [&] {
+                return referenceNominal(*c, geometry, PrecisionProfile{});
+            });
+            row(kReference, "nominal", view, num(ms), image);
+        }
+        for (const DriverRun& run : jobs.runs) {
+            if (!run.info) continue;
+            for (const auto& [view, job] :
+                 {std::pair<const char*, std::size_t>{"gouraud", p.gouraudJob[l]},
+                  {"phong", p.phongJob[l]}}) {
+                const JobResult& r = run.results[job];
+                if (!r.drawn || !r.image) {
+                    st.findings.push_back(run.backend + " " + view + " " +
+                                          std::to_string(torus.N1) + "x" +
+                                          std::to_string(torus.N2) + ": not drawn: " + r.failure);
+                    continue;
+                }
+                row(run.backend, r.path, view, medianMs(r), *r.image);
+            }
+        }
+    }
+    // The plots: time against interior error per view with its Pareto front, and the
+    // interior error against N1 (the order of convergence).
+    for (const char* view : {"gouraud", "phong"}) {
+        Plot time{std::string("Time against interior error, ") + view, "render time (ms)",
+                  "interior mean error (LSB)", true, true, {}, {}, "Pareto front"};
+        Plot order{std::string("Interior error against segments, ") + view, "N1 (segments)",
+                   "interior mean error (LSB)", true, true, {}, {}, ""};
+        std::vector<TimeError> points;
+        std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> bySource;
+        std::vector<std::string> sources;
+        for (const std::vector<std::string>& r : st.table.rows) {
+            if (r[2] != view) continue;
+            std::string source = r[0] + " " + r[1];
+            if (!bySource.count(source)) sources.push_back(source);
+            bySource[source].first.push_back(field(st.table, r, "n1"));
+            bySource[source].second.push_back(field(st.table, r, "interior_mean_lsb"));
+            points.push_back(
+                {field(st.table, r, "time_ms"), field(st.table, r, "interior_mean_lsb")});
+        }
+        std::size_t k = 0;
+        for (const std::string& source : sources) {
+            PlotSeries t{source, {}, true}, o{source, {}, true};
+            const auto& [n1, err] = bySource[source];
+            for (std::size_t i = 0; i < n1.size(); ++i, ++k) {
+                t.points.push_back({points[k].timeMs, err[i]});
+                o.points.push_back({n1[i], err[i]});
+            }
+            time.series.push_back(t);
+            order.series.push_back(o);
+            std::optional<double> slope = convergenceOrder(n1, err);
+            st.findings.push_back(
+                std::string(view) + ", " + source + ": fitted order of convergence " +
+                (slope ? formatFixed(*slope, 2) : std::string("(too few points)")) +
+                " (least-squares slope of log interior mean error against log N1; -2 is "
+                "second order; it flattens where the error reaches the 8-bit rounding)");
+        }
+        for (std::size_t i : paretoFront(points))
+            time.marked.push_back({points[i].timeMs, points[i].errorLsb});
+        st.plots.push_back(time);
+        st.plots.push_back(order);
+    }
+    return st;
+}
+
+SizesPlan planSizes(const BenchSettings& s, DriverJobs& jobs) {
+    SizesPlan p;
+    std::vector<int> sizes = s.quick ? std::vector<int>{128, 256}
+                                     : std::vector<int>{128, 256, 512, 1024, 2048};
+    for (int size : sizes) {
+        p.cases.push_back(s.quick ? lectureTorus(32, 16, size, size)
+                                  : lectureTorus(128, 64, size, size));
+        p.job.push_back(jobs.add(p.cases.back(), "", s.repetitions, false));
+    }
+    return p;
+}
+
+BenchStudy finishSizes(const SizesPlan& p, const BenchSettings& s, const DriverJobs& jobs) {
+    BenchStudy st;
+    st.id = "b_sizes";
+    st.title = "b. Image size: time per pixel";
+    const Torus& torus = std::get<Torus>(p.cases.front().objects[0].shape);
+    st.what = "The lecture's torus of " + std::to_string(torus.N1) + " x " +
+              std::to_string(torus.N2) +
+              " segments, Gouraud, at square sizes in powers of two: the median of " +
+              std::to_string(s.repetitions) +
+              " render() calls per backend (its first path that can draw it), and the "
+              "reference's nominal image alone and with its band (renderReference at the spec's "
+              "minimum precision), per pixel.";
+    st.table.header = {"backend", "path",        "mode",    "width",
+                       "height",  "pixels",      "repetitions", "time_ms",
+                       "time_per_pixel_ns"};
+    auto row = [&](const std::string& backend, const std::string& path, const std::string& mode,
+                   const Case& c, double ms) {
+        const double pixels = static_cast<double>(c.width) * c.height;
+        st.table.rows.push_back({backend, path, mode, std::to_string(c.width),
+                                 std::to_string(c.height), num(pixels),
+                                 std::to_string(s.repetitions), num(ms), num(ms * 1e6 / pixels)});
+    };
+    for (std::size_t i = 0; i < p.cases.size(); ++i) {
+        const Case& c = p.cases[i];
+        const SceneGeometry g = buildGeometry(c);
+        row(kReference, "nominal", "nominal", c,
+            timed(s.repetitions, [&] { return referenceNominal(c, g, PrecisionProfile{}); }).first);
+        row(kReference, "band", "nominal + band", c,
+            timed(s.repetitions, [&] { return renderReference(c, g, PrecisionProfile{}); }).first);
+        for (const DriverRun& run : jobs.runs) {
+            if (!run.info) continue;
+            const JobResult& r = run.results[p.job[i]];
+            if (r.drawn)
+                row(run.backend, r.path, "render", c, median(r.timesMs));
+            else
+                st.findings.push_back(run.backend + " " + std::to_string(c.width) +
+                                      ": not drawn: " + r.failure);
+        }
+    }
+    Plot plot{"Time per pixel against image size", "pixels", "time per pixel (ns)", true, true,
+              {}, {}, ""};
+    std::map<std::string, std::size_t> seriesOf;
+    for (const std::vector<std::string>& r : st.table.rows) {
+        std::string name = r[0] + " " + r[2];
+        if (!seriesOf.count(name)) {
+            seriesOf[name] = plot.series.size();
+            plot.series.push_back({name, {}, true});
+        }
+        plot.series[seriesOf[name]].points.push_back(
+            {field(st.table, r, "pixels"), field(st.table, r, "time_per_pixel_ns")});
+    }
+    st.plots.push_back(plot);
+    return st;
+}
+
+BenchStudy referenceModes(const BenchSettings& s) {
+    BenchStudy st;
+    st.id = "c_reference_modes";
+    st.title = "c. The reference's modes: time against error";
+    const int size = s.quick ? 128 : 512;
+    st.what =
+        "The reference on the lecture's torus at " + std::to_string(size) + " x " +
+        std::to_string(size) +
+        " pixels, Gouraud, in its two modes: the nominal image alone (its error: the "
+        "rounding of the exact value to 8 bits, |255 v - round(255 v)|) and the nominal image "
+        "with the band (its error column: the band's width, per pixel the widest channel's "
+        "255 (hi - lo), the latitude the band gives a driver). The median of " +
+        std::to_string(s.repetitions) + " renders each.";
+    st.findings.push_back(
+        "There is no float mode: the reference evaluates in double precision only (the band "
+        "accounts for a float32 implementation), so float against double is not measured.");
+    st.table.header = {"mode",        "n1",      "n2",     "width",   "height",
+                       "repetitions", "time_ms", "error",  "max_lsb", "mean_lsb"};
+    std::vector<Level> levels = s.quick ? std::vector<Level>{{8, 4}, {32, 16}}
+                                        : std::vector<Level>{{16, 8}, {64, 32}, {256, 128}};
+    Plot plot{"Reference: time against error", "time (ms)", "mean error or band width (LSB)",
+              true, true, {{"nominal", {}, false}, {"nominal + band", {}, false}}, {}, ""};
+    for (Level l : levels) {
+        const Case c = lectureTorus(l.n1, l.n2, size, size);
+        const SceneGeometry g = buildGeometry(c);
+        double nominalMs =
+            timed(s.repetitions, [&] { return referenceNominal(c, g, PrecisionProfile{}); }).first;
+        auto [bandMs, band] =
+            timed(s.repetitions, [&] { return renderReference(c, g, PrecisionProfile{}); });
+        double roundMax = 0.0, roundSum = 0.0, widthMax = 0.0, widthSum = 0.0;
+        for (std::size_t p = 0; p < band.size(); ++p) {
+            double r = 0.0, w = 0.0;
+            for (int ch = 0; ch < 4; ++ch) {
+                double v = 255.0 * band.nominal[p * 4 + ch];
+                r = std::max(r, std::abs(v - std::round(v)));
+                w = std::max(w, 255.0 * (band.hi[p * 4 + ch] - band.lo[p * 4 + ch]));
+            }
+            roundMax = std::max(roundMax, r);
+            roundSum += r;
+            widthMax = std::max(widthMax, w);
+            widthSum += w;
+        }
+        const double n = static_cast<double>(std::max<std::size_t>(band.size(), 1));
+        auto common = [&](const char* mode) {
+            return std::vector<std::string>{mode,
+                                            std::to_string(l.n1),
+                                            std::to_string(l.n2),
+                                            std::to_string(size),
+                                            std::to_string(size),
+                                            std::to_string(s.repetitions)};
+        };
+        std::vector<std::string> a = common("nominal");
+        for (std::string v : {num(nominalMs), std::string("rounding to 8 bits"), num(roundMax),
+                              num(roundSum / n)})
+            a.push_back(v);
+        std::vector<std::string> b = common("nominal + band");
+        for (std::string v :
+             {num(bandMs), std::string("band width"), num(widthMax), num(widthSum / n)})
+            b.push_back(v);
+        st.table.rows.push_back(a);
+        st.table.rows.push_back(b);
+        plot.series[0].points.push_back({nominalMs, roundSum / n});
+        plot.series[1].points.push_back({bandMs, widthSum / n});
+    }
+    st.plots.push_back(plot);
+    return st;
+}
+
+FeaturesPlan planFeatures(const BenchSettings& s, DriverJobs& jobs) {
+    FeaturesPlan p;
+    const int size = s.quick ? 128 : 512;
+    for (FeatureStep& f : s.quick ? featureLadder(32, 16, size, size)
+                                  : featureLadder(128, 64, size, size)) {
+        p.names.push_back(f.name);
+        p.cases.push_back(f.c);
+        p.job.push_back(jobs.add(f.c, "", s.repetitions, false));
+    }
+    return p;
+}
+
+BenchStudy finishFeatures(const FeaturesPlan& p, const BenchSettings& s, const DriverJobs& jobs) {
+    BenchStudy st;
+    st.id = "d_features";
+    st.title = "d. The cost of each feature";
+    const Case& first = p.cases.front();
+    st.what = "The lecture's torus at " + std::to_string(first.width) + " x " +
+              std::to_string(first.height) +
+              " pixels with ambient and diffuse reflection only, then adding, one after the "
+              "other, specular reflection, a spotlight, attenuation, a texture (MODULATE), Phong "
+              "shading and a normal map (which only Phong shading reads): the median of " +
+              std::to_string(s.repetitions) +
+              " renders by the reference (nominal, and with the band) and each backend (its "
+              "first path that can draw the step), and each time's ratio to the last step, "
+              "every feature on.";
+    st.table.header = {"backend", "path",        "mode",    "step_index",
+                       "step",    "repetitions", "time_ms", "ratio_to_all_features"};
+    struct Series {
+        std::string backend, path, mode;
+        std::vector<double> ms;  // by step; nan where not drawn
+    };
+    std::vector<Series> series = {{kReference, "nominal", "nominal", {}},
+                                  {kReference, "band", "nominal + band", {}}};
+    for (const Case& c : p.cases) {
+        const SceneGeometry g = buildGeometry(c);
+        series[0].ms.push_back(
+            timed(s.repetitions, [&] { return referenceNominal(c, g, PrecisionProfile{}); }).first);
+        series[1].ms.push_back(
+            timed(s.repetitions, [&] { return renderReference(c, g, PrecisionProfile{}); }).first);
+    }
+    for (const DriverRun& run : jobs.runs) {
+        if (!run.info) continue;
+        Series d{run.backend, "", "render", {}};
+        for (std::size_t i = 0; i < p.cases.size(); ++i) {
+            const JobResult& r = run.results[p.job[i]];
+            d.ms.push_back(r.drawn ? median(r.timesMs) : std::nan(""));
+            if (r.drawn) d.path += (d.path.find(r.path) == std::string::npos
+                                        ? (d.path.empty() ? "" : "+") + r.path
+                                        : "");
+            if (!r.drawn) st.findings.push_back(run.backend + " " + p.names[i] + ": " + r.failure);
+        }
+        series.push_back(d);
+    }
+    Plot plot{"Render time per feature step (1: ambient + diffuse ... " +
+                  std::to_string(p.cases.size()) + ": every feature)",
+              "step", "time (ms)", false, true, {}, {}, ""};
+    for (const Series& d : series) {
+        PlotSeries ps{d.backend + " " + d.mode, {}, true};
+        const double all = d.ms.back();
+        for (std::size_t i = 0; i < d.ms.size(); ++i) {
+            if (std::isnan(d.ms[i])) continue;
+            st.table.rows.push_back({d.backend, d.path, d.mode, std::to_string(i + 1), p.names[i],
+                                     std::to_string(s.repetitions), num(d.ms[i]),
+                                     std::isnan(all) ? "" : num(d.ms[i] / all)});
+            ps.points.push_back({static_cast<double>(i + 1), d.ms[i]});
+        }
+        plot.series.push_back(ps);
+        if (!std::isnan(all))
+            st.findings.push_back(d.backend + " " + d.mode + ": ambient + diffuse costs " +
+                                  formatFixed(100.0 * d.ms.front() / all, 1) +
+                                  "% of every feature on");
+    }
+    st.plots.push_back(plot);
+    return st;
+}
+
+}  // namespace shadecheck
