@@ -9,7 +9,9 @@ embed_text(${report_css_header} INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/assets/report
 
 add_library(shadecheck_reports STATIC
     atomic_file.cpp
+    bench_page.cpp
     compare_report.cpp
+    csv_table.cpp
     driver_pairs_html.cpp
     error_images.cpp
     html_page.cpp
@@ -23,6 +25,7 @@ add_library(shadecheck_reports STATIC
     report_layout.cpp
     results_json.cpp
     run_report.cpp
+    svg_plot.cpp
     worst_pixel_box.cpp
     ${report_css_header}
 )

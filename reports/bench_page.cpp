@@ -12,8 +12,8 @@ std::string benchPage(const std::vector<BenchStudy>& studies, const std::string&
         body += "<li><a href=\"#" + escapeHtml(s.id) + "\">" + escapeHtml(s.title) + "</a></li>";
     body += "</ul></header>\n";
     for (const BenchStudy& s : studies) {
-        body += "<section id=\"" + escapeHtml(s.id) + "\"><h2>" + escapeHtml(s.title) +
-                "</h2><p>" + escapeHtml(s.what) + "</p>";
+        body += "<section id=\"" + escapeHtml(s.id) + "\"><h2>" + escapeHtml(s.title) + "</h2><p>" +
+                escapeHtml(s.what) + "</p>";
         for (const Plot& p : s.plots) body += "<figure>" + svgPlot(p) + "</figure>";
         if (!s.findings.empty()) {
             body += "<ul>";

@@ -110,8 +110,8 @@ std::string svgPlot(const Plot& plot) {
 
     std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" +
                       n(kWidth) + "\" height=\"" + n(kHeight) + "\" viewBox=\"0 0 " + n(kWidth) +
-                      " " + n(kHeight) + "\" role=\"img\" aria-label=\"" +
-                      escapeHtml(plot.title) + "\">";
+                      " " + n(kHeight) + "\" role=\"img\" aria-label=\"" + escapeHtml(plot.title) +
+                      "\">";
     svg += "<rect x=\"0\" y=\"0\" width=\"" + n(kWidth) + "\" height=\"" + n(kHeight) +
            "\" fill=\"#fff\"/>";
     svg += "<text x=\"" + n(kLeft) + "\" y=\"18\" font-size=\"13\" font-weight=\"bold\">" +
@@ -121,8 +121,7 @@ std::string svgPlot(const Plot& plot) {
     for (double t : ticks(x))
         svg += "<line x1=\"" + n(x(t)) + "\" y1=\"" + n(kTop) + "\" x2=\"" + n(x(t)) + "\" y2=\"" +
                n(kHeight - kBottom) + "\" stroke=\"#ddd\"/><text x=\"" + n(x(t)) + "\" y=\"" +
-               n(kHeight - kBottom + 15) + "\" text-anchor=\"middle\">" + tickLabel(t) +
-               "</text>";
+               n(kHeight - kBottom + 15) + "\" text-anchor=\"middle\">" + tickLabel(t) + "</text>";
     for (double t : ticks(y))
         svg += "<line x1=\"" + n(kLeft) + "\" y1=\"" + n(y(t)) + "\" x2=\"" + n(kWidth - kRight) +
                "\" y2=\"" + n(y(t)) + "\" stroke=\"#ddd\"/><text x=\"" + n(kLeft - 5) + "\" y=\"" +
@@ -152,16 +151,15 @@ std::string svgPlot(const Plot& plot) {
             svg += "<polyline points=\"" + line + "\" fill=\"none\" stroke=\"" + color + "\"/>";
         svg += "<circle cx=\"" + n(kWidth - kRight + 15) + "\" cy=\"" + n(legendY) +
                "\" r=\"4\" fill=\"" + color + "\"/><text x=\"" + n(kWidth - kRight + 25) +
-               "\" y=\"" + n(legendY + 4) + "\" font-size=\"11\">" + escapeHtml(s.name) +
-               "</text>";
+               "\" y=\"" + n(legendY + 4) + "\" font-size=\"11\">" + escapeHtml(s.name) + "</text>";
         legendY += 16;
     }
     if (!plot.marked.empty()) {
         std::string line;
         for (const Point& p : plot.marked) {
             if (!drawable(p, plot)) continue;
-            svg += "<circle class=\"marked\" cx=\"" + n(x(p.first)) + "\" cy=\"" +
-                   n(y(p.second)) + "\" r=\"7\" fill=\"none\" stroke=\"#000\"/>";
+            svg += "<circle class=\"marked\" cx=\"" + n(x(p.first)) + "\" cy=\"" + n(y(p.second)) +
+                   "\" r=\"7\" fill=\"none\" stroke=\"#000\"/>";
             line += (line.empty() ? "" : " ") + n(x(p.first)) + "," + n(y(p.second));
         }
         svg += "<polyline points=\"" + line +
@@ -173,8 +171,7 @@ std::string svgPlot(const Plot& plot) {
     }
     if (leftOut > 0)
         svg += "<text x=\"" + n(kLeft) + "\" y=\"" + n(kHeight - 1) + "\" font-size=\"10\">" +
-               std::to_string(leftOut) +
-               " point(s) at 0 left out of the logarithmic axis</text>";
+               std::to_string(leftOut) + " point(s) at 0 left out of the logarithmic axis</text>";
     return svg + "</svg>";
 }
 

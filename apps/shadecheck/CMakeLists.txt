@@ -2,6 +2,12 @@
 add_library(shadecheck_harness STATIC
     artefacts.cpp
     backend_list.cpp
+    bench.cpp
+    bench_driver.cpp
+    bench_scenes.cpp
+    bench_stages.cpp
+    bench_stats.cpp
+    bench_studies.cpp
     baseline.cpp
     case_run.cpp
     compare.cpp

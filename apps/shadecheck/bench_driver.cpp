@@ -72,8 +72,9 @@ void child(const std::string& name, const std::vector<RenderJob>& jobs, const st
     putString(o, backendInfoToJson((*backend)->describe()).dump());
     o.flush();
     for (const RenderJob& job : jobs) {
-        std::string why;
-        std::string path = job.path.empty() ? choosePath(**backend, *job.c, why) : job.path;
+        std::string why, vetoes;
+        std::string path = job.path.empty() ? choosePath(**backend, *job.c, vetoes) : job.path;
+        if (path.empty()) why = vetoes.empty() ? name + " has no path" : vetoes;
         if (!job.path.empty())
             if (std::optional<std::string> r = (*backend)->unsupportedReason(*job.c, path))
                 why = *r;
@@ -93,8 +94,6 @@ void child(const std::string& name, const std::vector<RenderJob>& jobs, const st
                     if (k == job.repetitions && job.keepImage) image = std::move(*drawn);
                 }
             }
-        } else if (why.empty()) {
-            why = name + " has no path";
         }
         o.put(why.empty() ? 1 : 0);
         putString(o, why.empty() ? path : why);
@@ -124,8 +123,8 @@ DriverRun readBack(const std::string& name, const std::vector<RenderJob>& jobs,
         run.startFailure = text;
         return run;
     }
-    Result<BackendInfo> info = backendInfoFromJson(nlohmann::ordered_json::parse(text, nullptr,
-                                                                                  false));
+    Result<BackendInfo> info =
+        backendInfoFromJson(nlohmann::ordered_json::parse(text, nullptr, false));
     if (!info) {
         run.startFailure = formatError(info.error());
         return run;

@@ -72,8 +72,8 @@ std::vector<FeatureStep> featureLadder(int n1, int n2, int width, int height) {
     c.render.shadeModel = ShadeModel::phong;
     steps.push_back({"+ Phong shading", c});
     // Tangent-space normals tilted by (+-0.2, +-0.2) from +z, blue 230 / 255.
-    c.objects[0].normalMap = checker(16, 16, 4, 4, {0.4, 0.4, 230.0 / 255, 1.0},
-                                     {0.6, 0.6, 230.0 / 255, 1.0});
+    c.objects[0].normalMap =
+        checker(16, 16, 4, 4, {0.4, 0.4, 230.0 / 255, 1.0}, {0.6, 0.6, 230.0 / 255, 1.0});
     steps.push_back({"+ normal map", c});
     return steps;
 }

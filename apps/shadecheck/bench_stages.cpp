@@ -12,6 +12,7 @@
 #include "pipeline.h"
 #include "plan.h"
 #include "report_files.h"
+#include "worker.h"
 
 namespace shadecheck {
 namespace {
@@ -50,24 +51,23 @@ BenchStudy runStages(const BenchSettings& s) {
         }
     }
     row("parse", msSince(start), cases.size(), "loadCase: the TOML parsed, textures read");
-    if (errors > 0)
-        st.findings.push_back(std::to_string(errors) + " case files could not be read");
+    if (errors > 0) st.findings.push_back(std::to_string(errors) + " case files could not be read");
 
     start = Clock::now();
     for (PreparedCase& pc : cases) pc.geometry = buildGeometry(pc.c);
     row("geometry", msSince(start), cases.size(), "buildGeometry: the float32 vertex lists");
 
     // The drivers started once to learn their paths and profiles (not timed: start-up).
-    std::vector<BackendSlot> slots;
+    std::vector<BackendSlot> backendSlots;
     for (const std::string& d : s.drivers) {
-        DriverRun info = measureDriver(
-            d, {}, (std::filesystem::path(s.outDir) / (".scratch-" + d)).string(),
-            s.timeoutSeconds);
-        slots.push_back({d, info.info, info.startFailure});
+        DriverRun info =
+            measureDriver(d, {}, (std::filesystem::path(s.outDir) / (".scratch-" + d)).string(),
+                          s.timeoutSeconds);
+        backendSlots.push_back({d, info.info, info.startFailure});
     }
     std::vector<CasePlan> plans;
     for (std::size_t i = 0; i < cases.size(); ++i)
-        plans.push_back(planCase(i, cases[i].c, slots, Baseline{}));
+        plans.push_back(planCase(i, cases[i].c, backendSlots, Baseline{}));
 
     // reference: the bands each case's plan asks for.
     std::vector<std::vector<BandImage>> bands(cases.size());
@@ -88,13 +88,14 @@ BenchStudy runStages(const BenchSettings& s) {
     };
     std::vector<Drawn> drawn;
     double driverMs = 0.0;
-    for (std::size_t b = 0; b < slots.size(); ++b) {
-        if (!slots[b].info) {
-            st.findings.push_back(slots[b].name + " skipped: " + slots[b].startFailure);
+    for (std::size_t b = 0; b < backendSlots.size(); ++b) {
+        if (!backendSlots[b].info) {
+            st.findings.push_back(backendSlots[b].name +
+                                  " skipped: " + backendSlots[b].startFailure);
             continue;
         }
         BenchSettings one = s;
-        one.drivers = {slots[b].name};
+        one.drivers = {backendSlots[b].name};
         DriverJobs jobs;
         std::vector<std::pair<std::size_t, std::size_t>> rowOf;  // (case, row) by job
         for (std::size_t i = 0; i < cases.size(); ++i)
@@ -120,12 +121,11 @@ BenchStudy runStages(const BenchSettings& s) {
     start = Clock::now();
     for (const Drawn& d : drawn) {
         const PlannedRow& pr = plans[d.caseIndex].rows[d.row];
-        Result<PixelJudgement> j =
-            judge(bands[d.caseIndex][pr.band], d.image, JudgeMode::band);
+        Result<PixelJudgement> j = judge(bands[d.caseIndex][pr.band], d.image, JudgeMode::band);
         CaseResult r;
         r.caseId = cases[d.caseIndex].c.id;
         r.casePath = cases[d.caseIndex].c.path;
-        r.backend = slots[pr.backend].name;
+        r.backend = backendSlots[pr.backend].name;
         r.path = pr.path;
         if (j) {
             r.judgement = *j;
@@ -141,7 +141,7 @@ BenchStudy runStages(const BenchSettings& s) {
     // report: results.json, junit.xml and index.html of those rows (no images).
     RunReport report;
     report.toolVersion = "bench";
-    for (const BackendSlot& b : slots)
+    for (const BackendSlot& b : backendSlots)
         if (b.info) report.backends.push_back(*b.info);
     report.results = std::move(results);
     start = Clock::now();
@@ -149,7 +149,8 @@ BenchStudy runStages(const BenchSettings& s) {
         writeRunFiles((std::filesystem::path(s.outDir) / "e_stages_run").string(), report);
     row("report", msSince(start), report.results.size(),
         "writeRunFiles: results.json, junit.xml, index.html (no images)");
-    if (!written) st.findings.push_back("the report could not be written: " + written.error().message);
+    if (!written)
+        st.findings.push_back("the report could not be written: " + written.error().message);
 
     double total = 0.0;
     for (const std::vector<std::string>& r : st.table.rows) total += std::stod(r[1]);
@@ -161,12 +162,18 @@ BenchStudy runStages(const BenchSettings& s) {
               "and the images, which this replay leaves out. Negative cases are judged as "
               "drawn (their perturbed band). Each stage timed once, in all " +
               csvNumber(total) + " ms.";
-    Plot plot{"Time per stage", "stage (1 parse, 2 geometry, 3 reference, 4 drivers, 5 judge, "
-                                "6 report)",
-              "time (ms)", false, true, {{"stage", {}, false}}, {}, ""};
+    Plot plot{"Time per stage",
+              "stage (1 parse, 2 geometry, 3 reference, 4 drivers, 5 judge, "
+              "6 report)",
+              "time (ms)",
+              false,
+              true,
+              {{"stage", {}, false}},
+              {},
+              ""};
     for (std::size_t i = 0; i < st.table.rows.size(); ++i)
-        plot.series[0].points.push_back({static_cast<double>(i + 1),
-                                         std::stod(st.table.rows[i][1])});
+        plot.series[0].points.push_back(
+            {static_cast<double>(i + 1), std::stod(st.table.rows[i][1])});
     st.plots.push_back(plot);
     return st;
 }

@@ -23,8 +23,8 @@ Image referenceNominal(const Case& c, const SceneGeometry& geometry,
     return renderReference(c, geometry, precision).nominalImage();
 }
 
-std::size_t DriverJobs::add(const Case& c, const std::string& path, int repetitions,
-                            bool keepImage, bool warmUp) {
+std::size_t DriverJobs::add(const Case& c, const std::string& path, int repetitions, bool keepImage,
+                            bool warmUp) {
     cases_.push_back(c);
     jobs_.push_back({&cases_.back(), path, repetitions, keepImage, warmUp});
     return jobs_.size() - 1;
@@ -140,11 +140,26 @@ BenchStudy finishTessellation(const TessellationPlan& p, const BenchSettings& s,
         "tessellated and the exact surface surely cover the pixel: shading) and the silhouette "
         "(they cover it differently, or the tessellated outline passes within the snapping "
         "distance of its center: geometry). fraction_over_1_lsb: of the region's pixels.";
-    st.table.header = {"backend", "path", "view", "n1", "n2", "triangles", "width", "height",
-                       "repetitions", "time_ms", "interior_pixels", "silhouette_pixels",
-                       "background_pixels", "interior_max_lsb", "interior_mean_lsb",
-                       "interior_fraction_over_1_lsb", "silhouette_max_lsb",
-                       "silhouette_mean_lsb", "silhouette_fraction_over_1_lsb", "max_lsb",
+    st.table.header = {"backend",
+                       "path",
+                       "view",
+                       "n1",
+                       "n2",
+                       "triangles",
+                       "width",
+                       "height",
+                       "repetitions",
+                       "time_ms",
+                       "interior_pixels",
+                       "silhouette_pixels",
+                       "background_pixels",
+                       "interior_max_lsb",
+                       "interior_mean_lsb",
+                       "interior_fraction_over_1_lsb",
+                       "silhouette_max_lsb",
+                       "silhouette_mean_lsb",
+                       "silhouette_fraction_over_1_lsb",
+                       "max_lsb",
                        "mean_lsb"};
     const Image truth = renderAnalytic(p.gouraud.front());  // the same for every level
     for (std::size_t l = 0; l < p.gouraud.size(); ++l) {
@@ -169,9 +184,8 @@ BenchStudy finishTessellation(const TessellationPlan& p, const BenchSettings& s,
         };
         for (const auto& [view, c] :
              {std::pair<const char*, const Case*>{"gouraud", &g}, {"phong", &p.phong[l]}}) {
-            auto [ms, image] = timed(s.repetitions, [&] {
-                return referenceNominal(*c, geometry, PrecisionProfile{});
-            });
+            auto [ms, image] = timed(
+                s.repetitions, [&] { return referenceNominal(*c, geometry, PrecisionProfile{}); });
             row(kReference, "nominal", view, num(ms), image);
         }
         for (const DriverRun& run : jobs.runs) {
@@ -193,10 +207,22 @@ BenchStudy finishTessellation(const TessellationPlan& p, const BenchSettings& s,
     // The plots: time against interior error per view with its Pareto front, and the
     // interior error against N1 (the order of convergence).
     for (const char* view : {"gouraud", "phong"}) {
-        Plot time{std::string("Time against interior error, ") + view, "render time (ms)",
-                  "interior mean error (LSB)", true, true, {}, {}, "Pareto front"};
-        Plot order{std::string("Interior error against segments, ") + view, "N1 (segments)",
-                   "interior mean error (LSB)", true, true, {}, {}, ""};
+        Plot time{std::string("Time against interior error, ") + view,
+                  "render time (ms)",
+                  "interior mean error (LSB)",
+                  true,
+                  true,
+                  {},
+                  {},
+                  "Pareto front"};
+        Plot order{std::string("Interior error against segments, ") + view,
+                   "N1 (segments)",
+                   "interior mean error (LSB)",
+                   true,
+                   true,
+                   {},
+                   {},
+                   ""};
         std::vector<TimeError> points;
         std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> bySource;
         std::vector<std::string> sources;
@@ -236,8 +262,8 @@ BenchStudy finishTessellation(const TessellationPlan& p, const BenchSettings& s,
 
 SizesPlan planSizes(const BenchSettings& s, DriverJobs& jobs) {
     SizesPlan p;
-    std::vector<int> sizes = s.quick ? std::vector<int>{128, 256}
-                                     : std::vector<int>{128, 256, 512, 1024, 2048};
+    std::vector<int> sizes =
+        s.quick ? std::vector<int>{128, 256} : std::vector<int>{128, 256, 512, 1024, 2048};
     for (int size : sizes) {
         p.cases.push_back(s.quick ? lectureTorus(32, 16, size, size)
                                   : lectureTorus(128, 64, size, size));
@@ -258,9 +284,9 @@ BenchStudy finishSizes(const SizesPlan& p, const BenchSettings& s, const DriverJ
               " render() calls per backend (its first path that can draw it), and the "
               "reference's nominal image alone and with its band (renderReference at the spec's "
               "minimum precision), per pixel.";
-    st.table.header = {"backend", "path",        "mode",    "width",
-                       "height",  "pixels",      "repetitions", "time_ms",
-                       "time_per_pixel_ns"};
+    st.table.header = {"backend",     "path",    "mode",
+                       "width",       "height",  "pixels",
+                       "repetitions", "time_ms", "time_per_pixel_ns"};
     auto row = [&](const std::string& backend, const std::string& path, const std::string& mode,
                    const Case& c, double ms) {
         const double pixels = static_cast<double>(c.width) * c.height;
@@ -285,8 +311,14 @@ BenchStudy finishSizes(const SizesPlan& p, const BenchSettings& s, const DriverJ
                                       ": not drawn: " + r.failure);
         }
     }
-    Plot plot{"Time per pixel against image size", "pixels", "time per pixel (ns)", true, true,
-              {}, {}, ""};
+    Plot plot{"Time per pixel against image size",
+              "pixels",
+              "time per pixel (ns)",
+              true,
+              true,
+              {},
+              {},
+              ""};
     std::map<std::string, std::size_t> seriesOf;
     for (const std::vector<std::string>& r : st.table.rows) {
         std::string name = r[0] + " " + r[2];
@@ -317,12 +349,18 @@ BenchStudy referenceModes(const BenchSettings& s) {
     st.findings.push_back(
         "There is no float mode: the reference evaluates in double precision only (the band "
         "accounts for a float32 implementation), so float against double is not measured.");
-    st.table.header = {"mode",        "n1",      "n2",     "width",   "height",
-                       "repetitions", "time_ms", "error",  "max_lsb", "mean_lsb"};
+    st.table.header = {"mode",        "n1",      "n2",    "width",   "height",
+                       "repetitions", "time_ms", "error", "max_lsb", "mean_lsb"};
     std::vector<Level> levels = s.quick ? std::vector<Level>{{8, 4}, {32, 16}}
                                         : std::vector<Level>{{16, 8}, {64, 32}, {256, 128}};
-    Plot plot{"Reference: time against error", "time (ms)", "mean error or band width (LSB)",
-              true, true, {{"nominal", {}, false}, {"nominal + band", {}, false}}, {}, ""};
+    Plot plot{"Reference: time against error",
+              "time (ms)",
+              "mean error or band width (LSB)",
+              true,
+              true,
+              {{"nominal", {}, false}, {"nominal + band", {}, false}},
+              {},
+              ""};
     for (Level l : levels) {
         const Case c = lectureTorus(l.n1, l.n2, size, size);
         const SceneGeometry g = buildGeometry(c);
@@ -353,8 +391,8 @@ BenchStudy referenceModes(const BenchSettings& s) {
                                             std::to_string(s.repetitions)};
         };
         std::vector<std::string> a = common("nominal");
-        for (std::string v : {num(nominalMs), std::string("rounding to 8 bits"), num(roundMax),
-                              num(roundSum / n)})
+        for (std::string v :
+             {num(nominalMs), std::string("rounding to 8 bits"), num(roundMax), num(roundSum / n)})
             a.push_back(v);
         std::vector<std::string> b = common("nominal + band");
         for (std::string v :
@@ -372,8 +410,8 @@ BenchStudy referenceModes(const BenchSettings& s) {
 FeaturesPlan planFeatures(const BenchSettings& s, DriverJobs& jobs) {
     FeaturesPlan p;
     const int size = s.quick ? 128 : 512;
-    for (FeatureStep& f : s.quick ? featureLadder(32, 16, size, size)
-                                  : featureLadder(128, 64, size, size)) {
+    for (FeatureStep& f :
+         s.quick ? featureLadder(32, 16, size, size) : featureLadder(128, 64, size, size)) {
         p.names.push_back(f.name);
         p.cases.push_back(f.c);
         p.job.push_back(jobs.add(f.c, "", s.repetitions, false));
@@ -416,16 +454,23 @@ BenchStudy finishFeatures(const FeaturesPlan& p, const BenchSettings& s, const D
         for (std::size_t i = 0; i < p.cases.size(); ++i) {
             const JobResult& r = run.results[p.job[i]];
             d.ms.push_back(r.drawn ? median(r.timesMs) : std::nan(""));
-            if (r.drawn) d.path += (d.path.find(r.path) == std::string::npos
-                                        ? (d.path.empty() ? "" : "+") + r.path
-                                        : "");
+            if (r.drawn)
+                d.path +=
+                    (d.path.find(r.path) == std::string::npos ? (d.path.empty() ? "" : "+") + r.path
+                                                              : "");
             if (!r.drawn) st.findings.push_back(run.backend + " " + p.names[i] + ": " + r.failure);
         }
         series.push_back(d);
     }
     Plot plot{"Render time per feature step (1: ambient + diffuse ... " +
                   std::to_string(p.cases.size()) + ": every feature)",
-              "step", "time (ms)", false, true, {}, {}, ""};
+              "step",
+              "time (ms)",
+              false,
+              true,
+              {},
+              {},
+              ""};
     for (const Series& d : series) {
         PlotSeries ps{d.backend + " " + d.mode, {}, true};
         const double all = d.ms.back();

@@ -8,6 +8,7 @@
 
 #include "backend.h"
 #include "backend_list.h"
+#include "bench.h"
 #include "case_loader.h"
 #include "case_parser.h"
 #include "compare.h"
@@ -195,6 +196,25 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
 
+    BenchOptions bench;
+    bench.casesDir = casesDir;
+    std::string benchBackends = "all";
+    CLI::App* benchCmd = app.add_subcommand(
+        "bench", "Run time against error: CSV files and bench.html (docs/bench.md)");
+    benchCmd->add_flag("--quick", bench.quick,
+                       "Few sizes and segment counts, one repetition (under a minute)");
+    benchCmd->add_option("--out", bench.outDir, "The folder for the CSV files and bench.html")
+        ->capture_default_str();
+    benchCmd
+        ->add_option("--backends", benchBackends,
+                     "Drivers, comma-separated, or 'all' (the reference is always measured)")
+        ->capture_default_str();
+    benchCmd->add_option("--cases", bench.casesDir, "The catalogue of study e")
+        ->capture_default_str();
+    benchCmd->add_option("--repetitions", bench.repetitions, "Timed renders per measurement")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -219,6 +239,17 @@ int main(int argc, char** argv) {
             return 2;
         }
         return probeCommand(*names, probeOut, probeTimeout, std::cout, err);
+    }
+    if (*benchCmd) {
+        Result<std::vector<std::string>> names = backendList(benchBackends, knownBackendNames());
+        if (!names) {
+            err << formatError(names.error()) << "\n";
+            return 2;
+        }
+        // The reference is measured in every study anyway; the analytic truth is the truth.
+        for (const std::string& n : *names)
+            if (n != "reference" && n != "analytic") bench.drivers.push_back(n);
+        return benchCommand(bench, std::cout, err);
     }
     Result<std::vector<std::string>> names = backendList(backends, knownBackendNames());
     if (!names) {

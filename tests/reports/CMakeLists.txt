@@ -4,6 +4,7 @@ add_executable(test_reports
     sample_report.cpp
     test_atomic_file.cpp
     test_compare_report.cpp
+    test_csv_table.cpp
     test_error_images.cpp
     test_html_page.cpp
     test_html_report.cpp
@@ -14,6 +15,7 @@ add_executable(test_reports
     test_report_files.cpp
     test_results_json.cpp
     test_run_report.cpp
+    test_svg_plot.cpp
     test_worst_pixel_box.cpp
 )
 target_link_libraries(test_reports PRIVATE

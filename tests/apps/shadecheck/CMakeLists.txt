@@ -61,3 +61,16 @@ add_test(NAME cli.backends_named_twice
                  --out "${CMAKE_CURRENT_BINARY_DIR}/backends-named-twice")
 set_tests_properties(cli.backends_named_twice PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "--backends names gl-llvmpipe twice \\(by 'all' and 'gl-llvmpipe'\\)")
+
+# bench's arithmetic, and `shadecheck bench --quick` checked for consistency (never a time).
+add_executable(test_bench_stats test_bench_stats.cpp)
+target_link_libraries(test_bench_stats PRIVATE shadecheck_harness GTest::gtest_main)
+gtest_discover_tests(test_bench_stats PROPERTIES LABELS unit)
+add_executable(test_bench_quick test_bench_quick.cpp)
+target_link_libraries(test_bench_quick PRIVATE shadecheck_harness GTest::gtest_main)
+target_compile_definitions(test_bench_quick PRIVATE
+    SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
+add_dependencies(test_bench_quick shadecheck)
+add_test(NAME bench.quick COMMAND test_bench_quick)
+set_tests_properties(bench.quick PROPERTIES LABELS bench TIMEOUT 120
+    ENVIRONMENT "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
