@@ -3,6 +3,7 @@ add_library(shadecheck_harness STATIC
     artefacts.cpp
     backend_list.cpp
     bench.cpp
+    bench_costs.cpp
     bench_driver.cpp
     bench_scenes.cpp
     bench_stages.cpp

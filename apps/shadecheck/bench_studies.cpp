@@ -44,22 +44,6 @@ std::string medianMs(const JobResult& r) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// The median time of `repetitions` calls of f (after one untimed call), in ms, and the last
-// call's result.
-template <class F>
-auto timed(int repetitions, F&& f) {
-    auto value = f();
-    std::vector<double> times;
-    for (int k = 0; k < repetitions; ++k) {
-        auto start = Clock::now();
-        value = f();
-        times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-    }
-    return std::pair{median(times), std::move(value)};
-}
-
 std::string num(double v) {
     return csvNumber(v);
 }
@@ -224,34 +208,40 @@ BenchStudy finishTessellation(const TessellationPlan& p, const BenchSettings& s,
                    {},
                    ""};
         std::vector<TimeError> points;
-        std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> bySource;
+        std::string orders;
+        struct Source {
+            std::vector<double> n1, ms, err;
+        };
+        std::map<std::string, Source> bySource;
         std::vector<std::string> sources;
         for (const std::vector<std::string>& r : st.table.rows) {
             if (r[2] != view) continue;
-            std::string source = r[0] + " " + r[1];
-            if (!bySource.count(source)) sources.push_back(source);
-            bySource[source].first.push_back(field(st.table, r, "n1"));
-            bySource[source].second.push_back(field(st.table, r, "interior_mean_lsb"));
-            points.push_back(
-                {field(st.table, r, "time_ms"), field(st.table, r, "interior_mean_lsb")});
+            std::string name = r[0] + " " + r[1];
+            if (!bySource.count(name)) sources.push_back(name);
+            Source& source = bySource[name];
+            source.n1.push_back(field(st.table, r, "n1"));
+            source.ms.push_back(field(st.table, r, "time_ms"));
+            source.err.push_back(field(st.table, r, "interior_mean_lsb"));
+            points.push_back({source.ms.back(), source.err.back()});
         }
-        std::size_t k = 0;
-        for (const std::string& source : sources) {
-            PlotSeries t{source, {}, true}, o{source, {}, true};
-            const auto& [n1, err] = bySource[source];
-            for (std::size_t i = 0; i < n1.size(); ++i, ++k) {
-                t.points.push_back({points[k].timeMs, err[i]});
-                o.points.push_back({n1[i], err[i]});
+        for (const std::string& name : sources) {
+            const Source& source = bySource[name];
+            PlotSeries t{name, {}, true}, o{name, {}, true};
+            for (std::size_t i = 0; i < source.n1.size(); ++i) {
+                t.points.push_back({source.ms[i], source.err[i]});
+                o.points.push_back({source.n1[i], source.err[i]});
             }
             time.series.push_back(t);
             order.series.push_back(o);
-            std::optional<double> slope = convergenceOrder(n1, err);
-            st.findings.push_back(
-                std::string(view) + ", " + source + ": fitted order of convergence " +
-                (slope ? formatFixed(*slope, 2) : std::string("(too few points)")) +
-                " (least-squares slope of log interior mean error against log N1; -2 is "
-                "second order; it flattens where the error reaches the 8-bit rounding)");
+            std::optional<double> slope = convergenceOrder(source.n1, source.err);
+            orders += (orders.empty() ? "" : ", ") + name + " " +
+                      (slope ? formatFixed(*slope, 2) : std::string("(too few points)"));
         }
+        st.findings.push_back(std::string("Fitted order of convergence, ") + view +
+                              " (the least-squares slope of log interior mean error against "
+                              "log N1; -2 is second order; it flattens where the error reaches "
+                              "the 8-bit rounding): " +
+                              orders);
         for (std::size_t i : paretoFront(points))
             time.marked.push_back({points[i].timeMs, points[i].errorLsb});
         st.plots.push_back(time);
@@ -328,164 +318,6 @@ BenchStudy finishSizes(const SizesPlan& p, const BenchSettings& s, const DriverJ
         }
         plot.series[seriesOf[name]].points.push_back(
             {field(st.table, r, "pixels"), field(st.table, r, "time_per_pixel_ns")});
-    }
-    st.plots.push_back(plot);
-    return st;
-}
-
-BenchStudy referenceModes(const BenchSettings& s) {
-    BenchStudy st;
-    st.id = "c_reference_modes";
-    st.title = "c. The reference's modes: time against error";
-    const int size = s.quick ? 128 : 512;
-    st.what =
-        "The reference on the lecture's torus at " + std::to_string(size) + " x " +
-        std::to_string(size) +
-        " pixels, Gouraud, in its two modes: the nominal image alone (its error: the "
-        "rounding of the exact value to 8 bits, |255 v - round(255 v)|) and the nominal image "
-        "with the band (its error column: the band's width, per pixel the widest channel's "
-        "255 (hi - lo), the latitude the band gives a driver). The median of " +
-        std::to_string(s.repetitions) + " renders each.";
-    st.findings.push_back(
-        "There is no float mode: the reference evaluates in double precision only (the band "
-        "accounts for a float32 implementation), so float against double is not measured.");
-    st.table.header = {"mode",        "n1",      "n2",    "width",   "height",
-                       "repetitions", "time_ms", "error", "max_lsb", "mean_lsb"};
-    std::vector<Level> levels = s.quick ? std::vector<Level>{{8, 4}, {32, 16}}
-                                        : std::vector<Level>{{16, 8}, {64, 32}, {256, 128}};
-    Plot plot{"Reference: time against error",
-              "time (ms)",
-              "mean error or band width (LSB)",
-              true,
-              true,
-              {{"nominal", {}, false}, {"nominal + band", {}, false}},
-              {},
-              ""};
-    for (Level l : levels) {
-        const Case c = lectureTorus(l.n1, l.n2, size, size);
-        const SceneGeometry g = buildGeometry(c);
-        double nominalMs =
-            timed(s.repetitions, [&] { return referenceNominal(c, g, PrecisionProfile{}); }).first;
-        auto [bandMs, band] =
-            timed(s.repetitions, [&] { return renderReference(c, g, PrecisionProfile{}); });
-        double roundMax = 0.0, roundSum = 0.0, widthMax = 0.0, widthSum = 0.0;
-        for (std::size_t p = 0; p < band.size(); ++p) {
-            double r = 0.0, w = 0.0;
-            for (int ch = 0; ch < 4; ++ch) {
-                double v = 255.0 * band.nominal[p * 4 + ch];
-                r = std::max(r, std::abs(v - std::round(v)));
-                w = std::max(w, 255.0 * (band.hi[p * 4 + ch] - band.lo[p * 4 + ch]));
-            }
-            roundMax = std::max(roundMax, r);
-            roundSum += r;
-            widthMax = std::max(widthMax, w);
-            widthSum += w;
-        }
-        const double n = static_cast<double>(std::max<std::size_t>(band.size(), 1));
-        auto common = [&](const char* mode) {
-            return std::vector<std::string>{mode,
-                                            std::to_string(l.n1),
-                                            std::to_string(l.n2),
-                                            std::to_string(size),
-                                            std::to_string(size),
-                                            std::to_string(s.repetitions)};
-        };
-        std::vector<std::string> a = common("nominal");
-        for (std::string v :
-             {num(nominalMs), std::string("rounding to 8 bits"), num(roundMax), num(roundSum / n)})
-            a.push_back(v);
-        std::vector<std::string> b = common("nominal + band");
-        for (std::string v :
-             {num(bandMs), std::string("band width"), num(widthMax), num(widthSum / n)})
-            b.push_back(v);
-        st.table.rows.push_back(a);
-        st.table.rows.push_back(b);
-        plot.series[0].points.push_back({nominalMs, roundSum / n});
-        plot.series[1].points.push_back({bandMs, widthSum / n});
-    }
-    st.plots.push_back(plot);
-    return st;
-}
-
-FeaturesPlan planFeatures(const BenchSettings& s, DriverJobs& jobs) {
-    FeaturesPlan p;
-    const int size = s.quick ? 128 : 512;
-    for (FeatureStep& f :
-         s.quick ? featureLadder(32, 16, size, size) : featureLadder(128, 64, size, size)) {
-        p.names.push_back(f.name);
-        p.cases.push_back(f.c);
-        p.job.push_back(jobs.add(f.c, "", s.repetitions, false));
-    }
-    return p;
-}
-
-BenchStudy finishFeatures(const FeaturesPlan& p, const BenchSettings& s, const DriverJobs& jobs) {
-    BenchStudy st;
-    st.id = "d_features";
-    st.title = "d. The cost of each feature";
-    const Case& first = p.cases.front();
-    st.what = "The lecture's torus at " + std::to_string(first.width) + " x " +
-              std::to_string(first.height) +
-              " pixels with ambient and diffuse reflection only, then adding, one after the "
-              "other, specular reflection, a spotlight, attenuation, a texture (MODULATE), Phong "
-              "shading and a normal map (which only Phong shading reads): the median of " +
-              std::to_string(s.repetitions) +
-              " renders by the reference (nominal, and with the band) and each backend (its "
-              "first path that can draw the step), and each time's ratio to the last step, "
-              "every feature on.";
-    st.table.header = {"backend", "path",        "mode",    "step_index",
-                       "step",    "repetitions", "time_ms", "ratio_to_all_features"};
-    struct Series {
-        std::string backend, path, mode;
-        std::vector<double> ms;  // by step; nan where not drawn
-    };
-    std::vector<Series> series = {{kReference, "nominal", "nominal", {}},
-                                  {kReference, "band", "nominal + band", {}}};
-    for (const Case& c : p.cases) {
-        const SceneGeometry g = buildGeometry(c);
-        series[0].ms.push_back(
-            timed(s.repetitions, [&] { return referenceNominal(c, g, PrecisionProfile{}); }).first);
-        series[1].ms.push_back(
-            timed(s.repetitions, [&] { return renderReference(c, g, PrecisionProfile{}); }).first);
-    }
-    for (const DriverRun& run : jobs.runs) {
-        if (!run.info) continue;
-        Series d{run.backend, "", "render", {}};
-        for (std::size_t i = 0; i < p.cases.size(); ++i) {
-            const JobResult& r = run.results[p.job[i]];
-            d.ms.push_back(r.drawn ? median(r.timesMs) : std::nan(""));
-            if (r.drawn)
-                d.path +=
-                    (d.path.find(r.path) == std::string::npos ? (d.path.empty() ? "" : "+") + r.path
-                                                              : "");
-            if (!r.drawn) st.findings.push_back(run.backend + " " + p.names[i] + ": " + r.failure);
-        }
-        series.push_back(d);
-    }
-    Plot plot{"Render time per feature step (1: ambient + diffuse ... " +
-                  std::to_string(p.cases.size()) + ": every feature)",
-              "step",
-              "time (ms)",
-              false,
-              true,
-              {},
-              {},
-              ""};
-    for (const Series& d : series) {
-        PlotSeries ps{d.backend + " " + d.mode, {}, true};
-        const double all = d.ms.back();
-        for (std::size_t i = 0; i < d.ms.size(); ++i) {
-            if (std::isnan(d.ms[i])) continue;
-            st.table.rows.push_back({d.backend, d.path, d.mode, std::to_string(i + 1), p.names[i],
-                                     std::to_string(s.repetitions), num(d.ms[i]),
-                                     std::isnan(all) ? "" : num(d.ms[i] / all)});
-            ps.points.push_back({static_cast<double>(i + 1), d.ms[i]});
-        }
-        plot.series.push_back(ps);
-        if (!std::isnan(all))
-            st.findings.push_back(d.backend + " " + d.mode + ": ambient + diffuse costs " +
-                                  formatFixed(100.0 * d.ms.front() / all, 1) +
-                                  "% of every feature on");
     }
     st.plots.push_back(plot);
     return st;
