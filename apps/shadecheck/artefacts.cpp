@@ -83,10 +83,10 @@ InterpolationArtefacts interpolationArtefacts(ImageStore& store, double heatmapL
     a.gouraudPhong = compare(store, heatmapLsb, caseId, name + "-gouraud-vs-phong", g, p);
     if (truth) {
         a.truthImage = truthPath;
-        a.gouraudTruth =
-            compare(store, heatmapLsb, caseId, name + "-gouraud-vs-truth", g, *truth, regions);
-        a.phongTruth =
-            compare(store, heatmapLsb, caseId, name + "-phong-vs-truth", p, *truth, regions);
+        a.gouraudTruth = compare(store, heatmapLsb, caseId, name + "-gouraud-vs-truth", g, *truth,
+                                 regions, &a.gouraudTruthRegions);
+        a.phongTruth = compare(store, heatmapLsb, caseId, name + "-phong-vs-truth", p, *truth,
+                               regions, &a.phongTruthRegions);
     }
     a.highlightEnergyLost = highlightEnergyLost(g, p);
     return a;

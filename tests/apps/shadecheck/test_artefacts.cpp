@@ -49,6 +49,41 @@ TEST(HighlightEnergy, IsThePositivePartOfPhongMinusGouraudRelativeToPhong) {
     EXPECT_EQ(highlightEnergyLost(grey(4, 1, 10), grey(4, 1, 0)), 0.0);  // black Phong
 }
 
+TEST(Artefacts, GivenTheRegionsEachDifferenceFromTheTruthIsSplitIntoSilhouetteAndInterior) {
+    // Four pixels: interior, interior, silhouette, background. Gouraud is 4 and 1 LSB off in
+    // the interior and 255 off on the silhouette; Phong matches the truth in the interior.
+    fs::path dir = fs::temp_directory_path() / "shadecheck-artefacts-regions";
+    fs::remove_all(dir);
+    std::ostringstream err;
+    ImageStore store(dir.string(), err);
+    Image truth = grey(4, 1, 100), gouraud = grey(4, 1, 100), phong = grey(4, 1, 100);
+    for (int c = 0; c < 3; ++c) {
+        gouraud.rgba[c] = 104;
+        gouraud.rgba[4 + c] = 99;
+        gouraud.rgba[8 + c] = phong.rgba[8 + c] = 0;
+        truth.rgba[8 + c] = 255;
+    }
+    CoverageRegions regions{
+        4, 1, {Region::interior, Region::interior, Region::silhouette, Region::background}};
+    SourceVariants drawn{"reference", {gouraud, "g.png", ""}, {phong, "p.png", ""}};
+    InterpolationArtefacts a =
+        interpolationArtefacts(store, 16.0, "c", drawn, &truth, "t.png", &regions);
+    ASSERT_TRUE(a.gouraudTruthRegions);
+    ASSERT_TRUE(a.phongTruthRegions);
+    EXPECT_EQ(a.gouraudTruth.maxLsb, 255.0);  // the whole image's max is the silhouette's
+    EXPECT_EQ(a.gouraudTruthRegions->interior.pixels, 2u);
+    EXPECT_EQ(a.gouraudTruthRegions->interior.maxLsb, 4.0);
+    EXPECT_EQ(a.gouraudTruthRegions->interior.meanLsb, 2.5);
+    EXPECT_EQ(a.gouraudTruthRegions->interior.fractionOver1Lsb, 0.5);  // 4 is, 1 is not
+    EXPECT_EQ(a.gouraudTruthRegions->silhouette.maxLsb, 255.0);
+    EXPECT_EQ(a.gouraudTruthRegions->backgroundPixels, 1u);
+    EXPECT_EQ(a.phongTruthRegions->interior.maxLsb, 0.0);
+    // Without regions nothing is split.
+    EXPECT_FALSE(
+        interpolationArtefacts(store, 16.0, "c", drawn, &truth, "t.png").gouraudTruthRegions);
+    fs::remove_all(dir);
+}
+
 std::string readFile(const fs::path& p) {
     std::ifstream in(p);
     std::stringstream s;
