@@ -38,6 +38,7 @@ BenchStudy referenceModes(const BenchSettings& s) {
         "with the band (its error column: the band's width, per pixel the widest channel's "
         "255 (hi - lo), the latitude the band gives a driver). The median of " +
         std::to_string(s.repetitions) + " renders each.";
+    st.findings.push_back(referenceNominalNote());
     st.findings.push_back(
         "There is no float mode: the reference evaluates in double precision only (the band "
         "accounts for a float32 implementation), so float against double is not measured.");
@@ -125,6 +126,7 @@ BenchStudy finishFeatures(const FeaturesPlan& p, const BenchSettings& s, const D
               " renders by the reference (nominal, and with the band) and each backend (its "
               "first path that can draw the step), and each time's ratio to the last step, "
               "every feature on.";
+    st.findings.push_back(referenceNominalNote());
     st.table.header = {"backend", "path",        "mode",    "step_index",
                        "step",    "repetitions", "time_ms", "ratio_to_all_features"};
     struct Series {

@@ -23,6 +23,12 @@ Image referenceNominal(const Case& c, const SceneGeometry& geometry,
     return renderReference(c, geometry, precision).nominalImage();
 }
 
+std::string referenceNominalNote() {
+    return "The reference's \"nominal\" is renderReference(...).nominalImage() for now: the "
+           "same work as \"nominal + band\" (no nominal-only path exists yet), so the two "
+           "differ only by noise.";
+}
+
 std::size_t DriverJobs::add(const Case& c, const std::string& path, int repetitions, bool keepImage,
                             bool warmUp) {
     cases_.push_back(c);
@@ -123,7 +129,9 @@ BenchStudy finishTessellation(const TessellationPlan& p, const BenchSettings& s,
         "cast at the pixel centers, lit per pixel), split into the interior (both the "
         "tessellated and the exact surface surely cover the pixel: shading) and the silhouette "
         "(they cover it differently, or the tessellated outline passes within the snapping "
-        "distance of its center: geometry). fraction_over_1_lsb: of the region's pixels.";
+        "distance of its center: geometry). fraction_over_1_lsb: of the region's pixels. At coarse "
+        "segment counts the interior error includes geometry too: both surfaces cover the "
+        "pixel, but at different points.";
     st.table.header = {"backend",
                        "path",
                        "view",
@@ -274,6 +282,7 @@ BenchStudy finishSizes(const SizesPlan& p, const BenchSettings& s, const DriverJ
               " render() calls per backend (its first path that can draw it), and the "
               "reference's nominal image alone and with its band (renderReference at the spec's "
               "minimum precision), per pixel.";
+    st.findings.push_back(referenceNominalNote());
     st.table.header = {"backend",     "path",    "mode",
                        "width",       "height",  "pixels",
                        "repetitions", "time_ms", "time_per_pixel_ns"};

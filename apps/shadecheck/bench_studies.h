@@ -29,6 +29,8 @@ struct BenchSettings {
 // The one place bench asks for it, so that a faster nominal path replaces it here.
 Image referenceNominal(const Case& c, const SceneGeometry& geometry,
                        const PrecisionProfile& precision);
+// What referenceNominal computes, for the page (changes with it).
+std::string referenceNominalNote();
 
 // The renders the studies ask of every driver, and, once drawn, what each driver gave.
 class DriverJobs {

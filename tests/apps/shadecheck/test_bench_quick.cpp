@@ -196,7 +196,7 @@ TEST_F(BenchQuick, ThePageNamesEveryStudyAndDrawsItsPlotsWithoutScript) {
     }
     EXPECT_NE(page.find("<svg"), std::string::npos);
     EXPECT_NE(page.find("Pareto front"), std::string::npos);
-    EXPECT_NE(page.find("fitted order of convergence"), std::string::npos);
+    EXPECT_NE(page.find("Fitted order of convergence"), std::string::npos);
     EXPECT_NE(page.find("no float mode"), std::string::npos);
     EXPECT_EQ(page.find("<script"), std::string::npos);
 }
