@@ -296,18 +296,28 @@ BenchStudy finishSizes(const SizesPlan& p, const BenchSettings& s, const DriverJ
     for (std::size_t i = 0; i < p.cases.size(); ++i) {
         const Case& c = p.cases[i];
         const SceneGeometry g = buildGeometry(c);
-        row(kReference, "nominal", "nominal", c,
-            timed(s.repetitions, [&] { return referenceNominal(c, g, PrecisionProfile{}); }).first);
-        row(kReference, "band", "nominal + band", c,
-            timed(s.repetitions, [&] { return renderReference(c, g, PrecisionProfile{}); }).first);
+        const double nominalMs =
+            timed(s.repetitions, [&] { return referenceNominal(c, g, PrecisionProfile{}); }).first;
+        const double bandMs =
+            timed(s.repetitions, [&] { return renderReference(c, g, PrecisionProfile{}); }).first;
+        row(kReference, "nominal", "nominal", c, nominalMs);
+        row(kReference, "band", "nominal + band", c, bandMs);
         for (const DriverRun& run : jobs.runs) {
             if (!run.info) continue;
             const JobResult& r = run.results[p.job[i]];
-            if (r.drawn)
-                row(run.backend, r.path, "render", c, median(r.timesMs));
-            else
+            if (!r.drawn) {
                 st.findings.push_back(run.backend + " " + std::to_string(c.width) +
                                       ": not drawn: " + r.failure);
+                continue;
+            }
+            const double ms = median(r.timesMs);
+            row(run.backend, r.path, "render", c, ms);
+            // The targets compare the reference with llvmpipe, side by side.
+            if (run.backend == "gl-llvmpipe" && ms > 0.0)
+                st.findings.push_back(
+                    std::to_string(c.width) + " x " + std::to_string(c.height) +
+                    ": the reference's nominal takes " + formatFixed(nominalMs / ms, 2) +
+                    " x gl-llvmpipe's time, nominal + band " + formatFixed(bandMs / ms, 2) + " x");
         }
     }
     Plot plot{"Time per pixel against image size",

@@ -3,6 +3,7 @@
 // finite, errors lie in [0, 255] and fractions in [0, 1], each study-a row's pixels add up
 // to the image, and the page names every study and draws its plots. Never a time.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
