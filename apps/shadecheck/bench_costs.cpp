@@ -130,11 +130,15 @@ BenchStudy finishFeatures(const FeaturesPlan& p, const BenchSettings& s, const D
     st.table.header = {"backend", "path",        "mode",    "step_index",
                        "step",    "repetitions", "time_ms", "ratio_to_all_features"};
     struct Series {
-        std::string backend, path, mode;
+        std::string backend;
+        std::vector<std::string> paths;  // by step: the path that drew it
+        std::string mode;
         std::vector<double> ms;  // by step; nan where not drawn
     };
-    std::vector<Series> series = {{kReference, "nominal", "nominal", {}},
-                                  {kReference, "band", "nominal + band", {}}};
+    const std::size_t steps = p.cases.size();
+    std::vector<Series> series = {
+        {kReference, std::vector<std::string>(steps, "nominal"), "nominal", {}},
+        {kReference, std::vector<std::string>(steps, "band"), "nominal + band", {}}};
     for (const Case& c : p.cases) {
         const SceneGeometry g = buildGeometry(c);
         series[0].ms.push_back(
@@ -144,14 +148,11 @@ BenchStudy finishFeatures(const FeaturesPlan& p, const BenchSettings& s, const D
     }
     for (const DriverRun& run : jobs.runs) {
         if (!run.info) continue;
-        Series d{run.backend, "", "render", {}};
+        Series d{run.backend, {}, "render", {}};
         for (std::size_t i = 0; i < p.cases.size(); ++i) {
             const JobResult& r = run.results[p.job[i]];
             d.ms.push_back(r.drawn ? median(r.timesMs) : std::nan(""));
-            if (r.drawn)
-                d.path +=
-                    (d.path.find(r.path) == std::string::npos ? (d.path.empty() ? "" : "+") + r.path
-                                                              : "");
+            d.paths.push_back(r.path);
             if (!r.drawn) st.findings.push_back(run.backend + " " + p.names[i] + ": " + r.failure);
         }
         series.push_back(d);
@@ -170,8 +171,8 @@ BenchStudy finishFeatures(const FeaturesPlan& p, const BenchSettings& s, const D
         const double all = d.ms.back();
         for (std::size_t i = 0; i < d.ms.size(); ++i) {
             if (std::isnan(d.ms[i])) continue;
-            st.table.rows.push_back({d.backend, d.path, d.mode, std::to_string(i + 1), p.names[i],
-                                     std::to_string(s.repetitions), num(d.ms[i]),
+            st.table.rows.push_back({d.backend, d.paths[i], d.mode, std::to_string(i + 1),
+                                     p.names[i], std::to_string(s.repetitions), num(d.ms[i]),
                                      std::isnan(all) ? "" : num(d.ms[i] / all)});
             ps.points.push_back({static_cast<double>(i + 1), d.ms[i]});
         }
