@@ -17,11 +17,19 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 add_library(shadecheck_harness STATIC
     artefacts.cpp
     backend_list.cpp
+    bench.cpp
+    bench_costs.cpp
+    bench_driver.cpp
+    bench_scenes.cpp
+    bench_stages.cpp
+    bench_stats.cpp
+    bench_studies.cpp
     baseline.cpp
     cache_entry.cpp
     case_run.cpp
     content_hash.cpp
     compare.cpp
+    coverage_regions.cpp
     driver_pairs.cpp
     explain.cpp
     image_store.cpp

@@ -5,6 +5,7 @@
 
 #include "analytic.h"
 #include "artefacts.h"
+#include "coverage_regions.h"
 #include "error_images.h"
 #include "judge.h"
 #include "parallel.h"
@@ -100,12 +101,17 @@ class CaseRunner {
                     cx_.images.png(pc_.c.id, std::string("reference-") + variantName(v), *d.image);
                 return d;
             }));
-        if (plan_.analyticTruth)
+        if (plan_.analyticTruth) {
             truth_ = std::async(std::launch::async, [this] {
                          Image truth = cx_.cache.analyticTruth(pc_);
                          std::string path = cx_.images.png(pc_.c.id, "analytic", truth);
                          return std::pair{std::move(truth), std::move(path)};
                      }).share();
+            // The silhouette and the interior, for the artefact views' errors from the truth.
+            if (!plan_.variants.empty())
+                regions_ =
+                    std::async(std::launch::async, [this] { return caseRegions(pc_.c); }).share();
+        }
     }
 
     std::string truthPath() { return truth_.valid() ? truth_.get().second : ""; }
@@ -235,18 +241,19 @@ class CaseRunner {
     // and the driver pairs (in the rows' order).
     void views(CaseOutcome& out) {
         const Image* truth = truth_.valid() ? &truth_.get().first : nullptr;
+        const CoverageRegions* regions = regions_.valid() ? &regions_.get() : nullptr;
         const std::string& id = pc_.c.id;
         if (referenceVariants_.size() == 2) {
             SourceVariants reference{"reference", referenceVariants_[0].get(),
                                      referenceVariants_[1].get()};
             out.artefacts.push_back(interpolationArtefacts(cx_.images, cx_.scales.heatmapLsb, id,
-                                                           reference, truth, truthPath()));
+                                                           reference, truth, truthPath(), regions));
             for (std::size_t i = 0; i + 1 < plan_.views.size(); i += 2) {
                 const PlannedView& v = plan_.views[i];
                 SourceVariants drawn{sourceOf(cx_.backends[v.backend].name, v.path),
                                      std::move(views_[i]), std::move(views_[i + 1])};
-                out.artefacts.push_back(interpolationArtefacts(cx_.images, cx_.scales.heatmapLsb,
-                                                               id, drawn, truth, truthPath()));
+                out.artefacts.push_back(interpolationArtefacts(
+                    cx_.images, cx_.scales.heatmapLsb, id, drawn, truth, truthPath(), regions));
             }
         }
         std::vector<JudgedImage> images;
@@ -262,6 +269,7 @@ class CaseRunner {
     std::shared_future<std::string> referencePath_;
     std::vector<std::future<VariantDrawing>> referenceVariants_;  // by plan.variants
     std::shared_future<std::pair<Image, std::string>> truth_;
+    std::shared_future<CoverageRegions> regions_;     // with the truth, for the artefact views
     std::vector<DrawnRow> drawn_;                     // by plan row
     std::vector<std::optional<JudgedImage>> judged_;  // by plan row, for the driver pairs
     std::vector<VariantDrawing> views_;               // by plan view

@@ -1,4 +1,4 @@
-add_executable(test_harness test_artefacts.cpp test_run.cpp test_worker.cpp test_baseline.cpp
+add_executable(test_harness test_artefacts.cpp test_coverage_regions.cpp test_run.cpp test_worker.cpp test_baseline.cpp
                             test_provoking_vertex.cpp test_driver_pairs.cpp test_explain.cpp
                             test_compare.cpp test_merge.cpp test_progress.cpp
                             test_worker_profile.cpp test_probe.cpp test_plan.cpp
@@ -89,3 +89,16 @@ add_test(NAME cli.run_cache_options
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/cache-options
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cache_options.cmake)
 set_tests_properties(cli.run_cache_options PROPERTIES LABELS unit TIMEOUT 120)
+
+# bench's arithmetic, and `shadecheck bench --quick` checked for consistency (never a time).
+add_executable(test_bench_stats test_bench_stats.cpp)
+target_link_libraries(test_bench_stats PRIVATE shadecheck_harness GTest::gtest_main)
+gtest_discover_tests(test_bench_stats PROPERTIES LABELS unit)
+add_executable(test_bench_quick test_bench_quick.cpp)
+target_link_libraries(test_bench_quick PRIVATE shadecheck_harness GTest::gtest_main)
+target_compile_definitions(test_bench_quick PRIVATE
+    SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
+add_dependencies(test_bench_quick shadecheck)
+add_test(NAME bench.quick COMMAND test_bench_quick)
+set_tests_properties(bench.quick PROPERTIES LABELS bench TIMEOUT 120
+    ENVIRONMENT "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
