@@ -37,8 +37,9 @@ if(NOT output MATCHES ": ${n} hits, 0 misses")
     message(FATAL_ERROR "the second run was not served from the cache:\n${output}")
 endif()
 
-run_case(explicit --cache "${SCRATCH}/explicit")
-count_entries(m "${SCRATCH}/explicit")
+# The cache beside the run folder, not in it: a run replaces its folder whole when done.
+run_case(explicit --cache "${SCRATCH}/explicit-cache")
+count_entries(m "${SCRATCH}/explicit-cache")
 if(NOT m EQUAL n)
     message(FATAL_ERROR "--cache DIR holds ${m} entries, not ${n}")
 endif()
