@@ -1,10 +1,14 @@
 #include "probe.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <ostream>
+#include <thread>
 
 #include "number_format.h"
+#include "parallel.h"
 #include "report_files.h"
 
 namespace shadecheck {
@@ -29,22 +33,30 @@ const char* failureStatus(RenderReply::Kind kind) {
 }  // namespace
 
 ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSeconds,
-                   const BackendFactory& makeBackend, StopActions* stop) {
+                   const BackendFactory& makeBackend, StopActions* stop, std::size_t jobs) {
     const std::vector<Probe> probes = probeCatalogue();
     // Tessellated before the fork: the worker shares them.
     std::vector<PreparedCase> cases;
     for (const Probe& p : probes) cases.push_back({p.c, buildGeometry(p.c)});
 
-    ProbeRun run;
-    for (const std::string& name : backends) {
+    // Each backend in a worker of its own, up to `jobs` at once; the rows in the backends'
+    // order.
+    struct Part {
+        std::optional<BackendInfo> info;
+        std::string skipped;  // why the backend could not start
+        std::vector<ProbeRow> rows;
+    };
+    std::vector<Part> parts(backends.size());
+    forEachParallel(backends.size(), jobs, [&](std::size_t b) {
+        Part& part = parts[b];
         Result<std::unique_ptr<BackendWorker>> worker =
-            BackendWorker::start(name, makeBackend, cases, kStartTimeoutSeconds, stop);
+            BackendWorker::start(backends[b], makeBackend, cases, kStartTimeoutSeconds, stop);
         if (!worker) {
-            run.skipped.emplace_back(name, formatError(worker.error()));
-            continue;
+            part.skipped = formatError(worker.error());
+            return;
         }
         const BackendInfo info = (*worker)->info();
-        run.backends.push_back(info);
+        part.info = info;
         for (const std::string& path : info.paths)
             for (std::size_t i = 0; i < probes.size(); ++i) {
                 const Probe& p = probes[i];
@@ -62,8 +74,18 @@ ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSecon
                     row.status = "measured";
                     row.figure = *f;
                 }
-                run.rows.push_back(row);
+                part.rows.push_back(row);
             }
+    });
+    ProbeRun run;
+    for (std::size_t b = 0; b < backends.size(); ++b) {
+        Part& part = parts[b];
+        if (!part.info) {
+            run.skipped.emplace_back(backends[b], part.skipped);
+            continue;
+        }
+        run.backends.push_back(*part.info);
+        run.rows.insert(run.rows.end(), part.rows.begin(), part.rows.end());
     }
     return run;
 }
@@ -72,7 +94,8 @@ int probeCommand(const std::vector<std::string>& backends, const std::string& ou
                  double timeoutSeconds, std::ostream& out, std::ostream& err) {
     StopActions stop;  // SIGINT and SIGTERM kill the workers (stop_signals.h)
     SignalStop signals(stop);
-    const ProbeRun run = runProbes(backends, timeoutSeconds, createBackend, &stop);
+    const ProbeRun run = runProbes(backends, timeoutSeconds, createBackend, &stop,
+                                   std::max(1u, std::thread::hardware_concurrency()));
     for (const auto& [name, reason] : run.skipped) out << name << ": skipped: " << reason << "\n";
     for (const ProbeRow& r : run.rows) {
         out << r.backend << " " << r.path << " " << r.probe << ": ";

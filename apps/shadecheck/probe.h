@@ -12,11 +12,12 @@
 
 namespace shadecheck {
 
-// Runs every probe on every path of each backend, one backend after another (probes are
-// small). A backend that cannot start is in `skipped` with its reason. `stop` as for
-// BackendWorker::start.
+// Runs every probe on every path of each backend, each backend in a worker of its own, up to
+// `jobs` backends at once; the rows in the backends' order. A backend that cannot start is
+// in `skipped` with its reason. `stop` as for BackendWorker::start.
 ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSeconds,
-                   const BackendFactory& makeBackend = createBackend, StopActions* stop = nullptr);
+                   const BackendFactory& makeBackend = createBackend, StopActions* stop = nullptr,
+                   std::size_t jobs = 1);
 
 // The subcommand: runs the probes, writes DIR/probe.json and DIR/probe.html (each whole or
 // not at all), prints a line per backend and path. Exit 0 when every measured figure is

@@ -219,7 +219,7 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
     backends = {};  // the workers stop
     // The probes, when the run is whole: small, one worker per backend after the cases.
     if (o.filter.empty() && o.fraction == 1)
-        report.probes = runProbes(o.backends, o.timeoutSeconds, o.makeBackend, &stop);
+        report.probes = runProbes(o.backends, o.timeoutSeconds, o.makeBackend, &stop, o.jobs);
     Result<void> written =
         (*folder)->write([&](const std::string& dir) { return writeRunFiles(dir, report); });
     if (written) written = (*folder)->commit();

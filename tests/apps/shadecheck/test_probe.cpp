@@ -95,6 +95,27 @@ TEST(ProbeRun, TheReferenceFiltersAsTheProbesExactFilterDoes) {
         }
 }
 
+TEST(ProbeRun, BackendsProbedAtOnceKeepTheirOrder) {
+    // Two backends in workers at the same time: the rows and backends come out in the order
+    // given, the same as one after the other, and a backend that cannot start is skipped.
+    const std::vector<std::string> names = {"no-such-backend", "reference", "float-test"};
+    const ProbeRun together = runProbes(names, 30.0, makeBackend, nullptr, 3);
+    const ProbeRun inTurn = runProbes(names, 30.0, makeBackend, nullptr, 1);
+    ASSERT_EQ(together.backends.size(), 2u);
+    EXPECT_EQ(together.backends[0].name, "reference");
+    EXPECT_EQ(together.backends[1].name, "float-test");
+    ASSERT_EQ(together.skipped.size(), 1u);
+    EXPECT_EQ(together.skipped[0].first, "no-such-backend");
+    ASSERT_EQ(together.rows.size(), inTurn.rows.size());
+    for (std::size_t i = 0; i < together.rows.size(); ++i) {
+        EXPECT_EQ(together.rows[i].backend, inTurn.rows[i].backend) << i;
+        EXPECT_EQ(together.rows[i].probe, inTurn.rows[i].probe) << i;
+        EXPECT_EQ(together.rows[i].status, inTurn.rows[i].status) << i;
+    }
+    EXPECT_EQ(together.rows.front().backend, "reference");
+    EXPECT_EQ(together.rows.back().backend, "float-test");
+}
+
 TEST(ProbeRun, ACrashIsARowAndTheOtherProbesStillRun) {
     ProbeRun run = runProbes({"float-test", "no-such-backend"}, 30.0, makeBackend);
     ASSERT_EQ(run.skipped.size(), 1u);
