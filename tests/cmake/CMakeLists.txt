@@ -12,3 +12,11 @@ add_test(NAME build.source_hash
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/source-hash
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_source_hash.cmake)
 set_tests_properties(build.source_hash PROPERTIES LABELS unit TIMEOUT 60)
+
+# docs/ci.md: the sharded run and its merge through scripts/ci-shard.sh, as a CI job runs it.
+add_test(NAME ci.shards
+         COMMAND "${CMAKE_COMMAND}" -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DSHADECHECK=$<TARGET_FILE:shadecheck>
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/ci-shards
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_ci_shards.cmake)
+set_tests_properties(ci.shards PROPERTIES LABELS "unit;gl" TIMEOUT 180)
