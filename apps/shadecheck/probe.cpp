@@ -10,6 +10,7 @@
 #include "number_format.h"
 #include "parallel.h"
 #include "report_files.h"
+#include "terminal_text.h"
 
 namespace shadecheck {
 
@@ -91,7 +92,10 @@ ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSecon
 }
 
 int probeCommand(const std::vector<std::string>& backends, const std::string& outDir,
-                 double timeoutSeconds, std::ostream& out, std::ostream& err) {
+                 double timeoutSeconds, std::ostream& terminal, std::ostream& err) {
+    // Backend names, driver messages and reasons reach the terminal escaped (terminal_text.h).
+    TerminalSafeBuffer safe(*terminal.rdbuf());
+    std::ostream out(&safe);
     StopActions stop;  // SIGINT and SIGTERM kill the workers (stop_signals.h)
     SignalStop signals(stop);
     const ProbeRun run = runProbes(backends, timeoutSeconds, createBackend, &stop,

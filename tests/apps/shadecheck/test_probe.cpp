@@ -135,6 +135,19 @@ TEST(ProbeRun, ACrashIsARowAndTheOtherProbesStillRun) {
     EXPECT_FALSE(probesCovered(run));
 }
 
+TEST(ProbeCommand, PrintsControlCharactersEscaped) {
+    // A backend name with an escape sequence (ESC [ 2 J clears a terminal) is printed as
+    // \x1b, in its skip line, like every other line of the command (issue 14, finding 16).
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "shadecheck-probe-escaped";
+    fs::remove_all(dir);
+    std::ostringstream out, err;
+    probeCommand({"no-such\x1b[2J"}, dir.string(), 30.0, out, err);
+    EXPECT_EQ(out.str().find('\x1b'), std::string::npos) << out.str();
+    EXPECT_NE(out.str().find("no-such\\x1b[2J: skipped"), std::string::npos) << out.str();
+    fs::remove_all(dir);
+}
+
 TEST(ProbeCommand, WritesProbeJsonAndHtmlAndExitsOneWhenAFigureIsNotCovered) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / "shadecheck-probe-command";
