@@ -13,6 +13,7 @@
 #include "case_parser.h"
 #include "case_run.h"
 #include "image_store.h"
+#include "output_folder.h"
 #include "parallel.h"
 #include "plan.h"
 #include "probe.h"
@@ -164,6 +165,14 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
     Result<std::vector<PreparedCase>> cases = loadCases(o, err, report.caseErrors);
     if (!cases) {
         err << formatError(cases.error()) << "\n";
+        return 2;
+    }
+    // The cache apart from --out: the run replaces its folder whole when it is complete, and
+    // would take a cache inside it along.
+    if (!o.cacheDir.empty() && !checkOutputApart(o.outDir, {o.cacheDir})) {
+        err << "--cache " << o.cacheDir << " and --out " << o.outDir
+            << " overlap: a run replaces its folder whole when it is done; keep the cache "
+               "apart (nothing was written)\n";
         return 2;
     }
     // Written into a temporary folder that replaces --out when the run is complete.

@@ -43,3 +43,13 @@ count_entries(m "${SCRATCH}/explicit-cache")
 if(NOT m EQUAL n)
     message(FATAL_ERROR "--cache DIR holds ${m} entries, not ${n}")
 endif()
+
+# A cache inside the run folder would go with the old run: the run refuses it, writing nothing.
+execute_process(
+    COMMAND "${SHADECHECK}" run --cases "${CASES}" --filter "^state\\.env_replace$"
+            --backends reference --out "${SCRATCH}/holds-cache" --cache "${SCRATCH}/holds-cache/c"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE output)
+if(NOT rc EQUAL 2 OR NOT output MATCHES "overlap: a run replaces its folder whole"
+   OR EXISTS "${SCRATCH}/holds-cache")
+    message(FATAL_ERROR "a cache inside --out was not refused (exit ${rc}):\n${output}")
+endif()
