@@ -12,7 +12,9 @@
 namespace shadecheck {
 
 // Triangles of all objects together: the reference keeps about 0.5 KB per triangle and per
-// vertex, so 2^20 triangles stay under 1 GB with every driver's copy.
+// vertex in each render. Measured at this limit (a 1024 x 512 torus at 256^2 pixels): its
+// nominal image alone peaks at 1.0 GB, a run of it on one driver at 2.4 GB (the band, both
+// views and the coverage regions are drawn at once).
 inline constexpr std::size_t kMaxTriangles = std::size_t{1} << 20;
 // Pixels of the image: the band keeps about 100 bytes per pixel (nominal, lower and upper
 // bound, depth, the deciding fragment), 2048^2 about 420 MB.

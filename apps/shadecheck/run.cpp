@@ -42,8 +42,9 @@ Result<Baseline> loadBaseline(const RunOptions& o) {
     return Baseline::load(o.baselineFile);
 }
 
-// The cases --filter and --fraction select, parsed, their textures loaded and their
-// geometry built; a file that cannot be read goes to `caseErrors` (by path) and the others
+// The cases --filter and --fraction select, parsed and their textures loaded (each case's
+// geometry is built when it runs, and freed after, so memory does not grow with the
+// catalogue); a file that cannot be read goes to `caseErrors` (by path) and the others
 // load. An error only for a folder that cannot be listed or a bad --filter.
 Result<std::vector<PreparedCase>> loadCases(const RunOptions& o, std::ostream& err,
                                             std::vector<CaseError>& caseErrors) {
@@ -62,8 +63,7 @@ Result<std::vector<PreparedCase>> loadCases(const RunOptions& o, std::ostream& e
             caseErrors.push_back(c.error());
             continue;
         }
-        SceneGeometry g = buildGeometry(*c);
-        cases.push_back({std::move(*c), std::move(g)});
+        cases.push_back({std::move(*c), {}});  // the geometry is built when the case runs
     }
     // By path, as `merge` orders them too.
     std::stable_sort(
@@ -205,7 +205,10 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
     for (const CasePlan& plan : plans) {
         progress.caseStarted((*cases)[plan.caseIndex].c.id);
         out.flush();  // a worker that restarts forks: its child must not inherit output
+        PreparedCase& pc = (*cases)[plan.caseIndex];
+        pc.geometry = buildGeometry(pc.c);
         CaseOutcome outcome = runCase(plan, context);
+        pc.geometry = {};
         for (CaseResult& r : outcome.rows) {
             progress.result(r);
             if (o.ctestMeasurements && isUnexpected(r.status))

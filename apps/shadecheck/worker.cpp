@@ -117,6 +117,8 @@ std::string describeAsJson(const Backend& backend) {
         _exit(0);
     }
     if (!sendMessage(fd, MessageKind::ready, describeAsJson(**backend))) _exit(0);
+    SceneGeometry built;  // the geometry of case `builtFor`, where the parent did not build it
+    std::size_t builtFor = cases.size();
     for (;;) {
         Request request;
         bool timedOut = false;
@@ -127,6 +129,11 @@ std::string describeAsJson(const Backend& backend) {
         std::string path(request.pathLength, '\0');
         if (!readAll(fd, path.data(), path.size(), never, timedOut)) _exit(0);
         const PreparedCase& pc = cases[request.index];
+        if (pc.geometry.draws.empty() && builtFor != request.index) {
+            built = buildGeometry(pc.c);
+            builtFor = request.index;
+        }
+        const SceneGeometry& geometry = pc.geometry.draws.empty() ? built : pc.geometry;
         const auto variant = static_cast<Variant>(request.variant);
         // A copy only for another variant: the case as written is drawn as it is.
         const Case variantCase =
@@ -143,13 +150,13 @@ std::string describeAsJson(const Backend& backend) {
         };
         bool sent = false;
         if (request.asFloat != 0) {
-            Result<FloatReadback> image = (*backend)->renderFloat(drawn, pc.geometry, path);
+            Result<FloatReadback> image = (*backend)->renderFloat(drawn, geometry, path);
             double ms = elapsedMs();
             sent = image ? sendFloatImage(fd, *image, ms)
                          : sendMessage(fd, MessageKind::error, formatError(image.error()), nullptr,
                                        ms);
         } else {
-            Result<Image> image = (*backend)->render(drawn, pc.geometry, path);
+            Result<Image> image = (*backend)->render(drawn, geometry, path);
             double ms = elapsedMs();
             sent = image ? sendMessage(fd, MessageKind::image, "", &*image, ms)
                          : sendMessage(fd, MessageKind::error, formatError(image.error()), nullptr,

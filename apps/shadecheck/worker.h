@@ -15,7 +15,9 @@
 
 namespace shadecheck {
 
-// What the parent and the child share: the cases, parsed and tessellated before the fork.
+// What the parent and the child share: the cases, parsed before the fork. `geometry` is
+// buildGeometry(c), or empty (no draws) where it is built only when the case is drawn:
+// the child then builds it itself, the same floats, once for the requests of a case.
 struct PreparedCase {
     Case c;
     SceneGeometry geometry;
