@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <optional>
-#include <tuple>
 
 #include "depth_order.h"
 #include "edges.h"
