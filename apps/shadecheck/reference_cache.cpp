@@ -130,9 +130,11 @@ std::string ReferenceCache::summary() const {
            std::to_string(misses_) + " misses";
 }
 
-template <typename Product, typename Compute, typename Decode>
-Product ReferenceCache::fetch(const std::optional<Digest>& key, Compute compute, Decode decode) {
-    if (!on() || !key) return compute();
+template <typename Product, typename Key, typename Compute, typename Decode>
+Product ReferenceCache::fetch(Key keyOf, Compute compute, Decode decode) {
+    if (!on()) return compute();  // no key: the case file is not read nor its texels hashed
+    const std::optional<Digest> key = keyOf();
+    if (!key) return compute();
     const fs::path path = entryPath(*key);
     if (std::optional<std::string> entry = readFile(path, limitBytes_))
         if (std::optional<Product> product = decode(*entry, *key)) {
@@ -190,20 +192,23 @@ void ReferenceCache::prune() {
 
 BandImage ReferenceCache::band(const PreparedCase& pc, const PrecisionProfile& profile) {
     return fetch<BandImage>(
-        cacheKey(version_, pc, CacheProduct::band, profile, Variant::asWritten),
+        [&] { return cacheKey(version_, pc, CacheProduct::band, profile, Variant::asWritten); },
         [&] { return renderPerturbedReference(pc.c, pc.geometry, profile); }, decodeBandEntry);
 }
 
 Image ReferenceCache::variantImage(const PreparedCase& pc, Variant v) {
     return fetch<Image>(
-        cacheKey(version_, pc, CacheProduct::variantImage, PrecisionProfile{}, v),
+        [&] { return cacheKey(version_, pc, CacheProduct::variantImage, PrecisionProfile{}, v); },
         [&] { return renderNominal(caseForVariant(pc.c, v), pc.geometry, PrecisionProfile{}); },
         decodeImageEntry);
 }
 
 Image ReferenceCache::analyticTruth(const PreparedCase& pc) {
     return fetch<Image>(
-        cacheKey(version_, pc, CacheProduct::analyticTruth, PrecisionProfile{}, Variant::asWritten),
+        [&] {
+            return cacheKey(version_, pc, CacheProduct::analyticTruth, PrecisionProfile{},
+                            Variant::asWritten);
+        },
         [&] { return renderAnalytic(pc.c); }, decodeImageEntry);
 }
 

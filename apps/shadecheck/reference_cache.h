@@ -66,8 +66,10 @@ class ReferenceCache {
     std::filesystem::path entryPath(const Digest& key) const;
 
   private:
-    template <typename Product, typename Compute, typename Decode>
-    Product fetch(const std::optional<Digest>& key, Compute compute, Decode decode);
+    // The product under keyOf()'s key: read, or computed and stored. Without a cache (or a
+    // key) it is computed, and keyOf is not called.
+    template <typename Product, typename Key, typename Compute, typename Decode>
+    Product fetch(Key keyOf, Compute compute, Decode decode);
     void store(const Digest& key, const std::string& entry);
     void prune();
 
