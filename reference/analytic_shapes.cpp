@@ -1,6 +1,7 @@
 // The exact surfaces a ray meets (analytic_shapes.h): the torus by its quartic, the sphere,
 // the quad and the plane, each with its own frame (normal and texture coordinates).
 #include "analytic_shapes.h"
+#include "geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,6 @@ namespace shadecheck {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
 bool finite(const Vec3d& v) {

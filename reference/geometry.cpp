@@ -7,8 +7,6 @@ namespace shadecheck {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
 struct SurfacePoint {
     Vec3d position;
     Vec3d normal;

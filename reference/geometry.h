@@ -3,11 +3,14 @@
 #pragma once
 
 #include <cstddef>
+#include <numbers>
 #include <vector>
 
 #include "case.h"
 
 namespace shadecheck {
+
+inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // Interleaved, 48 bytes: what glVertexPointer & co. and a Vulkan vertex buffer read.
 struct Vertex {

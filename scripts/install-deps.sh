@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
     # toolchain
     build-essential cmake pkg-config git
+    # the sanitizer build (preset sanitize): Clang, its sanitizer runtimes, llvm-symbolizer
+    clang libclang-rt-14-dev llvm-14
     # libraries the code links
     libosmesa6-dev libegl-dev libgl1-mesa-dri libglm-dev
     libvulkan-dev mesa-vulkan-drivers glslc glslang-tools spirv-tools vulkan-tools

@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # Configures, builds and runs every test through ctest: the unit tests and one conformance
-# test per case and backend. Run scripts/install-deps.sh once before.
+# test per case and backend (preset default); then the reference's unit tests and a subset of
+# the conformance tests again under AddressSanitizer and UndefinedBehaviorSanitizer (preset
+# sanitize, Clang; SHADECHECK_SANITIZE=0 skips it). Run scripts/install-deps.sh once before.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
 cmake --preset default
 cmake --build --preset default --parallel "$jobs"
 ctest --preset default --parallel "$jobs"
+if [ "${SHADECHECK_SANITIZE:-1}" != 0 ]; then
+    cmake --preset sanitize
+    cmake --build --preset sanitize --parallel "$jobs"
+    ctest --preset sanitize --parallel "$jobs"
+fi

@@ -176,8 +176,10 @@ BenchStudy finishTessellation(const TessellationPlan& p, const BenchSettings& s,
         };
         for (const auto& [view, c] :
              {std::pair<const char*, const Case*>{"gouraud", &g}, {"phong", &p.phong[l]}}) {
-            auto [ms, image] = timed(
-                s.repetitions, [&] { return referenceNominal(*c, geometry, PrecisionProfile{}); });
+            const Case& viewCase = *c;  // Clang 14 cannot capture a structured binding
+            auto [ms, image] = timed(s.repetitions, [&] {
+                return referenceNominal(viewCase, geometry, PrecisionProfile{});
+            });
             row(kReference, "nominal", view, num(ms), image);
         }
         for (const DriverRun& run : jobs.runs) {

@@ -30,7 +30,8 @@ add_executable(test_reference
     test_edges.cpp
 )
 target_link_libraries(test_reference PRIVATE shadecheck_reference glm::glm GTest::gtest_main)
-gtest_discover_tests(test_reference PROPERTIES LABELS unit)
+# Label sanitize: also run in the sanitize preset's build (AddressSanitizer, UBSan).
+shadecheck_discover_tests(test_reference LABELS unit sanitize)
 
 # PNG files through OpenImageIO: a binary of its own, since OpenImageIO slows every process
 # that links it (platform-notes.md).

@@ -14,10 +14,10 @@ namespace {
 using test::litQuad;
 
 Perturbation number(const std::string& key, double v) {
-    return Perturbation{key, v, "t.toml:1:1"};
+    return Perturbation{key, v, {"t.toml", 1, 1}};
 }
 Perturbation name(const std::string& key, const std::string& v) {
-    return Perturbation{key, v, "t.toml:1:1"};
+    return Perturbation{key, v, {"t.toml", 1, 1}};
 }
 
 TEST(Perturbation, SetsTheNamedParameterAndDescribesTheChange) {
@@ -97,16 +97,16 @@ TEST(Perturbation, StateKeysChangeTheirStateAndNeedItToMeanSomething) {
     EXPECT_TRUE(apply(c, name("front_face", "cw")).ok());
     EXPECT_EQ(c.render.frontFace, FrontFace::cw);
     // A back material key gives the object a back material of its own, the front's changed.
-    Perturbation back{"objects.0.back_material.diffuse", std::vector<double>{0.1, 0.2, 0.3},
-                      "t.toml:1:1"};
+    Perturbation back{
+        "objects.0.back_material.diffuse", std::vector<double>{0.1, 0.2, 0.3}, {"t.toml", 1, 1}};
     text = apply(c, back);
     ASSERT_TRUE(text.ok()) << text.error().message;
     EXPECT_EQ(*text, "objects.0.back_material.diffuse (0.5, 0.5, 0.5, 1) -> (0.1, 0.2, 0.3, 1)");
     ASSERT_TRUE(c.objects[0].backMaterial.has_value());
     EXPECT_DOUBLE_EQ(c.objects[0].backMaterial->diffuse.z, 0.3);
     EXPECT_DOUBLE_EQ(c.objects[0].material.diffuse.z, 0.5);
-    EXPECT_FALSE(apply(c, Perturbation{"lights.0.diffuse", true, "t.toml:1:1"}).ok());
-    EXPECT_TRUE(apply(c, Perturbation{"light_model.local_viewer", true, "t.toml:1:1"}).ok());
+    EXPECT_FALSE(apply(c, Perturbation{"lights.0.diffuse", true, {"t.toml", 1, 1}}).ok());
+    EXPECT_TRUE(apply(c, Perturbation{"light_model.local_viewer", true, {"t.toml", 1, 1}}).ok());
     EXPECT_TRUE(c.lightModel.localViewer);
     EXPECT_EQ(keyPattern("lights.3.spot_cutoff"), "lights.<i>.spot_cutoff");
     EXPECT_EQ(keyPattern("depth_func"), "depth_func");

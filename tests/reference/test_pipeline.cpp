@@ -25,7 +25,7 @@ TEST(Pipeline, PerturbedReferenceOfAttenuationAgainstNoneByHand) {
     SceneGeometry g = buildGeometry(c);
     const double unattenuated = 0.5 / std::sqrt(3.0);
     BandImage asWritten = renderPerturbedReference(c, g, PrecisionProfile{});
-    c.perturbations = {Perturbation{"lights.0.quadratic_attenuation", 0.0, "t.toml:1:1"}};
+    c.perturbations = {Perturbation{"lights.0.quadratic_attenuation", 0.0, {"t.toml", 1, 1}}};
     BandImage perturbed = renderPerturbedReference(c, g, PrecisionProfile{});
     for (int y : {0, 4, 7})
         for (int x : {0, 3, 7}) {
@@ -42,7 +42,7 @@ TEST(Pipeline, PerturbedReferenceUnderViewportFlipIsMirroredTopToBottom) {
     c.expect = Expectation::fail;
     SceneGeometry g = buildGeometry(c);
     Image asWritten = renderPerturbedReference(c, g, PrecisionProfile{}).nominalImage();
-    c.perturbations = {Perturbation{"viewport_flip_y", true, "t.toml:1:1"}};
+    c.perturbations = {Perturbation{"viewport_flip_y", true, {"t.toml", 1, 1}}};
     Image flipped = renderPerturbedReference(c, g, PrecisionProfile{}).nominalImage();
     for (int y = 0; y < 4; ++y) {
         EXPECT_EQ(asWritten.pixel(1, y)[0], y < 2 ? 255 : 0) << y;
