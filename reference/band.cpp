@@ -1,5 +1,6 @@
 #include "band.h"
 
+#include <cmath>
 #include <utility>
 
 namespace shadecheck {
@@ -24,6 +25,27 @@ Image BandImage::nominalImage() const {
     Image image(width, height);
     for (std::size_t i = 0; i < nominal.size(); ++i) image.rgba[i] = toUnorm8(nominal[i]);
     return image;
+}
+
+std::optional<NonFiniteValue> firstNonFinite(const BandImage& b) {
+    for (std::size_t i = 0; i < b.size() * 4; ++i)
+        for (const auto& [plane, values] :
+             {std::pair{"nominal", &b.nominal}, std::pair{"lo", &b.lo}, std::pair{"hi", &b.hi}}) {
+            const float v = (*values)[i];
+            if (std::isfinite(v)) continue;
+            const std::size_t pixel = i / 4;
+            return NonFiniteValue{static_cast<int>(pixel % b.width),
+                                  static_cast<int>(pixel / b.width), static_cast<int>(i % 4), plane,
+                                  v};
+        }
+    return std::nullopt;
+}
+
+std::string describe(const NonFiniteValue& v) {
+    const char* channel[] = {"R", "G", "B", "A"};
+    const std::string value = std::isnan(v.value) ? "nan" : v.value > 0.f ? "inf" : "-inf";
+    return std::string(kNonFiniteReference) + v.plane + " of channel " + channel[v.channel] +
+           " at pixel (" + std::to_string(v.x) + ", " + std::to_string(v.y) + ") is " + value;
 }
 
 void flipRows(BandImage& b) {

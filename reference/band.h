@@ -4,6 +4,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "image.h"
@@ -45,6 +47,21 @@ struct BandImage {
     // The correctly rounded nominal image.
     Image nominalImage() const;
 };
+
+// A value of the band that is not a finite number: the reference must never yield one (a NaN
+// bound would let every driver value pass, or none).
+struct NonFiniteValue {
+    int x = 0, y = 0;               // the pixel, row 0 at the top
+    int channel = 0;                // 0..3: R, G, B, A
+    const char* plane = "nominal";  // "nominal", "lo" or "hi"
+    float value = 0.f;
+};
+// The first such value, in row order (nominal, lo, hi of each channel); none if all are finite.
+std::optional<NonFiniteValue> firstNonFinite(const BandImage& b);
+// "the reference is not finite: lo of channel G at pixel (3, 4) is nan".
+std::string describe(const NonFiniteValue& v);
+// The start of every description: how a row's reason names a non-finite reference.
+inline constexpr const char* kNonFiniteReference = "the reference is not finite: ";
 
 // The band image upside down: what a viewport of the other y direction draws.
 void flipRows(BandImage& b);

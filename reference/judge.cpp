@@ -10,6 +10,8 @@ Result<PixelJudgement> judge(const BandImage& band, const Image& driver, JudgeMo
         return Error{"the driver's image is " + std::to_string(driver.width) + "x" +
                      std::to_string(driver.height) + ", the reference's " +
                      std::to_string(band.width) + "x" + std::to_string(band.height)};
+    // A NaN bound would judge nothing (every comparison with it is false): no verdict at all.
+    if (std::optional<NonFiniteValue> bad = firstNonFinite(band)) return Error{describe(*bad)};
     PixelJudgement j;
     j.width = band.width;
     j.height = band.height;

@@ -59,7 +59,8 @@ inline bool withinBand(int driver, float lo, float hi) {
     return lsbBeyondBand(driver, lo, hi) < 1.f;
 }
 
-// An error when the sizes differ.
+// An error when the sizes differ, or when the band holds a value that is not finite (its
+// description, band.h's describe: "the reference is not finite: ...").
 Result<PixelJudgement> judge(const BandImage& band, const Image& driver, JudgeMode mode);
 
 }  // namespace shadecheck

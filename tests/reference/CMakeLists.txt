@@ -1,4 +1,5 @@
 add_executable(test_reference
+    test_band.cpp
     test_camera.cpp
     test_case_limits.cpp
     test_case_parser.cpp

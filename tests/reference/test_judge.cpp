@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "judge.h"
 
 namespace shadecheck {
@@ -65,6 +67,17 @@ TEST(Judge, StrictAcceptsOnlyTheRoundedNominalValue) {
 
 TEST(Judge, SizeMismatchIsAnError) {
     EXPECT_FALSE(judge(twoPixels(), Image(3, 1), JudgeMode::band).ok());
+}
+
+// A NaN in the band would make every comparison false and so pass any driver value: the
+// judge gives no verdict, and names the value instead.
+TEST(Judge, ANonFiniteBandIsAnErrorNamingThePixel) {
+    BandImage band = twoPixels();
+    band.lo[4 + 1] = std::numeric_limits<float>::quiet_NaN();
+    Result<PixelJudgement> j = judge(band, driverImage(100, 0), JudgeMode::band);
+    ASSERT_FALSE(j.ok());
+    EXPECT_EQ(j.error().message,
+              "the reference is not finite: lo of channel G at pixel (1, 0) is nan");
 }
 
 }  // namespace
