@@ -44,6 +44,11 @@ add_library(shadecheck_harness STATIC
     run.cpp
     staged_folder.cpp
     stop_signals.cpp
+    stress.cpp
+    stress_pieces.cpp
+    stress_scenes.cpp
+    stress_summary.cpp
+    stress_toml.cpp
     terminal_text.cpp
     variant.cpp
     worker.cpp

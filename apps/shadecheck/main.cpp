@@ -22,6 +22,7 @@
 #include "probe.h"
 #include "reference_cache.h"
 #include "run.h"
+#include "stress.h"
 #include "terminal_text.h"
 
 namespace {
@@ -263,6 +264,32 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
 
+    StressOptions stress;
+    stress.textureSource = casesDir;
+    std::string stressBackends = "all";
+    CLI::App* stressCmd = app.add_subcommand(
+        "stress", "Seeded random and extreme scenes through the reference and the drivers");
+    stressCmd->add_option("--seed", stress.seed, "The seed: the same seed, the same scenes")
+        ->capture_default_str();
+    stressCmd->add_option("--count", stress.count, "How many scenes")
+        ->capture_default_str()
+        ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
+    stressCmd
+        ->add_option("--backends", stressBackends,
+                     "Drivers, comma-separated, or 'all' (the reference always runs)")
+        ->capture_default_str();
+    stressCmd
+        ->add_option("--out", stress.outDir,
+                     "The run's folder; the scenes go to the folder beside it, OUT.cases")
+        ->capture_default_str();
+    stressCmd->add_option("--jobs", stress.jobs, "Backends that render at the same time")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    stressCmd
+        ->add_option("--timeout", stress.timeoutSeconds, "Seconds a backend may take for one scene")
+        ->capture_default_str()
+        ->check(timeoutSeconds());
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -304,6 +331,16 @@ int main(int argc, char** argv) {
         for (const std::string& n : *names)
             if (n != "reference" && n != "analytic") bench.drivers.push_back(n);
         return benchCommand(bench, std::cout, err);
+    }
+    if (*stressCmd) {
+        Result<std::vector<std::string>> names = backendList(stressBackends, knownBackendNames());
+        if (!names) {
+            err << formatError(names.error()) << "\n";
+            return 2;
+        }
+        stress.backends = *names;
+        blockStopSignalsHereafter();
+        return stressCommand(stress, std::cout, err);
     }
     Result<std::vector<std::string>> names = backendList(backends, knownBackendNames());
     if (!names) {

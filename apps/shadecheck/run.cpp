@@ -230,7 +230,7 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
     if (cache.on()) out << cache.summary() << "\n";
     backends = {};  // the workers stop
     // The probes, when the run is whole: small, one worker per backend after the cases.
-    if (o.filter.empty() && o.fraction == 1)
+    if (o.probes && o.filter.empty() && o.fraction == 1)
         report.probes = runProbes(o.backends, o.timeoutSeconds, o.makeBackend, &stop, o.jobs);
     Result<void> written =
         (*folder)->write([&](const std::string& dir) { return writeRunFiles(dir, report); });
