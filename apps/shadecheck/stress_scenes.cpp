@@ -190,14 +190,19 @@ void nearPlane(SceneRandom& r, Case& c, const std::vector<std::string>& files) {
     } else {
         c.camera.eye = {0, 0, 0};
         c.camera.center = {0, 0, -1};
-        o.transform.translate = {0, 0, -near};
         const bool tilted = r.chance(0.5);
         if (tilted) {
+            o.transform.translate = {0, 0, -near};
             o.transform.rotateDegrees = r.grid(15, 75, 1);
             o.transform.rotateAxis = {1, 0, 0};
+        } else {
+            // Touching the near plane, 2^-10 of near in front of it: a quad exactly in it
+            // (z_clip = -w_clip in exact arithmetic) lies on the clipping boundary, which
+            // float32 rounding puts on either side, and the band does not model that.
+            o.transform.translate = {0, 0, -near * (1 + 0x1.0p-10)};
         }
         c.summary = tilted ? "a quad tilted through the near plane"
-                           : "a quad lying in the near plane (z = -near)";
+                           : "a quad touching the near plane (2^-10 of near in front of it)";
     }
     c.camera.up = {0, 1, 0};
     c.camera.projection = Perspective{r.grid(30, 90, 1), near, 64};
