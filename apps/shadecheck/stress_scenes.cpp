@@ -43,7 +43,8 @@ void lit(Case& c) {
 void grazing(SceneRandom& r, Case& c, const std::vector<std::string>& files) {
     lit(c);
     c.objects = {flatObject(r, files)};
-    const double eyeDegrees = r.grid(0.25, 4, 0.25), lightDegrees = r.grid(0, 2, 0.125);
+    const double eyeDegrees = r.grid(0.25, 4, 0.25);
+    const double lightDegrees = r.chance(0.25) ? 0.0 : r.grid(0.125, 2, 0.125);
     const double d = r.grid(3, 6, 0.25), az = r.grid(0, 359, 1) * kDegree;
     Camera& cam = c.camera;
     cam.center = {0, 0, 0};

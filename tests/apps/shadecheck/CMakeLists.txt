@@ -11,6 +11,19 @@ target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(test_harness PROPERTIES LABELS unit)
 
+# The stress scenes (parse only, and the reference on 24 of them) and the stress summary.
+add_executable(test_stress test_stress_scenes.cpp test_stress_summary.cpp)
+target_link_libraries(test_stress PRIVATE shadecheck_harness GTest::gtest_main)
+gtest_discover_tests(test_stress PROPERTIES LABELS unit)
+
+# `shadecheck stress` end to end on every backend (label stress): exit 0, and results.json and
+# index.html name every scene.
+add_test(NAME stress.quick
+         COMMAND ${CMAKE_COMMAND} -DSHADECHECK=$<TARGET_FILE:shadecheck>
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/stress-quick
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_stress_quick.cmake)
+set_tests_properties(stress.quick PROPERTIES LABELS stress TIMEOUT 180)
+
 # --filter and baseline patterns on input a backtracking matcher takes minutes on: the
 # TIMEOUT is what fails the test if matching is not linear.
 add_executable(test_patterns test_patterns.cpp)
