@@ -25,6 +25,20 @@ void count(std::vector<std::pair<std::string, std::size_t>>& counts, const std::
         ++it->second;
 }
 
+void skipped(std::vector<StressSummary::Skip>& skips, const std::string& reason,
+             const std::string& source) {
+    auto it = std::find_if(skips.begin(), skips.end(),
+                           [&](const StressSummary::Skip& s) { return s.reason == reason; });
+    if (it == skips.end()) {
+        skips.emplace_back();
+        it = skips.end() - 1;
+        it->reason = reason;
+    }
+    ++it->count;
+    if (std::find(it->rows.begin(), it->rows.end(), source) == it->rows.end())
+        it->rows.push_back(source);
+}
+
 std::string counted(const std::vector<std::pair<std::string, std::size_t>>& counts) {
     std::string s;
     for (const auto& [name, n] : counts)
@@ -57,7 +71,7 @@ StressSummary summarizeStress(const RunReport& report, const std::vector<StressS
         if (r.status == Status::pass) ++it->passes;
         if (r.status == Status::skip) {
             ++it->skips;
-            count(out.skipReasons, r.backend + " " + r.path + ": " + r.reason);
+            skipped(out.skips, r.reason, r.backend + " " + r.path);
         }
         if (isDivergence(r.status)) {
             ++it->divergences;
@@ -69,7 +83,7 @@ StressSummary summarizeStress(const RunReport& report, const std::vector<StressS
             out.nonFinite.push_back(r.caseId + " " + r.backend + " " + r.path + ": " + r.reason);
     }
     for (const SkippedBackend& b : report.skippedBackends)
-        count(out.skipReasons, b.name + " (not started): " + b.reason);
+        skipped(out.skips, "not started: " + b.reason, b.name);
     return out;
 }
 
@@ -79,8 +93,12 @@ void printStressSummary(const StressSummary& s, std::size_t scenes, std::ostream
         out << "  " << terminalSafe(b.name) << ": " << b.rows << " rows, " << b.passes << " pass, "
             << b.skips << " skip, " << b.divergences << " diverge (" << counted(b.byCause) << ")\n";
     out << "  divergences by family: " << counted(s.divergencesByFamily) << "\n";
-    for (const auto& [reason, n] : s.skipReasons)
-        out << "  skipped " << n << ": " << terminalSafe(reason) << "\n";
+    for (const StressSummary::Skip& k : s.skips) {
+        std::string rows;
+        for (const std::string& r : k.rows) rows += (rows.empty() ? "" : ", ") + r;
+        out << "  skipped " << k.count << " (" << terminalSafe(rows)
+            << "): " << terminalSafe(k.reason) << "\n";
+    }
     for (const std::string& line : s.nonFinite)
         out << "  NOT FINITE: " << terminalSafe(line) << "\n";
 }

@@ -22,8 +22,13 @@ struct StressSummary {
         std::size_t rows = 0, passes = 0, skips = 0, divergences = 0;
         std::vector<std::pair<std::string, std::size_t>> byCause;  // "coverage", "crash", ...
     };
-    std::vector<Backend> backends;                                 // in the order of the rows
-    std::vector<std::pair<std::string, std::size_t>> skipReasons;  // "backend: reason"
+    std::vector<Backend> backends;  // in the order of the rows
+    struct Skip {
+        std::string reason;
+        std::vector<std::string> rows;  // "backend path" that skipped for it, in first-seen order
+        std::size_t count = 0;
+    };
+    std::vector<Skip> skips;  // by reason; a backend that did not start: "not started: why"
     std::vector<std::pair<std::string, std::size_t>> divergencesByFamily;
     std::vector<std::string> nonFinite;  // "scene backend path: the reason"
 };

@@ -47,9 +47,12 @@ TEST(StressSummary, CountsRowsPassesSkipsAndDivergencesByCauseAndFamily) {
     EXPECT_EQ(s.backends[2].byCause[0], (std::pair<std::string, std::size_t>{"crash", 1}));
     ASSERT_EQ(s.divergencesByFamily.size(), 1u);
     EXPECT_EQ(s.divergencesByFamily[0], (std::pair<std::string, std::size_t>{"near_plane", 2}));
-    ASSERT_EQ(s.skipReasons.size(), 3u);
-    EXPECT_EQ(s.skipReasons[0].first, "gl-x glsl: a shininess above 128");
-    EXPECT_EQ(s.skipReasons[2].first, "gl-z (not started): no display");
+    ASSERT_EQ(s.skips.size(), 2u);
+    EXPECT_EQ(s.skips[0].reason, "a shininess above 128");
+    EXPECT_EQ(s.skips[0].count, 2u);
+    EXPECT_EQ(s.skips[0].rows, (std::vector<std::string>{"gl-x glsl", "vk-y glsl"}));
+    EXPECT_EQ(s.skips[1].reason, "not started: no display");
+    EXPECT_EQ(s.skips[1].rows, (std::vector<std::string>{"gl-z"}));
     EXPECT_TRUE(s.nonFinite.empty());
 }
 
