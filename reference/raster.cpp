@@ -39,6 +39,7 @@ class Rasterizer {
             band_.widest.assign(band_.size(), Cause::none);
             band_.coverageAmbiguous.assign(band_.size(), 0);
             definiteKey_.resize(band_.size());
+            pair_.resize(band_.size());
             anyFragment_.assign(band_.size(), 0);
         }
         positionError_ = vertexPositionError(c, precision);
@@ -57,7 +58,14 @@ class Rasterizer {
     // Pixels beyond its edges a triangle may still cover.
     double margin() const { return edgeTolerance_ + 1.0; }
 
-    void beginPass(Pass pass) { pass_ = pass; }
+    void beginPass(Pass pass) {
+        pass_ = pass;
+        if (pass == Pass::band)
+            for (std::size_t p = 0; p < pair_.size(); ++p) {
+                pair_[p].close();
+                if (pair_[p].best < definiteKey_[p]) definiteKey_[p] = pair_[p].best;
+            }
+    }
 
     // Records every fragment at pixel (x, y), GL window coordinates, into `trace`.
     void traceAt(RasterTrace* trace, int x, int y) {
@@ -198,8 +206,11 @@ class Rasterizer {
     struct Coverage {
         bool may = true;         // within the edge tolerance of the triangle
         bool ambiguous = false;  // ... but not by a clear margin from every edge
-        bool surely = true;      // this triangle, or its neighbour across a shared edge, covers it
-        bool byRule = true;      // the reference's own decision, with the tie rule
+        bool surely = true;      // this triangle covers it, by a clear margin from every edge
+        // This triangle or a neighbour across a shared edge it is near covers it: every edge
+        // that is not shared is clear by a margin.
+        bool pairSurely = true;
+        bool byRule = true;  // the reference's own decision, with the tie rule
     };
 
   public:
@@ -233,7 +244,8 @@ class Rasterizer {
                     bool ruleInside = e[k] > 0.0 || (e[k] == 0.0 && ownsEdge(a, b));
                     cov.may = e[k] >= -reach[k];
                     cov.ambiguous = cov.ambiguous || e[k] < reach[k];
-                    cov.surely = cov.surely && (t.shared[k] ? ruleInside : e[k] >= reach[k]);
+                    cov.surely = cov.surely && e[k] >= reach[k];
+                    cov.pairSurely = cov.pairSurely && (t.shared[k] || e[k] >= reach[k]);
                     cov.byRule = cov.byRule && ruleInside;
                 }
                 if (!cov.may) continue;
@@ -255,7 +267,7 @@ class Rasterizer {
                         if (constant) flatColor = c;
                         return c;
                     };
-                    const bool wrote = nominalFragment(p, depth, k, cov, color);
+                    const bool wrote = nominalFragment(p, t.object, depth, k, cov, color);
                     if (traced) nominalWins_.push_back(wrote);
                 } else {
                     std::optional<Neighbourhood> n;
@@ -314,11 +326,16 @@ class Rasterizer {
     // which a passing fragment replaces (4.1.6, the depth mask open). Whether this fragment
     // wrote the nominal value.
     template <class Color>
-    bool nominalFragment(std::size_t p, double depth, const DepthKey& k, const Coverage& cov,
-                         Color color) {
-        if (bands_ == Bands::on && cov.surely && ordered_ && passesClear(depth) &&
-            k < definiteKey_[p])
-            definiteKey_[p] = k;
+    bool nominalFragment(std::size_t p, const Object* object, double depth, const DepthKey& k,
+                         const Coverage& cov, Color color) {
+        if (bands_ == Bands::on && ordered_) {
+            if (cov.surely && passesClear(depth) && k < definiteKey_[p]) definiteKey_[p] = k;
+            // Near a shared edge the neighbour may take the pixel instead: the pair's worse
+            // key hides (beginPass), never this one's alone. One that fails the clear test
+            // leaves the pixel uncovered where it takes it.
+            if (!cov.surely && cov.pairSurely)
+                pair_[p].add(object, k, passesClear(depth), cov.byRule);
+        }
         if (!cov.byRule) return false;
         if (c_.render.depthTest) {
             if (!depthPasses(c_.render.depthFunc, depth, storedDepth_[p])) return false;
@@ -384,6 +401,40 @@ class Rasterizer {
     BandImage band_;
     std::vector<double> storedDepth_;    // the nominal image's depth buffer, cleared to 1
     std::vector<DepthKey> definiteKey_;  // the winning surely covering fragment's key
+    // A pixel that only triangles across shared edges surely cover together (either may
+    // take it) is surely covered by the worst of them: what all hide is hidden. The groups
+    // are taken per object (its triangles reach a pixel one after another, in draw order);
+    // two surfaces of one object in such doubt at one pixel count as one group, which only
+    // widens the band.
+    struct SharedEdgeCover {
+        const Object* object = nullptr;  // the group being gathered
+        DepthKey worst;                  // its worst key so far
+        int members = 0;
+        bool whole = true;    // every member passes the clear test
+        bool byRule = false;  // a member covers it by the tie rule
+        DepthKey best;        // the best worst key of the groups gathered
+        void add(const Object* o, const DepthKey& k, bool passes, bool coversByRule) {
+            if (o != object) {
+                close();
+                object = o;
+                worst = k;
+                members = 0;
+                whole = true;
+                byRule = false;
+            }
+            if (worst < k) worst = k;
+            ++members;
+            whole = whole && passes;
+            byRule = byRule || coversByRule;
+        }
+        // A group counts where a member covers the pixel by the rule and another may instead
+        // (a lone one: its neighbour is in doubt on another edge, and hides nothing).
+        void close() {
+            if (object && whole && byRule && members >= 2 && worst < best) best = worst;
+            object = nullptr;
+        }
+    };
+    std::vector<SharedEdgeCover> pair_;
     std::vector<std::uint8_t> anyFragment_;
     double positionError_ = 0.0;
     double edgeTolerance_ = 0.0;

@@ -40,7 +40,7 @@ struct TracedFragment {
     std::array<double, 3> edgeDistance{};  // pixels from each edge, positive inside
     double depth = 0.0;                    // window z at the center, interpolated linearly
     bool ambiguous = false;                // an edge lies within the snapping tolerance
-    bool surelyCovers = false;             // it (or its neighbour across a shared edge) covers it
+    bool surelyCovers = false;             // it covers it, clear of every edge by the tolerance
     bool coversByRule = false;             // the reference's own decision, with the tie rule
     bool nominal = false;      // it wrote the nominal value (the last such is the visible one)
     bool visible = false;      // it may be the visible fragment: its band joins the pixel's

@@ -269,6 +269,10 @@ void lightOnSurface(SceneRandom& r, Case& c, const std::vector<std::string>& fil
     l.position = {x, y, 0, 1};
     l.spotCutoff = 180;
     l.constantAttenuation = r.grid(0.25, 1, 1.0 / 16);
+    // GL's attenuation, not the lecture's 1/d: at d = 0 that is undefined (n . VP / 0 with no
+    // direction VP; the suite's shader divides by 0 too), and the reference gave NaN there
+    // (stress seed 2 scenes 93 and 285; docs/stress.md, "Findings").
+    c.render.diffuseFalloff = DiffuseFalloff::attenuation;
     c.objects = {o};
     c.camera = cameraAround(r, {0, 0, 0}, r.grid(3, 6, 0.25));
     c.camera.eye.z = std::abs(c.camera.eye.z) + 0.5;

@@ -142,6 +142,43 @@ TEST(Raster, SharedEdgePixelsAreDrawnExactlyOnce) {
         for (int x = 0; x < 8; ++x) EXPECT_EQ(img.pixel(x, y)[0] + img.pixel(x, y)[1], 255);
 }
 
+// A pixel center on the shared diagonal of two flat triangles of different colors (a tie, and
+// within every snapping tolerance): an implementation may give it to either triangle (GL
+// asks only that exactly one take it), so the band holds both colors, whichever was drawn
+// last; never the background (one of the two covers it); and the pixels clear of the
+// diagonal keep their own triangle's color alone. (The band used to hold only the
+// triangle that owns the tie and is drawn later: stress seed 1 scene 23 failed on every
+// driver for it.)
+TEST(Raster, SharedEdgePixelsAcceptEitherTriangleButNotTheBackground) {
+    Case c = orthoCase(8, 8);
+    c.render.shadeModel = ShadeModel::flat;
+    c.objects.push_back(quad({2, 2}, {0, 0, 0}, {1, 1, 1, 1}));
+    SceneGeometry g;
+    auto vtx = [](float x, float y, float r) {
+        return Vertex{{x, y, 0}, {0, 0, 1}, {0, 0}, {r, 1 - r, 0, 1}};
+    };
+    g.vertices = {vtx(-1, -1, 1), vtx(1, -1, 1), vtx(1, 1, 1),
+                  vtx(-1, -1, 0), vtx(1, 1, 0),  vtx(-1, 1, 0)};
+    g.draws = {{0, 6, 0}};
+    const BandImage band = renderReference(c, g, profile());
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) {
+            const std::size_t p = band.index(x, y) * 4;
+            const double wx = x + 0.5, wy = 7.5 - y;          // image row 0 is the top
+            EXPECT_EQ(band.lo[p + 3], 1.f) << x << "," << y;  // never the background
+            if (std::abs(wx - wy) < 1e-9) {
+                for (int ch : {0, 1}) {
+                    EXPECT_EQ(band.lo[p + ch], 0.f) << x << "," << y;
+                    EXPECT_EQ(band.hi[p + ch], 1.f) << x << "," << y;
+                }
+            } else {
+                const float red = wx > wy ? 1.f : 0.f;  // the lower right triangle is red
+                EXPECT_EQ(band.lo[p], red) << x << "," << y;
+                EXPECT_EQ(band.hi[p], red) << x << "," << y;
+            }
+        }
+}
+
 TEST(Raster, GouraudBandWidensWithTheColorGradient) {
     // Fewer subpixel bits move vertices further: the band of a steep gradient widens.
     Case c = orthoCase(16, 16);
