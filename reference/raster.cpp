@@ -401,40 +401,7 @@ class Rasterizer {
     BandImage band_;
     std::vector<double> storedDepth_;    // the nominal image's depth buffer, cleared to 1
     std::vector<DepthKey> definiteKey_;  // the winning surely covering fragment's key
-    // A pixel that only triangles across shared edges surely cover together (either may
-    // take it) is surely covered by the worst of them: what all hide is hidden. The groups
-    // are taken per object (its triangles reach a pixel one after another, in draw order);
-    // two surfaces of one object in such doubt at one pixel count as one group, which only
-    // widens the band.
-    struct SharedEdgeCover {
-        const Object* object = nullptr;  // the group being gathered
-        DepthKey worst;                  // its worst key so far
-        int members = 0;
-        bool whole = true;    // every member passes the clear test
-        bool byRule = false;  // a member covers it by the tie rule
-        DepthKey best;        // the best worst key of the groups gathered
-        void add(const Object* o, const DepthKey& k, bool passes, bool coversByRule) {
-            if (o != object) {
-                close();
-                object = o;
-                worst = k;
-                members = 0;
-                whole = true;
-                byRule = false;
-            }
-            if (worst < k) worst = k;
-            ++members;
-            whole = whole && passes;
-            byRule = byRule || coversByRule;
-        }
-        // A group counts where a member covers the pixel by the rule and another may instead
-        // (a lone one: its neighbour is in doubt on another edge, and hides nothing).
-        void close() {
-            if (object && whole && byRule && members >= 2 && worst < best) best = worst;
-            object = nullptr;
-        }
-    };
-    std::vector<SharedEdgeCover> pair_;
+    std::vector<SharedEdgeCover> pair_;  // depth_order.h
     std::vector<std::uint8_t> anyFragment_;
     double positionError_ = 0.0;
     double edgeTolerance_ = 0.0;
