@@ -440,6 +440,24 @@ Error firstOf(std::vector<Error> errors) {
     return first;
 }
 
+// toml++ places an error at the end of a text that ends in a newline past the end of its
+// last line ("a = [1\n": 1:8, with "\r\n": 1:9): such a column is put back just after the
+// line's last character. Columns count code points, as toml++ does.
+int columnOnLine(const std::string& text, int line, int column) {
+    std::size_t begin = 0;
+    for (int l = 1; l < line; ++l) {
+        begin = text.find('\n', begin);
+        if (begin == std::string::npos) return column;
+        ++begin;
+    }
+    std::size_t end = std::min(text.find('\n', begin), text.size());
+    if (end > begin && text[end - 1] == '\r') --end;
+    const auto codePoints = std::count_if(text.begin() + static_cast<std::ptrdiff_t>(begin),
+                                          text.begin() + static_cast<std::ptrdiff_t>(end),
+                                          [](char ch) { return (ch & 0xC0) != 0x80; });
+    return static_cast<int>(std::min<std::ptrdiff_t>(column, codePoints + 1));
+}
+
 }  // namespace
 
 Result<Case> parseCaseText(const std::string& text, const std::string& path,
@@ -449,9 +467,10 @@ Result<Case> parseCaseText(const std::string& text, const std::string& path,
     try {
         root = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
-        return Error{"TOML syntax error: " + std::string(e.description()),
-                     {path, static_cast<int>(e.source().begin.line),
-                      static_cast<int>(e.source().begin.column)}};
+        const int line = static_cast<int>(e.source().begin.line);
+        return Error{
+            "TOML syntax error: " + std::string(e.description()),
+            {path, line, columnOnLine(text, line, static_cast<int>(e.source().begin.column))}};
     }
     std::vector<Error> errors;
     Case c = readCase(root, path, id, errors);

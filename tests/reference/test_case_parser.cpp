@@ -111,6 +111,18 @@ TEST(CaseParser, SyntaxErrorGivesFileLineColumn) {
     EXPECT_NE(e.find("syntax"), std::string::npos) << e;
 }
 
+// Found by fuzzing (tests/fuzz): toml++ places an error at the end of a text that ends in a
+// newline past the end of its last line ("a = [1\n": 1:8, with "\r\n": 1:9). The place is
+// on the line, just after its last character (6 code points: column 7).
+TEST(CaseParser, SyntaxErrorAtTheEndIsPlacedOnTheLastLine) {
+    EXPECT_EQ(errorOf("a = [1").rfind("cases/t.toml:1:7: ", 0), 0u);
+    EXPECT_EQ(errorOf("a = [1\n").rfind("cases/t.toml:1:7: ", 0), 0u) << errorOf("a = [1\n");
+    EXPECT_EQ(errorOf("a = [1\r\n").rfind("cases/t.toml:1:7: ", 0), 0u) << errorOf("a = [1\r\n");
+    // Columns count code points: "\xC3\xA9" is one.
+    std::string e = errorOf("x = 1\na = [\"\xC3\xA9\",\n");
+    EXPECT_EQ(e.rfind("cases/t.toml:2:10: ", 0), 0u) << e;
+}
+
 TEST(CaseParser, UnknownKeyIsReportedWhereItStands) {
     std::string e = errorOf("[image]\nwidth = 8\n  colour = 3\n[[objects]]\nshape = \"quad\"\n");
     EXPECT_EQ(e, "cases/t.toml:3:3: unknown key 'image.colour'") << e;
