@@ -108,7 +108,8 @@ class TableReader {
                 }
         error(n->source(), "'" + where(key) + "' must be one of " + list);
     }
-    // An array of `count` numbers (or, with alternativeCount, that many), each in [lo, hi].
+    // An array of `count` numbers (or, with an alternativeCount other than 0, that many),
+    // each in [lo, hi].
     bool numbers(const std::string& key, std::vector<double>& out, std::size_t count,
                  std::size_t alternativeCount = 0, double lo = -kMaxMagnitude,
                  double hi = kMaxMagnitude) {
@@ -117,7 +118,9 @@ class TableReader {
         const toml::array* a = n->as_array();
         std::string expected = std::to_string(count) +
                                (alternativeCount ? " or " + std::to_string(alternativeCount) : "");
-        if (!a || (a->size() != count && a->size() != alternativeCount)) {
+        const bool sized =
+            a && (a->size() == count || (alternativeCount != 0 && a->size() == alternativeCount));
+        if (!sized) {
             error(n->source(), "'" + where(key) + "' must be an array of " + expected + " numbers");
             return false;
         }

@@ -174,6 +174,25 @@ TEST(CaseParser, WrongTypes) {
     EXPECT_NE(errorOf("[[objects]]\nshape = \"cube\"\n").find("must be one of"), std::string::npos);
 }
 
+// Found by fuzzing (tests/fuzz): an empty array was taken for a vector of no alternative
+// length, and reading its first number crashed the run (SIGSEGV).
+TEST(CaseParser, AnEmptyArrayIsNotAVector) {
+    const std::string lit = "[render]\nlighting = true\n";
+    for (const std::string& text :
+         {std::string("[camera]\neye = []\n") + kMinimal,
+          std::string("[image]\nbackground = []\n") + kMinimal,
+          lit + "[[lights]]\nposition = []\n" + kMinimal,
+          std::string("[[objects]]\nshape = \"quad\"\ntranslate = []\n"),
+          std::string("[[objects]]\nshape = \"quad\"\nrotate = []\n"),
+          std::string("[[objects]]\nshape = \"quad\"\nsize = []\n"),
+          std::string("[[objects]]\nshape = \"quad\"\ntexcoord_scale = []\n")}) {
+        const std::string e = errorOf(text);
+        EXPECT_NE(e.find("must be an array of"), std::string::npos) << text << "\n" << e;
+    }
+    const std::string e = errorOf(std::string("[camera]\neye = []\n") + kMinimal);
+    EXPECT_EQ(e.rfind("cases/t.toml:2:7: 'camera.eye' must be an array of 3 numbers", 0), 0u) << e;
+}
+
 TEST(CaseParser, UnusedParametersAreErrors) {
     std::string e = errorOf("[[lights]]\n[[objects]]\nshape = \"quad\"\n");
     EXPECT_NE(e.find("cases/t.toml:1:1: 'lights' is unused: lighting is off"), std::string::npos)
