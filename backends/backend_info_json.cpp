@@ -3,7 +3,10 @@
 #include <cmath>
 #include <exception>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 #include <utility>
+
+#include "json_number.h"
 
 namespace shadecheck {
 namespace {
@@ -29,10 +32,15 @@ Json number(double value) {
     return std::isfinite(value) ? Json(value) : Json(nullptr);
 }
 
-// A key that is absent keeps `value` as it is.
+// A key that is absent keeps `value` as it is; a number must fit its field.
 template <class T>
 void read(const Json& j, const char* key, T& value) {
-    if (auto it = j.find(key); it != j.end()) value = it->get<T>();
+    if (auto it = j.find(key); it != j.end()) {
+        if constexpr (std::is_arithmetic_v<T>)
+            value = fitting<T>(*it, key);
+        else
+            value = it->get<T>();
+    }
 }
 
 }  // namespace

@@ -2,8 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdint>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <type_traits>
@@ -11,6 +9,7 @@
 #include <vector>
 
 #include "backend_info_json.h"
+#include "json_number.h"
 
 namespace shadecheck {
 namespace {
@@ -81,11 +80,17 @@ Json errorJson(const Error& e) {
     return j;
 }
 
+// An int: a missing key is 0.
+int readInt(const Json& j, const char* key) {
+    auto it = j.find(key);
+    return it == j.end() ? 0 : fitting<int>(*it, key);
+}
+
 Error errorFromJson(const Json& j) {
     Error e{j.value("message", "")};
     if (j.contains("path"))
-        e.location = SourceLocation{j.at("path").get<std::string>(), j.value("line", 0),
-                                    j.value("column", 0)};
+        e.location = SourceLocation{j.at("path").get<std::string>(), readInt(j, "line"),
+                                    readInt(j, "column")};
     for (const Json& f : j.value("further", Json::array())) e.further.push_back(errorFromJson(f));
     return e;
 }
@@ -186,27 +191,6 @@ Json differenceJson(const DriverDifference& d) {
 // Reading back. nlohmann reports a missing key or a wrong type by throwing; that stays in
 // here and becomes an Error.
 
-// A value as T, where it fits: nlohmann converts with a plain cast, undefined where the
-// value does not fit (1e300 into a count, 1e20 into a pixel coordinate, 1e300 into a float).
-template <class T>
-T fitting(const Json& v, const std::string& what) {
-    if constexpr (std::is_floating_point_v<T>) {
-        if (v.is_null()) return std::numeric_limits<T>::quiet_NaN();
-        const double d = v.get<double>();
-        if (std::abs(d) > static_cast<double>(std::numeric_limits<T>::max()))
-            throw std::runtime_error(what + " is out of range");
-        return static_cast<T>(d);
-    } else {
-        if (v.is_number_unsigned() && std::in_range<T>(v.get<std::uint64_t>()))
-            return static_cast<T>(v.get<std::uint64_t>());
-        if (v.is_number_integer() && !v.is_number_unsigned() &&
-            std::in_range<T>(v.get<std::int64_t>()))
-            return static_cast<T>(v.get<std::int64_t>());
-        throw std::runtime_error(what + " must be an integer from " +
-                                 std::to_string(std::numeric_limits<T>::min()) + " to " +
-                                 std::to_string(std::numeric_limits<T>::max()));
-    }
-}
 // A count: a missing key is 0.
 std::size_t readCount(const Json& j, const char* key) {
     auto it = j.find(key);
@@ -275,7 +259,7 @@ CaseResult readResult(const Json& j) {
 
 RegionStats readRegion(const Json& j) {
     RegionStats r;
-    r.pixels = j.at("pixels").get<std::size_t>();
+    r.pixels = fitting<std::size_t>(j.at("pixels"), "pixels");
     r.maxLsb = readNumber(j, "max_lsb");
     r.meanLsb = readNumber(j, "mean_lsb");
     r.fractionOver1Lsb = readNumber(j, "fraction_over_1_lsb");
@@ -294,8 +278,9 @@ DifferenceStats readStats(const Json& j) {
 std::optional<CoverageSplit> readRegions(const Json& truth) {
     auto regions = truth.find("regions");
     if (regions == truth.end()) return std::nullopt;
-    return CoverageSplit{readRegion(regions->at("silhouette")), readRegion(regions->at("interior")),
-                         regions->at("background_pixels").get<std::size_t>()};
+    return CoverageSplit{
+        readRegion(regions->at("silhouette")), readRegion(regions->at("interior")),
+        fitting<std::size_t>(regions->at("background_pixels"), "background_pixels")};
 }
 
 InterpolationArtefacts readArtefacts(const Json& j) {
@@ -370,7 +355,7 @@ Result<RunReport> parseResultsJson(std::string_view text) {
     Json doc = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
     if (doc.is_discarded()) return Error{"not valid JSON"};
     try {
-        if (!doc.is_object() || doc.value("schema", 0) != kSchema) {
+        if (!doc.is_object() || doc.value("schema", Json()) != kSchema) {
             return Error{"not schema " + std::to_string(kSchema)};
         }
         RunReport report;

@@ -130,6 +130,24 @@ TEST(BackendInfoJson, ARelativeErrorThatIsNotFiniteIsNullAndReadsBackAsNaN) {
     EXPECT_TRUE(std::isnan(back->precision.relativeError));
 }
 
+// nlohmann would cast each of these with undefined behaviour (found reviewing what
+// fuzz_results_json reads; each input is a seed of it).
+TEST(BackendInfoJson, ABitCountThatDoesNotFitAnIntIsAnErrorNotACast) {
+    for (const char* bad : {R"({"name": "gl-x", "precision": {"color_bits": 1e10}})",
+                            R"({"name": "gl-x", "precision": {"subpixel_bits": -1e300}})",
+                            R"({"name": "gl-x", "precision": {"subtexel_bits": 2147483648}})",
+                            R"({"name": "gl-x", "precision": {"filtered_value_bits": 8.5}})"}) {
+        Result<BackendInfo> r = backendInfoFromJson(Json::parse(bad));
+        ASSERT_FALSE(r.ok()) << bad;
+        EXPECT_NE(r.error().message.find("_bits must be an integer"), std::string::npos)
+            << r.error().message;
+    }
+    Result<BackendInfo> fits = backendInfoFromJson(
+        Json::parse(R"({"name": "gl-x", "precision": {"color_bits": 2147483647}})"));
+    ASSERT_TRUE(fits.ok()) << fits.error().message;
+    EXPECT_EQ(fits->precision.colorBits, 2147483647);
+}
+
 TEST(BackendInfoJson, WhatCannotBeReadIsAnError) {
     EXPECT_FALSE(backendInfoFromJson(Json::parse(R"({"api": "vulkan"})")).ok());
     EXPECT_FALSE(backendInfoFromJson(Json::parse(R"([1, 2])")).ok());

@@ -337,5 +337,39 @@ TEST(ResultsJson, NumbersThatDoNotFitTheirFieldAreErrorsNotCasts) {
     EXPECT_EQ(fits->results[0].judgement.worst.x, 2147483647);
 }
 
+// Outside the rows too (found reviewing what fuzz_results_json reads; each a seed of it):
+// the schema, a case error's line and column, and the pixel counts of an artefact's regions.
+TEST(ResultsJson, NumbersOutsideTheRowsThatDoNotFitAreErrorsNotCasts) {
+    Result<RunReport> schema =
+        parseResultsJson(R"({"schema": 1e300, "backends": [], "results": []})");
+    ASSERT_FALSE(schema.ok());
+    EXPECT_EQ(schema.error().message, "not schema 1");
+    auto doc = [](const std::string& fields) {
+        return R"({"schema": 1, "backends": [], "results": [], )" + fields + "}";
+    };
+    auto regions = [](const std::string& silhouette, const std::string& background) {
+        return R"("artefacts": [{"case": "c", "source": "reference", "gouraud_truth": {"regions":
+                  {"silhouette": {"pixels": )" +
+               silhouette + R"(}, "interior": {"pixels": 0}, "background_pixels": )" + background +
+               "}}}]";
+    };
+    for (const std::string& bad :
+         {doc(R"("case_errors": [{"path": "c.toml", "line": 1e300, "message": "m"}])"),
+          doc(R"("case_errors": [{"path": "c.toml", "line": 1, "column": -3e9, "message": "m"}])"),
+          doc(regions("-1e300", "0")), doc(regions("0", "1e20")), doc(regions("0.5", "0"))}) {
+        Result<RunReport> r = parseResultsJson(bad);
+        ASSERT_FALSE(r.ok()) << bad;
+        EXPECT_NE(r.error().message.find("must be an integer"), std::string::npos)
+            << r.error().message;
+    }
+    Result<RunReport> fits = parseResultsJson(doc(
+        R"("case_errors": [{"path": "c.toml", "line": 2147483647, "column": 3, "message": "m"}], )" +
+        regions("18446744073709551615", "7")));
+    ASSERT_TRUE(fits.ok()) << fits.error().message;
+    EXPECT_EQ(fits->caseErrors[0].location->line, 2147483647);
+    EXPECT_EQ(fits->artefacts[0].gouraudTruthRegions->silhouette.pixels, 18446744073709551615u);
+    EXPECT_EQ(fits->artefacts[0].gouraudTruthRegions->backgroundPixels, 7u);
+}
+
 }  // namespace
 }  // namespace shadecheck
