@@ -30,7 +30,8 @@ target_include_directories(shadecheck_fuzz_code PUBLIC
     ${root}/reference ${root}/reports ${root}/backends)
 target_compile_definitions(shadecheck_fuzz_code PUBLIC TOML_HEADER_ONLY=1)
 target_compile_options(shadecheck_fuzz_code PUBLIC
-    -include ${CMAKE_CURRENT_SOURCE_DIR}/toml_assert.h -fsanitize=fuzzer-no-link ${SHADECHECK_FUZZ_SANITIZERS} -fno-omit-frame-pointer
+    -fsanitize=fuzzer-no-link ${SHADECHECK_FUZZ_SANITIZERS} -fno-omit-frame-pointer
+    -include ${CMAKE_CURRENT_SOURCE_DIR}/toml_assert.h
     -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/toml_ignorelist.txt)
 target_link_libraries(shadecheck_fuzz_code PUBLIC nlohmann_json::nlohmann_json glm::glm)
 
