@@ -6,4 +6,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset fuzz
 cmake --build --preset fuzz --parallel "$(nproc)"
-ctest --preset fuzz
+ctest --preset fuzz --parallel "$(nproc)"

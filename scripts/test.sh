@@ -2,7 +2,8 @@
 # Configures, builds and runs every test through ctest: the unit tests and one conformance
 # test per case and backend (preset default); then the reference's unit tests and a subset of
 # the conformance tests again under AddressSanitizer and UndefinedBehaviorSanitizer (preset
-# sanitize, Clang; SHADECHECK_SANITIZE=0 skips it). Run scripts/install-deps.sh once before.
+# sanitize, Clang), and the fuzzers for a bounded time (preset fuzz, scripts/fuzz.sh).
+# SHADECHECK_SANITIZE=0 skips the last two. Run scripts/install-deps.sh once before.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
@@ -13,4 +14,5 @@ if [ "${SHADECHECK_SANITIZE:-1}" != 0 ]; then
     cmake --preset sanitize
     cmake --build --preset sanitize --parallel "$jobs"
     ctest --preset sanitize --parallel "$jobs"
+    bash scripts/fuzz.sh
 fi
