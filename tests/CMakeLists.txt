@@ -19,6 +19,17 @@ function(shadecheck_discover_tests target)
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${file})
 endfunction()
 
+# The drivers under test: each gets a conformance test per case (conformance/), and the
+# stress test runs on them (apps/shadecheck/).
+set(SHADECHECK_CONFORMANCE_BACKENDS "gl-llvmpipe;gl-softpipe;gl-zink;vk-lavapipe" CACHE STRING
+    "Backends that get a ctest test per case")
+# A build folder configured before vk-lavapipe joined still holds the old default in its
+# cache; that default (not a choice someone made) becomes the new one.
+if(SHADECHECK_CONFORMANCE_BACKENDS STREQUAL "gl-llvmpipe;gl-softpipe;gl-zink")
+    set_property(CACHE SHADECHECK_CONFORMANCE_BACKENDS PROPERTY VALUE
+                 "gl-llvmpipe;gl-softpipe;gl-zink;vk-lavapipe")
+endif()
+
 add_subdirectory(reference)
 add_subdirectory(cases)
 add_subdirectory(backends)

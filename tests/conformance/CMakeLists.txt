@@ -3,14 +3,6 @@
 # (baseline.txt here) names the known failures, and a failing test prints CDash's
 # measurement tags, so that CDash shows its driver image, heatmap and mask. The reference
 # cache lies in the build folder (not the user's): one test's bands serve the next.
-set(SHADECHECK_CONFORMANCE_BACKENDS "gl-llvmpipe;gl-softpipe;gl-zink;vk-lavapipe" CACHE STRING
-    "Backends that get a ctest test per case")
-# A build folder configured before vk-lavapipe joined still holds the old default in its
-# cache; that default (not a choice someone made) becomes the new one.
-if(SHADECHECK_CONFORMANCE_BACKENDS STREQUAL "gl-llvmpipe;gl-softpipe;gl-zink")
-    set_property(CACHE SHADECHECK_CONFORMANCE_BACKENDS PROPERTY VALUE
-                 "gl-llvmpipe;gl-softpipe;gl-zink;vk-lavapipe")
-endif()
 # A regular expression over case ids ("lighting.spot_cutoff"): only the cases it matches get
 # conformance tests. Empty: every case. The sanitize preset takes a subset.
 set(SHADECHECK_CONFORMANCE_CASES "" CACHE STRING "Cases (a regex over ids) that get ctest tests")

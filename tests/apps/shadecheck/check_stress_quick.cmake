@@ -1,11 +1,11 @@
-# `shadecheck stress --seed 1 --count 24 --backends all --jobs 2`: exit 0 (the harness worked
+# `shadecheck stress --seed 1 --count 24 --backends BACKENDS --jobs 2`: exit 0 (the harness worked
 # and the reference stayed finite, whatever the drivers did), the scenes written beside the
 # run folder, and every scene named in results.json and index.html.
-# cmake -DSHADECHECK=exe -DSCRATCH=dir -P check_stress_quick.cmake
+# cmake -DSHADECHECK=exe -DBACKENDS=a,b -DSCRATCH=dir -P check_stress_quick.cmake
 set(count 24)
 file(REMOVE_RECURSE "${SCRATCH}" "${SCRATCH}.cases")
 execute_process(
-    COMMAND "${SHADECHECK}" stress --seed 1 --count ${count} --backends all --jobs 2
+    COMMAND "${SHADECHECK}" stress --seed 1 --count ${count} --backends "${BACKENDS}" --jobs 2
             --out "${SCRATCH}"
     RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE output)
 if(NOT rc EQUAL 0)
