@@ -119,19 +119,26 @@ TEST(Raster, PixelsOnASilhouetteAcceptTheBackgroundToo) {
     EXPECT_FLOAT_EQ(band.hi[outside * 4 + 0], 0.f);
 }
 
+// The 2x2 quad as two triangles sharing its diagonal from (-1, -1) to (1, 1), which passes
+// through every pixel center (i + 0.5, i + 0.5) of an 8x8 image: the lower right one red,
+// the upper left one green.
+SceneGeometry redAndGreenHalves() {
+    auto vtx = [](float x, float y, float r) {
+        return Vertex{{x, y, 0}, {0, 0, 1}, {0, 0}, {r, 1 - r, 0, 1}};
+    };
+    SceneGeometry g;
+    g.vertices = {vtx(-1, -1, 1), vtx(1, -1, 1), vtx(1, 1, 1),
+                  vtx(-1, -1, 0), vtx(1, 1, 0),  vtx(-1, 1, 0)};
+    g.draws = {{0, 6, 0}};
+    return g;
+}
+
 TEST(Raster, SharedEdgePixelsAreDrawnExactlyOnce) {
     // Two unlit, half-transparent-free triangles sharing the quad's diagonal, drawn without
     // the depth test in different colors: each pixel on the diagonal takes exactly one.
     Case c = orthoCase(8, 8);
     c.objects.push_back(quad({2, 2}, {0, 0, 0}, {1, 1, 1, 1}));
-    SceneGeometry g;
-    auto vtx = [](float x, float y, float r) {
-        return Vertex{{x, y, 0}, {0, 0, 1}, {0, 0}, {r, 1 - r, 0, 1}};
-    };
-    // The diagonal from (-1, -1) to (1, 1) passes through every pixel center (i + 0.5, i + 0.5).
-    g.vertices = {vtx(-1, -1, 1), vtx(1, -1, 1), vtx(1, 1, 1),
-                  vtx(-1, -1, 0), vtx(1, 1, 0),  vtx(-1, 1, 0)};
-    g.draws = {{0, 6, 0}};
+    SceneGeometry g = redAndGreenHalves();
     Image img = renderReference(c, g, profile()).nominalImage();
     for (int i = 0; i < 8; ++i) {
         const std::uint8_t* p = img.pixel(i, 7 - i);
@@ -153,13 +160,7 @@ TEST(Raster, SharedEdgePixelsAcceptEitherTriangleButNotTheBackground) {
     Case c = orthoCase(8, 8);
     c.render.shadeModel = ShadeModel::flat;
     c.objects.push_back(quad({2, 2}, {0, 0, 0}, {1, 1, 1, 1}));
-    SceneGeometry g;
-    auto vtx = [](float x, float y, float r) {
-        return Vertex{{x, y, 0}, {0, 0, 1}, {0, 0}, {r, 1 - r, 0, 1}};
-    };
-    g.vertices = {vtx(-1, -1, 1), vtx(1, -1, 1), vtx(1, 1, 1),
-                  vtx(-1, -1, 0), vtx(1, 1, 0),  vtx(-1, 1, 0)};
-    g.draws = {{0, 6, 0}};
+    SceneGeometry g = redAndGreenHalves();
     const BandImage band = renderReference(c, g, profile());
     for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x) {
