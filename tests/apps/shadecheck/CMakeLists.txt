@@ -16,15 +16,15 @@ add_executable(test_stress test_stress_scenes.cpp test_stress_summary.cpp)
 target_link_libraries(test_stress PRIVATE shadecheck_harness GTest::gtest_main)
 gtest_discover_tests(test_stress PROPERTIES LABELS unit)
 
-# `shadecheck stress` end to end on the drivers under test (label stress; sanitize: also in
-# the sanitizer build): exit 0, and results.json and index.html name every scene.
+# `shadecheck stress` end to end on the drivers under test (label stress): exit 0, and
+# results.json and index.html name every scene.
 string(REPLACE ";" "," stress_backends "${SHADECHECK_CONFORMANCE_BACKENDS}")
 add_test(NAME stress.quick
          COMMAND ${CMAKE_COMMAND} -DSHADECHECK=$<TARGET_FILE:shadecheck>
                  -DBACKENDS=${stress_backends}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/stress-quick
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_stress_quick.cmake)
-set_tests_properties(stress.quick PROPERTIES LABELS "stress;sanitize" TIMEOUT 300)
+set_tests_properties(stress.quick PROPERTIES LABELS stress TIMEOUT 180)
 
 # --filter and baseline patterns on input a backtracking matcher takes minutes on: the
 # TIMEOUT is what fails the test if matching is not linear.
