@@ -15,10 +15,8 @@ namespace {
 
 TexelImage twoByTwo() {
     // Red channel 0, 60, 120, 240 at texels (0,0), (1,0), (0,1), (1,1).
-    TexelImage image{2, 2, TexelFormat::rgba, {}};
-    for (int red : {0, 60, 120, 240})
-        image.texels.insert(image.texels.end(), {static_cast<std::uint8_t>(red), 0, 0, 255});
-    return image;
+    return TexelImage{
+        2, 2, TexelFormat::rgba, {0, 0, 0, 255, 60, 0, 0, 255, 120, 0, 0, 255, 240, 0, 0, 255}};
 }
 
 TEST(ProbeMath, BilinearIsTheTexelAtItsCenterAndTheMeanBetweenFour) {
