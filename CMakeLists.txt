@@ -32,6 +32,9 @@ find_package(GTest REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # Debian's libre2-dev ships no CMake config, only pkg-config.
 pkg_check_modules(RE2 REQUIRED IMPORTED_TARGET re2)
+find_package(PNG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+# OpenImageIO only as an independent decoder in tests (tests/reference/CMakeLists.txt).
 # Debian's OpenImageIO config names a missing /usr/include/opencv4 (platform-notes.md):
 # use pkg-config instead.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

@@ -31,4 +31,4 @@ find_package(Threads REQUIRED)
 target_link_libraries(shadecheck_reference PUBLIC PkgConfig::TOMLPP Threads::Threads glm::glm)
 
 add_library(shadecheck_image_io STATIC image_io.cpp case_loader.cpp)
-target_link_libraries(shadecheck_image_io PUBLIC shadecheck_reference PRIVATE PkgConfig::OIIO)
+target_link_libraries(shadecheck_image_io PUBLIC shadecheck_reference PRIVATE PNG::PNG OpenEXR::OpenEXR)

@@ -1,15 +1,23 @@
 #include "image_io.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
 #include <fcntl.h>
+#include <png.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <csetjmp>
+#include <cstdio>
 #include <cstring>
+#include <exception>
 #include <filesystem>
+#include <set>
 #include <utility>
 
 namespace shadecheck {
@@ -83,52 +91,121 @@ Result<void> checkPngHeader(const std::vector<unsigned char>& bytes, int maxSide
 
 }  // namespace
 
-// The file's own values: OpenImageIO premultiplies color by alpha on reading unless asked
-// not to, and GL takes texels as given (glTexImage2D does no premultiplication). The image is
-// decoded from the bytes checked, not from the file again.
-Result<Image> readPng(const std::string& path, int maxSide) {
-    Result<std::vector<unsigned char>> bytes = readRegularFile(path, maxPngBytes);
-    if (!bytes) return bytes.error();
-    if (Result<void> header = checkPngHeader(*bytes, maxSide, path); !header) return header.error();
-    OIIO::Filesystem::IOMemReader memory(bytes->data(), bytes->size());
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    void* proxy = &memory;  // the plugin reads through it, not from the file by name
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto in = OIIO::ImageInput::create("png", false, &config, &memory);
-    OIIO::ImageSpec spec;
-    if (!in || !in->open(path, spec, config)) return Error{OIIO::geterror(), {path}};
-    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
-        return Error{"the image is empty", {path}};
-    Image image(spec.width, spec.height);
-    const auto n = static_cast<std::size_t>(spec.nchannels);
-    std::vector<std::uint8_t> raw(image.rgba.size() / 4 * n);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
-        return Error{in->geterror(), {path}};
-    // Grey, grey + alpha, RGB or RGBA: grey is replicated, a missing alpha is opaque.
-    for (std::size_t p = 0; p < image.rgba.size() / 4; ++p) {
-        const std::uint8_t* src = &raw[p * n];
-        std::uint8_t* dst = &image.rgba[p * 4];
-        for (std::size_t ch = 0; ch < 3; ++ch) dst[ch] = n >= 3 ? src[ch] : src[0];
-        dst[3] = n == 2 ? src[1] : n >= 4 ? src[3] : 255;
-    }
-    return image;
-}
-
 namespace {
 
-// Writes `pixels` (laid out as `spec` says) to `path` whole or not at all: to a temporary
-// file first, renamed when complete. The format is chosen by the final name.
-Result<void> writeWhole(const std::string& path, const OIIO::ImageSpec& spec, const void* pixels) {
-    std::string tmp = path + ".tmp";
-    {
-        auto out = OIIO::ImageOutput::create(path);
-        if (!out) return Error{OIIO::geterror(), {path}};
-        if (!out->open(tmp, spec)) return Error{out->geterror(), {path}};
-        if (!out->write_image(spec.format, pixels) || !out->close()) {
-            std::filesystem::remove(tmp);
-            return Error{out->geterror(), {path}};
-        }
+// libpng reports an error by calling its error function, which must not return: it keeps the
+// message and jumps back to the setjmp of the function that called libpng. Everything those
+// functions hold across setjmp is plain data owned by their callers, so the jump skips no
+// destructor.
+struct PngErrors {
+    char message[256] = "";
+};
+
+[[noreturn]] void pngError(png_structp png, png_const_charp message) {
+    auto* errors = static_cast<PngErrors*>(png_get_error_ptr(png));
+    std::snprintf(errors->message, sizeof errors->message, "%s", message);
+    png_longjmp(png, 1);
+}
+
+void pngWarning(png_structp, png_const_charp) {}  // a warning changes nothing read or written
+
+struct PngBytes {
+    const unsigned char* data;
+    std::size_t size;
+    std::size_t at;
+};
+
+void readPngBytes(png_structp png, png_bytep out, png_size_t n) {
+    auto* bytes = static_cast<PngBytes*>(png_get_io_ptr(png));
+    if (n > bytes->size - bytes->at) png_error(png, "the file ends inside the image");
+    std::memcpy(out, bytes->data + bytes->at, n);
+    bytes->at += n;
+}
+
+// Decodes `bytes` into rows of width x 4 bytes (RGBA, 8 bits a channel) whose width and height
+// the caller took from the IHDR header: a palette becomes RGB, grey is replicated to RGB, a
+// tRNS chunk becomes alpha, a missing alpha is 255, and 16-bit channels are rounded to the
+// nearest 8-bit value (v * 255 / 65535). No gamma or color space is applied: like
+// glTexImage2D, the texels are the file's own values. Returns false with `errors` set.
+bool decodePng(PngBytes* bytes, png_bytep* rows, png_uint_32 width, png_uint_32 height,
+               PngErrors* errors) {
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, errors, pngError, pngWarning);
+    if (!png) {
+        std::snprintf(errors->message, sizeof errors->message, "out of memory");
+        return false;
+    }
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_read_struct(&png, &info, nullptr);
+        return false;
+    }
+    png_set_read_fn(png, bytes, readPngBytes);
+    png_set_user_limits(png, width, height);
+    png_read_info(png, info);
+    if (png_get_image_width(png, info) != width || png_get_image_height(png, info) != height)
+        png_error(png, "the image is not the size its header gave");
+    const png_byte color = png_get_color_type(png, info);
+    if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    if (color == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) < 8)
+        png_set_expand_gray_1_2_4_to_8(png);
+    if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+    if (png_get_bit_depth(png, info) == 16) png_set_scale_16(png);
+    if (!(color & PNG_COLOR_MASK_COLOR)) png_set_gray_to_rgb(png);
+    if (!(color & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS))
+        png_set_filler(png, 0xFF, PNG_FILLER_AFTER);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    if (png_get_rowbytes(png, info) != std::size_t{width} * 4)
+        png_error(png, "the image does not decode to 8-bit RGBA");
+    png_read_image(png, rows);
+    png_read_end(png, nullptr);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return true;
+}
+
+// Encodes `rows` (RGBA, 8 bits a channel) as a PNG in `file`: zlib's default level, libpng's
+// adaptive filters. Returns false with `errors` set.
+bool encodePng(std::FILE* file, png_bytep* rows, png_uint_32 width, png_uint_32 height,
+               PngErrors* errors) {
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, errors, pngError, pngWarning);
+    if (!png) {
+        std::snprintf(errors->message, sizeof errors->message, "out of memory");
+        return false;
+    }
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return false;
+    }
+    png_init_io(png, file);
+    png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    png_write_image(png, rows);
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return true;
+}
+
+// The rows of an image's pixels, row 0 (the top) first. libpng takes them as non-const
+// pointers whether it writes them or only reads them.
+std::vector<png_bytep> rowPointers(const Image& image) {
+    auto* pixels = const_cast<std::uint8_t*>(image.rgba.data());
+    std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+    for (std::size_t y = 0; y < rows.size(); ++y)
+        rows[y] = pixels + y * static_cast<std::size_t>(image.width) * 4;
+    return rows;
+}
+
+// Writes a file whole or not at all: `write` fills a temporary file beside `path`, which is
+// renamed into place when complete and removed otherwise.
+template <typename Write>
+Result<void> writeWhole(const std::string& path, Write write) {
+    const std::string tmp = path + ".tmp";
+    if (Result<void> w = write(tmp); !w) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        return w;
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
@@ -138,42 +215,99 @@ Result<void> writeWhole(const std::string& path, const OIIO::ImageSpec& spec, co
 
 }  // namespace
 
+Result<Image> readPng(const std::string& path, int maxSide) {
+    Result<std::vector<unsigned char>> bytes = readRegularFile(path, maxPngBytes);
+    if (!bytes) return bytes.error();
+    if (Result<void> header = checkPngHeader(*bytes, maxSide, path); !header) return header.error();
+    Image image(static_cast<int>(bigEndian32(&(*bytes)[16])),
+                static_cast<int>(bigEndian32(&(*bytes)[20])));
+    std::vector<png_bytep> rows = rowPointers(image);
+    PngBytes input{bytes->data(), bytes->size(), 0};
+    PngErrors errors;
+    if (!decodePng(&input, rows.data(), static_cast<png_uint_32>(image.width),
+                   static_cast<png_uint_32>(image.height), &errors))
+        return Error{std::string("not a readable PNG: ") + errors.message, {path}};
+    return image;
+}
+
 Result<void> writePng(const std::string& path, const Image& image) {
-    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    return writeWhole(path, spec, image.rgba.data());
+    if (image.width < 1 || image.height < 1 ||
+        image.rgba.size() !=
+            static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
+        return Error{"an empty or malformed image", {path}};
+    return writeWhole(path, [&](const std::string& tmp) -> Result<void> {
+        std::FILE* file = std::fopen(tmp.c_str(), "wbe");
+        if (!file) return Error{std::strerror(errno), {path}};
+        std::vector<png_bytep> rows = rowPointers(image);
+        PngErrors errors;
+        const bool encoded = encodePng(file, rows.data(), static_cast<png_uint_32>(image.width),
+                                       static_cast<png_uint_32>(image.height), &errors);
+        const int flushError = std::fflush(file) == 0 ? 0 : errno;
+        std::fclose(file);
+        if (!encoded) return Error{errors.message, {path}};
+        if (flushError) return Error{std::strerror(flushError), {path}};
+        return {};
+    });
 }
 
 Result<void> writeExr(const std::string& path, int width, int height,
                       const std::vector<std::string>& channels, const std::vector<float>& values) {
-    const auto n = static_cast<int>(channels.size());
+    const auto n = channels.size();
     if (width < 1 || height < 1 || n < 1 ||
-        values.size() !=
-            static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * channels.size())
+        values.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * n)
         return Error{std::to_string(values.size()) + " values for a " + std::to_string(width) +
                          "x" + std::to_string(height) + "x" + std::to_string(n) + " image",
                      {path}};
-    OIIO::ImageSpec spec(width, height, n, OIIO::TypeDesc::FLOAT);
-    spec.channelnames = channels;
-    spec.alpha_channel = -1;  // no channel is alpha, whatever its name
-    spec.attribute("compression", "zip");
-    return writeWhole(path, spec, values.data());
+    if (std::set<std::string>(channels.begin(), channels.end()).size() != n)
+        return Error{"two channels of one name", {path}};
+    return writeWhole(path, [&](const std::string& tmp) -> Result<void> {
+        try {
+            Imf::Header header(width, height);
+            header.compression() = Imf::ZIP_COMPRESSION;
+            Imf::FrameBuffer frame;
+            const std::size_t pixelStride = sizeof(float) * n;
+            for (std::size_t c = 0; c < n; ++c) {
+                header.channels().insert(channels[c], Imf::Channel(Imf::FLOAT));
+                // The pixels are interleaved: channel c of pixel (x, y) is values[(y w + x) n + c].
+                char* base = reinterpret_cast<char*>(const_cast<float*>(values.data() + c));
+                frame.insert(channels[c],
+                             Imf::Slice(Imf::FLOAT, base, pixelStride,
+                                        pixelStride * static_cast<std::size_t>(width)));
+            }
+            Imf::OutputFile file(tmp.c_str(), header);
+            file.setFrameBuffer(frame);
+            file.writePixels(height);
+        } catch (const std::exception& e) {
+            return Error{e.what(), {path}};
+        }
+        return {};
+    });
 }
 
 Result<FloatImage> readExr(const std::string& path) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) return Error{OIIO::geterror(), {path}};
-    const OIIO::ImageSpec& spec = in->spec();
-    FloatImage image;
-    image.width = spec.width;
-    image.height = spec.height;
-    image.channels = spec.channelnames;
-    image.values.resize(static_cast<std::size_t>(spec.width) *
-                        static_cast<std::size_t>(spec.height) *
-                        static_cast<std::size_t>(spec.nchannels));
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.values.data()))
-        return Error{in->geterror(), {path}};
-    return image;
+    try {
+        Imf::InputFile file(path.c_str());
+        const Imath::Box2i window = file.header().dataWindow();
+        FloatImage image;
+        image.width = window.max.x - window.min.x + 1;
+        image.height = window.max.y - window.min.y + 1;
+        for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
+            image.channels.emplace_back(it.name());
+        const std::size_t n = image.channels.size();
+        image.values.resize(static_cast<std::size_t>(image.width) *
+                            static_cast<std::size_t>(image.height) * n);
+        Imf::FrameBuffer frame;
+        for (std::size_t c = 0; c < n; ++c)
+            frame.insert(
+                image.channels[c],
+                Imf::Slice::Make(Imf::FLOAT, image.values.data() + c, window, sizeof(float) * n,
+                                 sizeof(float) * n * static_cast<std::size_t>(image.width)));
+        file.setFrameBuffer(frame);
+        file.readPixels(window.min.y, window.max.y);
+        return image;
+    } catch (const std::exception& e) {
+        return Error{e.what(), {path}};
+    }
 }
 
 }  // namespace shadecheck

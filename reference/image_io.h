@@ -1,5 +1,6 @@
-// PNG files, through OpenImageIO. A library of its own: OpenImageIO costs every process
-// that links it ~350 ms at start (platform-notes.md), which the unit tests need not pay.
+// PNG files through libpng, OpenEXR files through OpenEXR: the codecs OpenImageIO itself uses,
+// called directly. Linking OpenImageIO loads about 270 shared libraries, which cost every
+// process 0.45 s of start-up here (docs/design.md); libpng and OpenEXR load 7.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +16,10 @@ namespace shadecheck {
 // stored without compression (134 MB) fits.
 inline constexpr std::uintmax_t maxPngBytes = std::uintmax_t{256} << 20;
 
-// A PNG file's pixels (grey replicated, a missing alpha opaque). Only a regular file is read
+// A PNG file's pixels as 8-bit RGBA, row 0 at the top, as the file stores them: a palette
+// expanded, grey replicated, a tRNS chunk made alpha, a missing alpha opaque, 16-bit channels
+// rounded to the nearest 8-bit value, and no gamma or color space applied (glTexImage2D takes
+// texels as given, unpremultiplied). Only a regular file is read
 // (a FIFO, a device, a directory or a socket is an Error at once, never a read that waits),
 // only a PNG by its 8-byte signature (a JPEG named .png is an Error), and only one whose IHDR
 // header gives a width and height of at most maxSide: the header is checked before anything

@@ -6,7 +6,9 @@ include(GoogleTest)
 # ctest reads after discovering the tests sets the properties instead.
 function(shadecheck_discover_tests target)
     cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LABELS;ENVIRONMENT")
-    gtest_discover_tests(${target} TEST_LIST ${target}_TESTS NO_PRETTY_VALUES)
+    # A loaded machine can take more than the default 5 s to list the tests of a binary.
+    gtest_discover_tests(${target} TEST_LIST ${target}_TESTS NO_PRETTY_VALUES
+                         DISCOVERY_TIMEOUT 60)
     set(properties "LABELS \"${arg_LABELS}\"")
     if(arg_ENVIRONMENT)
         string(APPEND properties " ENVIRONMENT \"${arg_ENVIRONMENT}\"")

@@ -34,8 +34,14 @@ target_link_libraries(test_reference PRIVATE shadecheck_reference glm::glm GTest
 # Label sanitize: also run in the sanitize preset's build (AddressSanitizer, UBSan).
 shadecheck_discover_tests(test_reference LABELS unit sanitize)
 
-# PNG files through OpenImageIO: a binary of its own, since OpenImageIO slows every process
-# that links it (platform-notes.md).
+# PNG and OpenEXR files, and case loading with textures.
+find_package(ZLIB REQUIRED)
 add_executable(test_image_io test_image_io.cpp test_case_loader.cpp)
-target_link_libraries(test_image_io PRIVATE shadecheck_image_io GTest::gtest_main)
-gtest_discover_tests(test_image_io PROPERTIES LABELS unit)
+target_link_libraries(test_image_io PRIVATE shadecheck_image_io ZLIB::ZLIB GTest::gtest_main)
+shadecheck_discover_tests(test_image_io LABELS unit)
+# The files image_io writes, read by an independent implementation (OpenImageIO), and the
+# reverse: a binary of its own, since OpenImageIO slows every process that links it.
+add_executable(test_image_io_oiio test_image_io_oiio.cpp)
+target_link_libraries(test_image_io_oiio PRIVATE shadecheck_image_io PkgConfig::OIIO
+                      GTest::gtest_main)
+shadecheck_discover_tests(test_image_io_oiio LABELS unit)

@@ -1,13 +1,139 @@
 #include <gtest/gtest.h>
 
+#include <zlib.h>
+
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "case_loader.h"
 #include "image_io.h"
 
 namespace shadecheck {
 namespace {
+
+// PNG files made by hand (ISO/IEC 15948), independently of the library that reads them: each
+// chunk is its length, type, data and CRC-32; the image data is `scanlines` (each row's filter
+// byte, then its bytes) deflated with zlib.
+struct Chunk {
+    std::string type;
+    std::vector<std::uint8_t> data;
+};
+
+void putBigEndian32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8)
+        out.push_back(static_cast<std::uint8_t>(v >> shift));
+}
+
+std::vector<std::uint8_t> pngBytes(std::uint32_t width, std::uint32_t height, int bitDepth,
+                                   int colorType, int interlace,
+                                   const std::vector<Chunk>& beforeData,
+                                   const std::vector<std::uint8_t>& scanlines) {
+    std::vector<std::uint8_t> ihdr;
+    putBigEndian32(ihdr, width);
+    putBigEndian32(ihdr, height);
+    ihdr.insert(ihdr.end(),
+                {static_cast<std::uint8_t>(bitDepth), static_cast<std::uint8_t>(colorType), 0, 0,
+                 static_cast<std::uint8_t>(interlace)});
+    uLongf deflatedSize = compressBound(static_cast<uLong>(scanlines.size()));
+    std::vector<std::uint8_t> deflated(deflatedSize);
+    EXPECT_EQ(compress(deflated.data(), &deflatedSize, scanlines.data(),
+                       static_cast<uLong>(scanlines.size())),
+              Z_OK);
+    deflated.resize(deflatedSize);
+    std::vector<Chunk> chunks = {{"IHDR", ihdr}};
+    chunks.insert(chunks.end(), beforeData.begin(), beforeData.end());
+    chunks.push_back({"IDAT", deflated});
+    chunks.push_back({"IEND", {}});
+    std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    for (const Chunk& c : chunks) {
+        putBigEndian32(out, static_cast<std::uint32_t>(c.data.size()));
+        const std::size_t typeAt = out.size();
+        out.insert(out.end(), c.type.begin(), c.type.end());
+        out.insert(out.end(), c.data.begin(), c.data.end());
+        putBigEndian32(out, static_cast<std::uint32_t>(crc32(
+                                0, out.data() + typeAt, static_cast<uInt>(out.size() - typeAt))));
+    }
+    return out;
+}
+
+class HandMadePng : public ::testing::Test {
+  protected:
+    void TearDown() override { std::filesystem::remove(path_); }
+    Result<Image> read(const std::vector<std::uint8_t>& bytes) {
+        std::ofstream(path_, std::ios::binary)
+            .write(reinterpret_cast<const char*>(bytes.data()),
+                   static_cast<std::streamsize>(bytes.size()));
+        return readPng(path_.string(), 16);
+    }
+    std::filesystem::path path_ =
+        std::filesystem::temp_directory_path() / "shadecheck-handmade.png";
+};
+
+constexpr int grey = 0, rgb = 2, palette = 3, greyAlpha = 4;
+
+TEST_F(HandMadePng, APaletteOfTwoBitsWithTransparencyExpandsToRgba) {
+    // Four pixels of indices 0 1 2 3, packed in one byte; index 1 translucent, index 3 beyond
+    // the tRNS entries, so opaque.
+    Chunk plte{"PLTE", {10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120}};
+    Chunk trns{"tRNS", {255, 128, 0}};
+    Result<Image> img = read(pngBytes(4, 1, 2, palette, 0, {plte, trns}, {0, 0b00011011}));
+    ASSERT_TRUE(img.ok()) << formatError(img.error());
+    EXPECT_EQ(img->rgba, (std::vector<std::uint8_t>{10, 20, 30, 255, 40, 50, 60, 128, 70, 80, 90, 0,
+                                                    100, 110, 120, 255}));
+}
+
+TEST_F(HandMadePng, SixteenBitGreyIsRoundedToTheNearestEightBitValue) {
+    // v * 255 / 65535 is k + 0.5 only at v = 257 k + 128.5, never an integer: 128 -> 0.498 -> 0,
+    // 129 -> 0.502 -> 1, 32896 = 128 * 257 -> 128, 65535 -> 255.
+    std::vector<std::uint8_t> row = {0, 0, 128, 0, 129, 0x80, 0x80, 0xFF, 0xFF};
+    Result<Image> img = read(pngBytes(4, 1, 16, grey, 0, {}, row));
+    ASSERT_TRUE(img.ok()) << formatError(img.error());
+    EXPECT_EQ(img->rgba, (std::vector<std::uint8_t>{0, 0, 0, 255, 1, 1, 1, 255, 128, 128, 128, 255,
+                                                    255, 255, 255, 255}));
+}
+
+TEST_F(HandMadePng, GreyWithAlphaIsReplicatedAndKeepsItsAlpha) {
+    Result<Image> img = read(pngBytes(2, 1, 8, greyAlpha, 0, {}, {0, 7, 9, 200, 0}));
+    ASSERT_TRUE(img.ok()) << formatError(img.error());
+    EXPECT_EQ(img->rgba, (std::vector<std::uint8_t>{7, 7, 7, 9, 200, 200, 200, 0}));
+}
+
+TEST_F(HandMadePng, AGammaChunkChangesNoValue) {
+    // gAMA 1.0 (100000) and sRGB's 1/2.2 would both change 100 if a decoder applied them.
+    Chunk linear{"gAMA", {0, 0x01, 0x86, 0xA0}};
+    Result<Image> img = read(pngBytes(1, 1, 8, rgb, 0, {linear}, {0, 100, 50, 200}));
+    ASSERT_TRUE(img.ok()) << formatError(img.error());
+    EXPECT_EQ(img->rgba, (std::vector<std::uint8_t>{100, 50, 200, 255}));
+}
+
+TEST_F(HandMadePng, AnAdam7InterlacedImageIsDeinterlaced) {
+    // 2 x 2: pass 1 holds (0, 0), pass 6 (1, 0) and pass 7 the row y = 1; passes 2 to 5 are
+    // empty at this size.
+    std::vector<std::uint8_t> passes = {0, 1, 2, 3, 0, 4, 5, 6, 0, 7, 8, 9, 10, 11, 12};
+    Result<Image> img = read(pngBytes(2, 2, 8, rgb, 1, {}, passes));
+    ASSERT_TRUE(img.ok()) << formatError(img.error());
+    EXPECT_EQ(img->rgba, (std::vector<std::uint8_t>{1, 2, 3, 255, 4, 5, 6, 255, 7, 8, 9, 255, 10,
+                                                    11, 12, 255}));
+}
+
+TEST_F(HandMadePng, ATruncatedOrCorruptedFileIsAnErrorNamingIt) {
+    std::vector<std::uint8_t> good = pngBytes(2, 1, 8, rgb, 0, {}, {0, 1, 2, 3, 4, 5, 6});
+    ASSERT_TRUE(read(good).ok());
+    std::vector<std::uint8_t> truncated(good.begin(), good.end() - 20);
+    Result<Image> cut = read(truncated);
+    ASSERT_FALSE(cut.ok());
+    EXPECT_NE(formatError(cut.error()).find(path_.string() + ": not a readable PNG"),
+              std::string::npos)
+        << formatError(cut.error());
+    std::vector<std::uint8_t> corrupted = good;
+    corrupted[good.size() - 12 - 5] ^= 0x40;  // a byte of IDAT's data: its CRC no longer holds
+    EXPECT_FALSE(read(corrupted).ok());
+    // Fewer rows of image data than the header's height.
+    EXPECT_FALSE(read(pngBytes(2, 3, 8, rgb, 0, {}, {0, 1, 2, 3, 4, 5, 6})).ok());
+}
 
 TEST(ImageIo, PngRoundTripKeepsUnassociatedAlpha) {
     // GL takes texels as given: a translucent texel's color must come back unpremultiplied.

@@ -22,7 +22,7 @@ target_link_libraries(test_reports PRIVATE
     shadecheck_reports nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_reports PRIVATE
     SHADECHECK_REPORT_CSS="${PROJECT_SOURCE_DIR}/reports/assets/report.css")
-gtest_discover_tests(test_reports PROPERTIES LABELS unit)
+gtest_discover_tests(test_reports DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The report in headless Chromium, from a real run (llvmpipe and a deliberately wrong
 # driver); skipped with the reason where chromium is not installed.

@@ -9,12 +9,12 @@ add_executable(test_harness test_artefacts.cpp test_coverage_regions.cpp test_ru
 target_link_libraries(test_harness PRIVATE shadecheck_harness GTest::gtest_main
                                            nlohmann_json::nlohmann_json)
 target_compile_definitions(test_harness PRIVATE SHADECHECK_SOURCE_CASES="${PROJECT_SOURCE_DIR}/cases")
-gtest_discover_tests(test_harness PROPERTIES LABELS unit)
+gtest_discover_tests(test_harness DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The stress scenes (parse only, and the reference on 24 of them) and the stress summary.
 add_executable(test_stress test_stress_scenes.cpp test_stress_summary.cpp)
 target_link_libraries(test_stress PRIVATE shadecheck_harness GTest::gtest_main)
-gtest_discover_tests(test_stress PROPERTIES LABELS unit)
+gtest_discover_tests(test_stress DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # `shadecheck stress` end to end on the drivers under test (label stress): exit 0, and
 # results.json and index.html name every scene.
@@ -30,7 +30,7 @@ set_tests_properties(stress.quick PROPERTIES LABELS stress TIMEOUT 180)
 # TIMEOUT is what fails the test if matching is not linear.
 add_executable(test_patterns test_patterns.cpp)
 target_link_libraries(test_patterns PRIVATE shadecheck_harness GTest::gtest_main)
-gtest_discover_tests(test_patterns PROPERTIES LABELS unit TIMEOUT 30)
+gtest_discover_tests(test_patterns DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 30)
 
 # The probes on each driver: one ctest entry per backend, labelled probe, the backend's name
 # and its API; a backend that cannot start here prints gtest's SKIPPED, which ctest reports
@@ -95,7 +95,7 @@ target_link_libraries(test_run_kill PRIVATE shadecheck_harness GTest::gtest_main
                                             nlohmann_json::nlohmann_json)
 target_compile_definitions(test_run_kill PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
 add_dependencies(test_run_kill shadecheck)
-gtest_discover_tests(test_run_kill PROPERTIES LABELS unit TIMEOUT 120)
+gtest_discover_tests(test_run_kill DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 120)
 
 # The reference cache's options on the command line: the default folder, --cache, --no-cache.
 add_test(NAME cli.run_cache_options
@@ -108,7 +108,7 @@ set_tests_properties(cli.run_cache_options PROPERTIES LABELS unit TIMEOUT 120)
 # bench's arithmetic, and `shadecheck bench --quick` checked for consistency (never a time).
 add_executable(test_bench_stats test_bench_stats.cpp)
 target_link_libraries(test_bench_stats PRIVATE shadecheck_harness GTest::gtest_main)
-gtest_discover_tests(test_bench_stats PROPERTIES LABELS unit)
+gtest_discover_tests(test_bench_stats DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 add_executable(test_bench_quick test_bench_quick.cpp)
 target_link_libraries(test_bench_quick PRIVATE shadecheck_harness GTest::gtest_main)
 target_compile_definitions(test_bench_quick PRIVATE
