@@ -3,6 +3,9 @@
 # (baseline.txt here) names the known failures, and a failing test prints CDash's
 # measurement tags, so that CDash shows its driver image, heatmap and mask. The reference
 # cache lies in the build folder (not the user's): one test's bands serve the next.
+# A regular expression over case ids ("^lighting\\."): only the cases it matches get
+# conformance tests. Empty: every case. The sanitize preset takes a subset.
+set(SHADECHECK_CONFORMANCE_CASES "" CACHE STRING "Cases (a regex over ids) that get ctest tests")
 set(SHADECHECK_BASELINE "${CMAKE_CURRENT_SOURCE_DIR}/baseline.txt" CACHE FILEPATH
     "The known failures, flakes and skips of the conformance tests")
 
@@ -11,6 +14,9 @@ file(GLOB_RECURSE case_files CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/c
 foreach(case_file IN LISTS case_files)
     string(REGEX REPLACE "\\.toml$" "" case_id "${case_file}")
     string(REPLACE "/" "." case_id "${case_id}")
+    if(SHADECHECK_CONFORMANCE_CASES AND NOT case_id MATCHES "${SHADECHECK_CONFORMANCE_CASES}")
+        continue()
+    endif()
     string(REPLACE "." "\\." case_regex "${case_id}")
     foreach(backend IN LISTS SHADECHECK_CONFORMANCE_BACKENDS)
         set(test_name "conformance.${backend}.${case_id}")
