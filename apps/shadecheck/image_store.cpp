@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
+#include <string_view>
 
 #include "image_io.h"
 
@@ -55,26 +56,78 @@ void ImageStore::report(const std::string& message) {
     err_ << message << "\n";
 }
 
+bool ImageStore::link(const std::string& first, const std::string& rel) {
+    const fs::path from = fs::path(runFolder_) / first, to = fs::path(runFolder_) / rel;
+    fs::path tmp = to;
+    tmp += ".tmp";
+    std::error_code ec, ignored;
+    fs::remove(tmp, ignored);
+    fs::create_hard_link(from, tmp, ec);
+    if (ec) return false;
+    fs::rename(tmp, to, ec);
+    // Where `to` already was a name of the same file, rename leaves both names as they were.
+    fs::remove(tmp, ignored);
+    return !ec;
+}
+
+std::string ImageStore::store(const std::string& rel, const Digest& content,
+                              const std::function<Result<void>(const std::string&)>& encode) {
+    std::string unlinkable;  // the first file a link to failed
+    {
+        std::lock_guard<std::mutex> lock(firstMutex_);
+        // `rel` is about to hold `content`: no longer the first file of anything else.
+        if (auto held = firstContent_.find(rel); held != firstContent_.end()) {
+            if (held->second == content) return rel;
+            firstFile_.erase(held->second);
+            firstContent_.erase(held);
+        }
+        if (auto first = firstFile_.find(content); first != firstFile_.end()) {
+            if (link(first->second, rel)) return rel;
+            unlinkable = first->second;
+        }
+    }
+    Result<void> w = encode((fs::path(runFolder_) / rel).string());
+    if (!w) {
+        report(formatError(w.error()));
+        return "";
+    }
+    std::lock_guard<std::mutex> lock(firstMutex_);
+    auto [first, added] = firstFile_.try_emplace(content, rel);
+    // A first file that could not be linked to gives its place to this one.
+    if (!added && first->second == unlinkable) {
+        firstContent_.erase(first->second);
+        first->second = rel;
+        added = true;
+    }
+    if (added) firstContent_.insert_or_assign(rel, content);
+    return rel;
+}
+
 std::string ImageStore::png(const std::string& caseId, const std::string& name,
                             const Image& image) {
+    ContentHash content;
+    content.add("png").add(image.width).add(image.height);
+    content.add(
+        std::string_view(reinterpret_cast<const char*>(image.rgba.data()), image.rgba.size()));
+    const Digest key = content.finish();
     std::shared_lock<std::shared_mutex> lock = writing();
-    std::string rel = prepare(caseId, fileName(name) + ".png");
-    Result<void> w = writePng((fs::path(runFolder_) / rel).string(), image);
-    if (w) return rel;
-    report(formatError(w.error()));
-    return "";
+    return store(prepare(caseId, fileName(name) + ".png"), key,
+                 [&](const std::string& path) { return writePng(path, image); });
 }
 
 std::string ImageStore::exr(const std::string& caseId, const std::string& name, int width,
                             int height, const std::vector<std::string>& channels,
                             const std::vector<float>& values) {
+    ContentHash content;
+    content.add("exr").add(width).add(height).add(static_cast<std::int64_t>(channels.size()));
+    for (const std::string& c : channels) content.add(c);
+    content.add(std::string_view(reinterpret_cast<const char*>(values.data()),
+                                 values.size() * sizeof(float)));
+    const Digest key = content.finish();
     std::shared_lock<std::shared_mutex> lock = writing();
-    std::string rel = prepare(caseId, fileName(name) + ".exr");
-    Result<void> w =
-        writeExr((fs::path(runFolder_) / rel).string(), width, height, channels, values);
-    if (w) return rel;
-    report(formatError(w.error()));
-    return "";
+    return store(prepare(caseId, fileName(name) + ".exr"), key, [&](const std::string& path) {
+        return writeExr(path, width, height, channels, values);
+    });
 }
 
 }  // namespace shadecheck
