@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "number_format.h"
 
@@ -187,45 +188,111 @@ Image causeMask(const PixelJudgement& judgement, const Image& driver) {
     return image;
 }
 
-std::string magmaLegendSvg(double scaleLsb, std::string_view gradientId) {
-    // Layout, in SVG user units (pixels), 256 wide like the enlarged images: the bar, ticks
-    // under it, labels under those, the unit after the last.
-    constexpr int kLeft = 10, kBarWidth = 208, kWidth = 256, kHeight = 34, kTicks = 4;
-    std::string id = svgId(gradientId);
-    bool positive = scaleLsb > 0.0 && std::isfinite(scaleLsb);
-    std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-                      std::to_string(kWidth) + "\" height=\"" + std::to_string(kHeight) +
-                      "\" viewBox=\"0 0 " + std::to_string(kWidth) + " " + std::to_string(kHeight) +
-                      "\" role=\"img\" aria-label=\"error scale, 0 to " +
-                      (positive ? formatShort(scaleLsb, 3) : "0") + " LSB\" class=\"legend\">";
-    svg += "<defs><linearGradient id=\"" + id + "\">";
-    for (std::size_t k = 0; k < kMagmaStops.size(); ++k) {
-        double offset = static_cast<double>(k) / static_cast<double>(kMagmaStops.size() - 1);
-        svg += "<stop offset=\"" + formatShort(offset, 4) + "\" stop-color=\"" +
-               hexColor(kMagmaStops[k]) + "\"/>";
-    }
-    svg += "</linearGradient></defs><rect x=\"" + std::to_string(kLeft) + "\" y=\"2\" width=\"" +
-           std::to_string(kBarWidth) + "\" height=\"14\" fill=\"url(#" + id +
-           ")\" stroke=\"#888\" stroke-width=\"0.5\"/>";
+namespace {
 
+// Layout, in SVG user units (pixels), 256 wide like the enlarged images: the bar, ticks
+// under it, labels under those, the unit after the last.
+constexpr int kLegendLeft = 10, kLegendBarWidth = 208, kLegendWidth = 256, kLegendHeight = 34;
+constexpr const char* kMagmaGradientId = "g-magma";
+
+bool positiveScale(double scaleLsb) {
+    return scaleLsb > 0.0 && std::isfinite(scaleLsb);
+}
+
+// One legend's bar, ticks and labels, its bar filled with the page's magma gradient.
+std::string legendBody(double scaleLsb) {
+    constexpr int kTicks = 4;
+    const bool positive = positiveScale(scaleLsb);
+    std::string svg = "<rect x=\"" + std::to_string(kLegendLeft) + "\" y=\"2\" width=\"" +
+                      std::to_string(kLegendBarWidth) + "\" height=\"14\" fill=\"url(#" +
+                      kMagmaGradientId + ")\" stroke=\"#888\" stroke-width=\"0.5\"/>";
     // Five ticks at 0, 1/4, ..., 1 of the scale (only the ends when there is no scale);
     // the last saturates, so it reads "≥".
     std::string ticks, labels;
     for (int k = 0; k <= kTicks; ++k) {
         if (!positive && k > 0 && k < kTicks) continue;
-        std::string x = std::to_string(kLeft + kBarWidth * k / kTicks);
+        std::string x = std::to_string(kLegendLeft + kLegendBarWidth * k / kTicks);
         std::string label = positive ? formatShort(scaleLsb * k / kTicks, 2) : "0";
         if (k == kTicks) label = positive ? "\xE2\x89\xA5" + label : "&gt;0";
         ticks += "M" + x + " 16v4";
         labels += "<text x=\"" + x + "\" y=\"30\">" + label + "</text>";
     }
     svg += "<path d=\"" + ticks + "\" stroke=\"currentColor\"/>";
-    svg +=
-        "<g font-family=\"sans-serif\" font-size=\"10\" fill=\"currentColor\" "
-        "text-anchor=\"middle\">" +
-        labels + "<text x=\"" + std::to_string(kLeft + kBarWidth + 14) +
-        "\" y=\"30\" text-anchor=\"start\">LSB</text></g></svg>";
+    return svg +
+           "<g font-family=\"sans-serif\" font-size=\"10\" fill=\"currentColor\" "
+           "text-anchor=\"middle\">" +
+           labels + "<text x=\"" + std::to_string(kLegendLeft + kLegendBarWidth + 14) +
+           "\" y=\"30\" text-anchor=\"start\">LSB</text></g>";
+}
+
+}  // namespace
+
+std::string magmaLegendSymbols(const std::vector<MagmaLegend>& legends) {
+    std::string svg = "<linearGradient id=\"" + std::string(kMagmaGradientId) + "\">";
+    for (std::size_t k = 0; k < kMagmaStops.size(); ++k) {
+        double offset = static_cast<double>(k) / static_cast<double>(kMagmaStops.size() - 1);
+        svg += "<stop offset=\"" + formatShort(offset, 4) + "\" stop-color=\"" +
+               hexColor(kMagmaStops[k]) + "\"/>";
+    }
+    svg += "</linearGradient>";
+    const std::string viewBox =
+        "0 0 " + std::to_string(kLegendWidth) + " " + std::to_string(kLegendHeight);
+    for (const MagmaLegend& legend : legends)
+        svg += "<symbol id=\"" + svgId(legend.id) + "\" viewBox=\"" + viewBox + "\">" +
+               legendBody(legend.scaleLsb) + "</symbol>";
     return svg;
+}
+
+std::string magmaLegendUse(const MagmaLegend& legend) {
+    const bool positive = positiveScale(legend.scaleLsb);
+    return "<svg width=\"" + std::to_string(kLegendWidth) + "\" height=\"" +
+           std::to_string(kLegendHeight) + "\" role=\"img\" aria-label=\"error scale, 0 to " +
+           (positive ? formatShort(legend.scaleLsb, 3) : "0") +
+           " LSB\" class=\"legend\"><use href=\"#" + svgId(legend.id) + "\"/></svg>";
+}
+
+namespace {
+
+// The cause legend's layout, 256 wide, in lines of 14: the grey's text over two (a line of
+// it is wider than 256 in some sans-serif fonts), then the causes two to a line, each a
+// 10 x 10 swatch and its name.
+constexpr int kCauseLegendHeight = 56, kCauseLine = 14, kCauseColumn = 128, kCauseText = 15;
+constexpr Rgb8 kInsideBandSwatch = {0x3c, 0x3c, 0x3c};  // causeMask's grey, mid-way
+constexpr Cause kCauses[] = {Cause::coverage, Cause::color, Cause::depth, Cause::texture};
+
+std::string swatch(int x, int line, const Rgb8& rgb) {
+    return "<rect x=\"" + std::to_string(x) + ".5\" y=\"" + std::to_string(line * kCauseLine + 2) +
+           ".5\" width=\"10\" height=\"10\" fill=\"" + hexColor(rgb) + "\"/>";
+}
+
+std::string label(int x, int line, std::string_view text) {
+    return "<text x=\"" + std::to_string(x + kCauseText) + "\" y=\"" +
+           std::to_string(line * kCauseLine + 11) + "\">" + std::string(text) + "</text>";
+}
+
+}  // namespace
+
+std::string causeLegendSymbol(std::string_view id) {
+    std::string svg = "<symbol id=\"" + svgId(id) + "\" viewBox=\"0 0 " +
+                      std::to_string(kLegendWidth) + " " + std::to_string(kCauseLegendHeight) +
+                      "\"><g stroke=\"#888\">" + swatch(0, 0, kInsideBandSwatch);
+    std::string labels = label(0, 0, "inside the band") + label(0, 1, "(the driver image, dimmed)");
+    for (std::size_t k = 0; k < std::size(kCauses); ++k) {
+        const int x = static_cast<int>(k % 2) * kCauseColumn, line = 2 + static_cast<int>(k / 2);
+        svg += swatch(x, line, causeColor(kCauses[k]));
+        labels += label(x, line, causeName(kCauses[k]));
+    }
+    return svg + "</g><g font-family=\"sans-serif\" font-size=\"11\" fill=\"currentColor\">" +
+           labels + "</g></symbol>";
+}
+
+std::string causeLegendUse(std::string_view id) {
+    std::string names;
+    for (Cause c : kCauses) names += std::string(", ") + causeName(c);
+    return "<svg width=\"" + std::to_string(kLegendWidth) + "\" height=\"" +
+           std::to_string(kCauseLegendHeight) +
+           "\" role=\"img\" aria-label=\"cause mask: inside the band (the driver image, dimmed)" +
+           names + "\" class=\"legend\"><use href=\"#" + svgId(id) + "\"/></svg>";
 }
 
 }  // namespace shadecheck

@@ -61,9 +61,26 @@ Rgb8 causeColor(Cause cause);
 // pixels read as black.
 Image causeMask(const PixelJudgement& judgement, const Image& driver);
 
-// An inline SVG (no external references): a horizontal bar of magma's gradient over
-// [0, scaleLsb] with five tick labels in LSB, the last one "≥". `gradientId` names the
-// gradient inside the SVG; give each legend on one page its own.
-std::string magmaLegendSvg(double scaleLsb, std::string_view gradientId = "magma-legend");
+// The report's legends as SVG symbols, drawn once on a page and shown wherever they are
+// needed by a use of their id (issue 13: each row of a report repeated its own legends, each
+// magma bar with its own gradient). The symbols go in the <defs> of one SVG on the page; they
+// refer to nothing outside it.
+struct MagmaLegend {
+    std::string id;
+    double scaleLsb = 0.0;
+};
+// Magma's gradient (id "g-magma") and per legend a <symbol>: a horizontal bar of the gradient
+// over [0, scaleLsb] with five tick labels in LSB, the last one "≥" (only 0 and ">0" for a
+// scale that is not positive).
+std::string magmaLegendSymbols(const std::vector<MagmaLegend>& legends);
+// The cause mask's key as a <symbol>: a swatch of causeMask's grey for a pixel inside the
+// band, and causeColor of each cause with the cause's name.
+std::string causeLegendSymbol(std::string_view id);
+
+// A legend where it stands: an inline <svg> of the legend's size that uses its symbol,
+// labelled for assistive technology (the magma legend with its scale, the cause legend with
+// its colors' names).
+std::string magmaLegendUse(const MagmaLegend& legend);
+std::string causeLegendUse(std::string_view id);
 
 }  // namespace shadecheck

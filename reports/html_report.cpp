@@ -19,7 +19,6 @@ namespace {
 constexpr Status kStatuses[] = {Status::pass,           Status::fail,    Status::skip,
                                 Status::crash,          Status::timeout, Status::expectedFail,
                                 Status::unexpectedPass, Status::flake};
-constexpr Cause kCauses[] = {Cause::coverage, Cause::color, Cause::depth, Cause::texture};
 
 std::string esc(std::string_view text) {
     return escapeHtml(text);
@@ -49,19 +48,6 @@ std::string anchor(std::string_view prefix, std::string_view name, std::size_t i
 
 std::string lsb(double value) {
     return formatFixed(value, 2);
-}
-
-std::string colorSwatch(const Rgb8& rgb) {
-    return "<span class=\"swatch\" style=\"background: rgb(" + std::to_string(rgb[0]) + "," +
-           std::to_string(rgb[1]) + "," + std::to_string(rgb[2]) + ")\"></span>";
-}
-
-std::string causeLegend() {
-    std::string html =
-        "<span class=\"swatch\" style=\"background: #3c3c3c\"></span>inside "
-        "the band (the driver image, dimmed)";
-    for (Cause c : kCauses) html += colorSwatch(causeColor(c)) + esc(causeName(c));
-    return html;
 }
 
 std::string header(const RunReport& report, std::size_t caseCount) {
@@ -231,19 +217,37 @@ std::string backendsSection(const RunReport& report) {
     return html + "</section>\n";
 }
 
+// The page's legends, drawn once at its top (legendDefs) and shown by every heatmap, cause
+// mask and band width image and in "how to read".
+MagmaLegend heatmapLegend(const RunReport& report) {
+    return {"legend-heatmap", report.heatmapScaleLsb};
+}
+MagmaLegend bandWidthLegend(const RunReport& report) {
+    return {"legend-band", report.bandWidthScaleLsb};
+}
+constexpr std::string_view kCauseLegend = "legend-causes";
+
+// An SVG of no size holding the legends' symbols. Not display: none, under which Chromium
+// draws no gradient that refers into it.
+std::string legendDefs(const RunReport& report) {
+    return "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"defs\" aria-hidden=\"true\"><defs>" +
+           magmaLegendSymbols({heatmapLegend(report), bandWidthLegend(report)}) +
+           causeLegendSymbol(kCauseLegend) + "</defs></svg>\n";
+}
+
 std::string reading(const RunReport& report) {
     return "<section id=\"reading\"><h2>How to read the images</h2><p><b>Heatmap</b>: per "
            "pixel, the largest channel's |driver &minus; 255 &times; nominal| in LSB (8-bit "
            "units), on the same fixed scale in every case, saturating at " +
            formatShort(report.heatmapScaleLsb, 3) + " LSB:</p>" +
-           magmaLegendSvg(report.heatmapScaleLsb, "magma-reading") +
+           magmaLegendUse(heatmapLegend(report)) +
            "<p><b>Cause mask</b>: pixels outside the band of conformant values, colored by the "
-           "bound they broke:</p><p>" +
-           causeLegend() +
-           "</p><p><b>Band width</b>: per pixel, the widest channel's hi &minus; lo in LSB on "
+           "bound they broke:</p>" +
+           causeLegendUse(kCauseLegend) +
+           "<p><b>Band width</b>: per pixel, the widest channel's hi &minus; lo in LSB on "
            "a fixed scale; coverage-ambiguous pixels (either side of an edge may cover them) "
            "saturate:</p>" +
-           magmaLegendSvg(report.bandWidthScaleLsb, "band-reading") +
+           magmaLegendUse(bandWidthLegend(report)) +
            "<p><b>Blink</b>: check the box to see the driver's image over the reference. "
            "<b>Worst region</b>: 16 &times; 16 pixels around the worst pixel (outlined), each "
            "drawn as a 12 &times; 12 block with the pixel grid. <b>Driver against driver</b>: "
@@ -266,10 +270,9 @@ std::string figure(const std::string& path, const char* caption, const std::stri
 }
 
 // The blink toggle: the reference with the driver's image over it, shown while the
-// checkbox is checked (CSS :checked, no script).
-std::string flip(const CaseResult& r, const std::string& id) {
+// checkbox `box` is checked (CSS :checked, no script).
+std::string flip(const CaseResult& r, const std::string& box) {
     if (r.referenceImage.empty() || r.driverImage.empty()) return "";
-    std::string box = esc("flip-" + id);
     return "<figure class=\"flip\"><input type=\"checkbox\" id=\"" + box + "\"><label for=\"" +
            box +
            "\">blink: <span class=\"on-reference\">reference</span><span "
@@ -289,7 +292,7 @@ std::string zoomFigure(const std::string& path, const char* caption) {
            "\" alt=\"" + caption + "\"><figcaption>" + caption + "</figcaption></figure>";
 }
 
-std::string resultRow(const CaseResult& r, const std::string& id, std::size_t legendIndex,
+std::string resultRow(const CaseResult& r, const std::string& id, std::size_t rowIndex,
                       const RunReport& report) {
     std::string html = "<div class=\"result" +
                        std::string(isUnexpected(r.status) ? " unexpected" : "") + "\" id=\"" +
@@ -316,16 +319,14 @@ std::string resultRow(const CaseResult& r, const std::string& id, std::size_t le
     } else if (r.timeMs > 0.0) {
         html += "<p class=\"muted\">" + formatFixed(r.timeMs, 1) + " ms</p>";
     }
-    std::string n = std::to_string(legendIndex);
+    std::string n = std::to_string(rowIndex);
     std::string images =
         figure(r.referenceImage, "reference") + figure(r.driverImage, "driver") +
         figure(r.analyticImage, "analytic truth") +
-        figure(r.heatmapImage, "error heatmap",
-               magmaLegendSvg(report.heatmapScaleLsb, "magma-" + n)) +
-        figure(r.maskImage, "cause mask", "<p class=\"muted\">" + causeLegend() + "</p>") +
-        figure(r.bandWidthImage, "band width",
-               magmaLegendSvg(report.bandWidthScaleLsb, "band-" + n)) +
-        flip(r, id);
+        figure(r.heatmapImage, "error heatmap", magmaLegendUse(heatmapLegend(report))) +
+        figure(r.maskImage, "cause mask", causeLegendUse(kCauseLegend)) +
+        figure(r.bandWidthImage, "band width", magmaLegendUse(bandWidthLegend(report))) +
+        flip(r, "flip-" + n);
     if (!images.empty()) html += "<div class=\"images\">" + images + "</div>";
     std::string zoom = zoomFigure(r.zoomReferenceImage, "reference, worst region") +
                        zoomFigure(r.zoomDriverImage, "driver, worst region") +
@@ -406,7 +407,7 @@ std::string artefacts(const RunReport& report, const std::string& caseId) {
 std::string cases(const RunReport& report, const std::vector<CaseRow>& rows,
                   const std::vector<Column>& columns) {
     std::string html = "<section id=\"cases\"><h2>Cases</h2>";
-    std::size_t legendIndex = 0;
+    std::size_t rowIndex = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const CaseRow& row = rows[i];
         std::string caseAnchor = anchor("case-", row.caseId, i);
@@ -418,7 +419,7 @@ std::string cases(const RunReport& report, const std::vector<CaseRow>& rows,
         for (std::size_t b = 0; b < columns.size(); ++b) {
             const CaseResult* r = row.resultFor(columns[b]);
             if (!r) continue;
-            html += resultRow(*r, rowAnchor(caseAnchor, columns[b], b), legendIndex++, report);
+            html += resultRow(*r, rowAnchor(caseAnchor, columns[b], b), rowIndex++, report);
         }
         html += caseDriverDifferences(report, row.caseId) + artefacts(report, row.caseId);
         html += "</section>\n";
@@ -433,9 +434,9 @@ std::string htmlReport(const RunReport& report) {
     std::vector<CaseRow> rows = caseRows(report);
     std::vector<Column> columns = columnOrder(report);
     return htmlPage("shadecheck run",
-                    header(report, rows.size()) + caseErrors(report) + summary(report, backends) +
-                        matrix(report, rows, columns) + negativeCasesSection(report) +
-                        backendsSection(report) +
+                    legendDefs(report) + header(report, rows.size()) + caseErrors(report) +
+                        summary(report, backends) + matrix(report, rows, columns) +
+                        negativeCasesSection(report) + backendsSection(report) +
                         (report.probes ? probeSectionHtml(*report.probes) : std::string()) +
                         reading(report) + cases(report, rows, columns));
 }

@@ -334,6 +334,16 @@ TEST_F(BrowserReport, AWrongDriverShowsHeatmapMaskAndWorstPixelWithNoErrorsOrNet
                                      ".height > 0"),
               true);
 
+    // The row's three legends (heatmap, cause mask, band width) are uses of the page's
+    // symbols, drawn once at its top, and each draws something of the legend's size.
+    EXPECT_EQ(browser.evaluate(row + ".querySelectorAll('figure svg.legend use').length"), 3);
+    EXPECT_EQ(browser.evaluate("[..." + row +
+                               ".querySelectorAll('figure svg.legend use')].every(u => { const "
+                               "b = u.getBBox(); return document.getElementById("
+                               "u.getAttribute('href').slice(1)) !== null && b.width > 100 && "
+                               "b.height > 20; })"),
+              true);
+
     // The blink toggle: the driver's image is hidden until the box is checked.
     const std::string driverOver =
         "getComputedStyle(" + row + ".querySelector('.flip img.flip-driver')).visibility";

@@ -117,28 +117,79 @@ TEST(CauseMask, ASmallerDriverImageReadsAsBlack) {
     EXPECT_EQ(rgbAt(mask, 1, 0), rgbAt(mask, 0, 0));
 }
 
-TEST(MagmaLegend, IsAnSvgGradientWithTickLabelsInLsb) {
-    std::string svg = magmaLegendSvg(4.0, "legend-1");
-    EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
-    EXPECT_EQ(svg.substr(svg.size() - 6), "</svg>");
-    EXPECT_EQ(occurrences(svg, "<stop "), 9u);
-    EXPECT_NE(svg.find("stop-color=\"#000004\""), std::string::npos);
-    EXPECT_NE(svg.find("stop-color=\"#fcfdbf\""), std::string::npos);
+TEST(MagmaLegend, OneGradientAndASymbolPerLegendWithTickLabelsInLsb) {
+    std::string defs = magmaLegendSymbols({{"legend-1", 4.0}, {"legend-2", 16.0}});
+    EXPECT_EQ(occurrences(defs, "<linearGradient "), 1u);
+    EXPECT_EQ(occurrences(defs, "<stop "), 9u);
+    EXPECT_NE(defs.find("stop-color=\"#000004\""), std::string::npos);
+    EXPECT_NE(defs.find("stop-color=\"#fcfdbf\""), std::string::npos);
+    // Both bars are filled with the one gradient.
+    EXPECT_NE(defs.find("<linearGradient id=\"g-magma\""), std::string::npos);
+    EXPECT_EQ(occurrences(defs, "fill=\"url(#g-magma)\""), 2u);
+    EXPECT_EQ(occurrences(defs, "<symbol "), 2u);
+    EXPECT_EQ(occurrences(defs, "</symbol>"), 2u);
+    // Each symbol has its own ticks: 0 1 2 3 >=4 and 0 4 8 12 >=16.
+    std::size_t second = defs.find("<symbol id=\"g-legend-2\"");
+    ASSERT_NE(second, std::string::npos);
+    std::string first = defs.substr(0, second);
+    ASSERT_NE(first.find("<symbol id=\"g-legend-1\""), std::string::npos);
     for (const char* tick : {">0<", ">1<", ">2<", ">3<",
                              ">\xE2\x89\xA5"
                              "4<",
                              ">LSB<"}) {
-        EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+        EXPECT_NE(first.find(tick), std::string::npos) << tick;
     }
-    EXPECT_NE(svg.find("id=\"g-legend-1\""), std::string::npos);
-    EXPECT_NE(svg.find("url(#g-legend-1)"), std::string::npos);
+    for (const char* tick : {">4<", ">8<", ">12<",
+                             ">\xE2\x89\xA5"
+                             "16<"}) {
+        EXPECT_NE(defs.find(tick, second), std::string::npos) << tick;
+    }
+}
+
+TEST(MagmaLegend, AUseShowsItsSymbolAtTheLegendsSize) {
+    std::string use = magmaLegendUse({"legend-1", 4.0});
+    EXPECT_EQ(use.rfind("<svg width=\"256\" height=\"34\"", 0), 0u) << use;
+    EXPECT_NE(use.find("<use href=\"#g-legend-1\"/>"), std::string::npos) << use;
+    EXPECT_NE(use.find("aria-label=\"error scale, 0 to 4 LSB\""), std::string::npos) << use;
+    EXPECT_EQ(use.find("<linearGradient"), std::string::npos);
+    EXPECT_EQ(occurrences(use, "<svg"), 1u);
 }
 
 TEST(MagmaLegend, FractionalScalesAndHostileIdsStayWellFormed) {
-    std::string svg = magmaLegendSvg(1.5, "\"><script>");
-    EXPECT_NE(svg.find(">0.38<"), std::string::npos);  // 1.5 / 4, two decimals
-    EXPECT_EQ(svg.find("<script"), std::string::npos);
-    EXPECT_EQ(occurrences(svg, "<svg"), 1u);
+    std::string defs = magmaLegendSymbols({{"\"><script>", 1.5}});
+    EXPECT_NE(defs.find(">0.38<"), std::string::npos);  // 1.5 / 4, two decimals
+    EXPECT_EQ(defs.find("<script"), std::string::npos);
+    std::string use = magmaLegendUse({"\"><script>", 1.5});
+    EXPECT_EQ(use.find("<script"), std::string::npos);
+    EXPECT_NE(use.find("aria-label=\"error scale, 0 to 1.5 LSB\""), std::string::npos) << use;
+    // A scale that is not positive keeps only the ends.
+    std::string none = magmaLegendSymbols({{"none", 0.0}});
+    EXPECT_NE(none.find(">0<"), std::string::npos);
+    EXPECT_NE(none.find(">&gt;0<"), std::string::npos);
+    EXPECT_EQ(occurrences(none, "<text "), 3u);  // 0, >0 and the unit
+}
+
+TEST(CauseLegend, ASwatchPerColorOfTheMaskWithItsName) {
+    std::string symbol = causeLegendSymbol("causes");
+    EXPECT_EQ(symbol.rfind("<symbol id=\"g-causes\"", 0), 0u) << symbol;
+    EXPECT_EQ(symbol.substr(symbol.size() - 9), "</symbol>");
+    EXPECT_EQ(occurrences(symbol, "<rect "), 5u);
+    EXPECT_NE(symbol.find("fill=\"#3c3c3c\""), std::string::npos);  // inside the band
+    EXPECT_NE(symbol.find(">inside the band<"), std::string::npos);
+    // Each cause in causeMask's color, with its name.
+    EXPECT_NE(symbol.find("fill=\"#f0e442\""), std::string::npos);  // coverage (240, 228, 66)
+    EXPECT_NE(symbol.find("fill=\"#d55e00\""), std::string::npos);  // color (213, 94, 0)
+    EXPECT_NE(symbol.find("fill=\"#56b4e9\""), std::string::npos);  // depth (86, 180, 233)
+    EXPECT_NE(symbol.find("fill=\"#009e73\""), std::string::npos);  // texture (0, 158, 115)
+    for (Cause c : {Cause::coverage, Cause::color, Cause::depth, Cause::texture})
+        EXPECT_NE(symbol.find(std::string(">") + causeName(c) + "<"), std::string::npos)
+            << causeName(c);
+    std::string use = causeLegendUse("causes");
+    EXPECT_NE(use.find("<use href=\"#g-causes\"/>"), std::string::npos) << use;
+    EXPECT_NE(use.find("aria-label=\"cause mask: inside the band (the driver image, dimmed), "
+                       "coverage, color, depth, texture\""),
+              std::string::npos)
+        << use;
 }
 
 TEST(BandWidth, IsTheWidestChannelsHiMinusLoInLsb) {

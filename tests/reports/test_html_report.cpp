@@ -91,11 +91,18 @@ TEST(HtmlReport, ShowsTheImagesEnlargedAndPixelated) {
     // The magnified worst region, three images per compared result, and the EXR link.
     EXPECT_EQ(occurrences(html, "<img loading=\"lazy\" class=\"zoom\""), 5u * 3u);
     EXPECT_NE(html.find("href=\"lighting.spot.cutoff/vk-lavapipe.error.exr\""), std::string::npos);
-    // A legend per heatmap and band width image and two in "how to read", each with its own
-    // gradient id.
-    EXPECT_EQ(occurrences(html, "<svg "), 5u * 2u + 2u);
-    std::set<std::string> gradients = captures(html, R"re(<linearGradient id="([^"]*)")re");
-    EXPECT_EQ(gradients.size(), 12u);
+    // A legend per heatmap, cause mask and band width image and three in "how to read", each
+    // a use of one of the page's three legends, drawn once with the page's one gradient in
+    // one SVG (issue 13).
+    EXPECT_EQ(occurrences(html, "<use href=\"#g-legend-heatmap\"/>"), 5u + 1u);
+    EXPECT_EQ(occurrences(html, "<use href=\"#g-legend-causes\"/>"), 5u + 1u);
+    EXPECT_EQ(occurrences(html, "<use href=\"#g-legend-band\"/>"), 5u + 1u);
+    EXPECT_EQ(occurrences(html, "<symbol "), 3u);
+    EXPECT_EQ(occurrences(html, "<linearGradient "), 1u);
+    EXPECT_EQ(occurrences(html, "<svg "), 5u * 3u + 3u + 1u);
+    std::set<std::string> ids = captures(html, R"re( id="([^"]*)")re");
+    for (const std::string& used : captures(html, R"re(<use href="#([^"]*)")re"))
+        EXPECT_TRUE(ids.count(used)) << used;
 }
 
 TEST(HtmlReport, ShowsSummaryMatrixBackendsAndCaseErrors) {
@@ -127,7 +134,7 @@ TEST(HtmlReport, ShowsTheNumbersAndTheWorstPixel) {
     EXPECT_NE(html.find("12.5 ms"), std::string::npos);
     EXPECT_NE(html.find("worst pixel (10, 20)"), std::string::npos);
     EXPECT_NE(html.find("127.50"), std::string::npos);  // nominal 0.5, in 8-bit units
-    EXPECT_NE(html.find("124.95 &ndash; 130.05"), std::string::npos);        // its band
+    EXPECT_NE(html.find("124.95 &ndash; 130.05"), std::string::npos);      // its band
     EXPECT_NE(html.find("<td class=\"n out\">40</td>"), std::string::npos);  // outside the band
 }
 
