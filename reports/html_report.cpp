@@ -307,15 +307,15 @@ std::string resultRow(const CaseResult& r, const std::string& id, std::size_t ro
     if (r.judgement.pixels > 0) {
         double outsidePercent = 100.0 * static_cast<double>(r.judgement.pixelsOutsideBand) /
                                 static_cast<double>(r.judgement.pixels);
+        // Its cells right-aligned by the style sheet (table.stats td).
         html +=
-            "<table><thead><tr><th>pixels</th><th>outside band</th><th>max error</th>"
-            "<th>mean error</th><th>exact</th><th>time</th></tr></thead><tbody><tr>"
-            "<td class=\"n\">" +
-            std::to_string(r.judgement.pixels) + "</td><td class=\"n\">" +
+            "<table class=\"stats\"><thead><tr><th>pixels</th><th>outside band</th><th>max "
+            "error</th><th>mean error</th><th>exact</th><th>time</th></tr></thead><tbody><tr><td>" +
+            std::to_string(r.judgement.pixels) + "</td><td>" +
             std::to_string(r.judgement.pixelsOutsideBand) + " (" + formatShort(outsidePercent, 2) +
-            "%)</td><td class=\"n\">" + lsb(r.judgement.maxErrorLsb) + " LSB</td><td class=\"n\">" +
+            "%)</td><td>" + lsb(r.judgement.maxErrorLsb) + " LSB</td><td>" +
             lsb(r.judgement.meanErrorLsb) + " LSB</td><td>" + (r.judgement.exact ? "yes" : "no") +
-            "</td><td class=\"n\">" + formatFixed(r.timeMs, 1) + " ms</td></tr></tbody></table>";
+            "</td><td>" + formatFixed(r.timeMs, 1) + " ms</td></tr></tbody></table>";
     } else if (r.timeMs > 0.0) {
         html += "<p class=\"muted\">" + formatFixed(r.timeMs, 1) + " ms</p>";
     }

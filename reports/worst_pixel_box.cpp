@@ -29,15 +29,16 @@ std::string worstPixelBox(const WorstPixel& w, const std::string& trace) {
                        formatFixed(w.errorLsb, 2) +
                        " LSB; values in 8-bit units</caption><thead><tr><th></th><th>R</th>"
                        "<th>G</th><th>B</th><th>A</th></tr></thead><tbody><tr><th>nominal</th>";
-    for (float v : w.nominal) html += "<td class=\"n\">" + value(v) + "</td>";
+    // Every cell a number, right-aligned by the style sheet (table.worst td).
+    for (float v : w.nominal) html += "<td>" + value(v) + "</td>";
     html += "</tr><tr><th>band</th>";
     for (std::size_t c = 0; c < 4; ++c)
-        html += "<td class=\"n\">" + value(w.lo[c]) + " &ndash; " + value(w.hi[c]) + "</td>";
+        html += "<td>" + value(w.lo[c]) + " &ndash; " + value(w.hi[c]) + "</td>";
     html += "</tr><tr><th>driver</th>";
     for (std::size_t c = 0; c < 4; ++c) {
         bool outside = !withinBand(w.driver[c], w.lo[c], w.hi[c]);  // the judge's own rule
-        html += std::string("<td class=\"n") + (outside ? " out" : "") + "\">" +
-                std::to_string(w.driver[c]) + "</td>";
+        html += std::string(outside ? "<td class=\"out\">" : "<td>") + std::to_string(w.driver[c]) +
+                "</td>";
     }
     return html + "</tr></tbody></table>" + traceBlock(trace);
 }

@@ -129,13 +129,14 @@ TEST(HtmlReport, ShowsSummaryMatrixBackendsAndCaseErrors) {
 
 TEST(HtmlReport, ShowsTheNumbersAndTheWorstPixel) {
     std::string html = htmlReport(sampleReport());
-    EXPECT_NE(html.find("<td class=\"n\">4096</td>"), std::string::npos);
+    EXPECT_NE(html.find("<table class=\"stats\"><thead><tr><th>pixels</th>"), std::string::npos);
+    EXPECT_NE(html.find("<td>4096</td>"), std::string::npos);
     EXPECT_NE(html.find("7.25 LSB"), std::string::npos);
     EXPECT_NE(html.find("12.5 ms"), std::string::npos);
     EXPECT_NE(html.find("worst pixel (10, 20)"), std::string::npos);
     EXPECT_NE(html.find("127.50"), std::string::npos);  // nominal 0.5, in 8-bit units
     EXPECT_NE(html.find("124.95 &ndash; 130.05"), std::string::npos);      // its band
-    EXPECT_NE(html.find("<td class=\"n out\">40</td>"), std::string::npos);  // outside the band
+    EXPECT_NE(html.find("<td class=\"out\">40</td>"), std::string::npos);  // outside the band
 }
 
 TEST(HtmlReport, AKnownFailureShowsItsBaselineReasonInItsRowAndInTheMatrix) {

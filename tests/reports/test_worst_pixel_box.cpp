@@ -32,7 +32,7 @@ TEST(WorstPixelBox, CarriesTheTraceCollapsedAndEscaped) {
               std::string::npos)
         << html;
     EXPECT_EQ(html.find("<script>"), std::string::npos);
-    EXPECT_NE(html.find("<td class=\"n out\">200</td>"), std::string::npos);  // R is outside
+    EXPECT_NE(html.find("<td class=\"out\">200</td>"), std::string::npos);  // R is outside
 }
 
 TEST(WorstPixelBox, NoTraceNoBlockAndNoPixelNoBox) {
