@@ -20,7 +20,9 @@ void writeRowImages(ImageStore& store, const ImageScales& scales, const BandImag
     const Image heatmap = errorHeatmap(j, scales.heatmapLsb);
     r.driverImage = store.png(id, base, driver);
     r.heatmapImage = store.png(id, base + "-heatmap", heatmap);
-    r.maskImage = store.png(id, base + "-mask", causeMask(j, driver));
+    // With no pixel outside the band, the mask is the driver image dimmed and says nothing
+    // (issue 13: a lighter report).
+    if (!j.pass()) r.maskImage = store.png(id, base + "-mask", causeMask(j, driver));
     // A row inside its band: the band's width, the float maps and the worst region say
     // nothing its heatmap does not (issue 13: a lighter report).
     if (r.status == Status::pass) return;

@@ -22,7 +22,8 @@ struct ImageScales {
 std::string rowImageBase(const std::string& backend, const std::string& path);
 
 // Writes the row's images and sets their paths in `r` (r.caseId, backend, path and status
-// set): a passing row gets its driver image, heatmap and mask only.
+// set): a passing row gets its driver image and heatmap only, and a row with no pixel
+// outside its band (a pass, or an unexpected pass) no cause mask.
 void writeRowImages(ImageStore& store, const ImageScales& scales, const BandImage& band,
                     const Image& driver, const PixelJudgement& j, CaseResult& r);
 

@@ -145,11 +145,12 @@ TEST(Artefacts, ARunDrawsTheVariantsButReportsOnlyTheCases) {
         EXPECT_EQ(within, d.pixelsDiffering) << d.a << " vs " << d.b;
         EXPECT_EQ(d.pixelsOutsideBand, 0u) << d.a << " vs " << d.b;
     }
-    // Every row passes: its images are the driver's, the heatmap and the mask
-    // (test_row_images.cpp has a failing row's).
+    // Every row passes: its images are the driver's and the heatmap, and no mask, since no
+    // pixel is outside its band (test_row_images.cpp has a failing row's).
     for (const CaseResult& c : r->results) {
         std::string base = c.backend + "-" + c.path;
         EXPECT_TRUE(fs::exists(dir / "out" / "images" / "lit.sphere" / (base + "-heatmap.png")));
+        EXPECT_FALSE(fs::exists(dir / "out" / "images" / "lit.sphere" / (base + "-mask.png")));
         EXPECT_FALSE(fs::exists(dir / "out" / "images" / "lit.sphere" / (base + "-band.png")));
     }
     fs::remove_all(dir);

@@ -1,5 +1,6 @@
-// A row's images: every row gets its driver image, heatmap and mask; only a row outside its
-// band also gets the band's width, the float error maps and the magnified worst region.
+// A row's images: every row gets its driver image and heatmap; only a row outside its band
+// also gets the cause mask, the band's width, the float error maps and the magnified worst
+// region.
 #include "row_images.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +14,7 @@ namespace fs = std::filesystem;
 using harness_test::quadCase;
 using RowImages = harness_test::RunFixture;
 
-TEST_F(RowImages, OnlyAFailingRowGetsTheBandZoomAndFloatMaps) {
+TEST_F(RowImages, OnlyAFailingRowGetsTheMaskBandZoomAndFloatMaps) {
     writeCase("bad.toml", quadCase("wrong"));
     writeCase("good.toml", quadCase("fine"));
     EXPECT_EQ(run(options({"provoking"})), 1) << out_.str() << err_.str();
@@ -28,16 +29,17 @@ TEST_F(RowImages, OnlyAFailingRowGetsTheBandZoomAndFloatMaps) {
     for (const std::string* rel :
          {&bad->driverImage, &bad->heatmapImage, &bad->maskImage, &bad->bandWidthImage,
           &bad->errorExr, &bad->zoomReferenceImage, &bad->zoomDriverImage, &bad->zoomHeatmapImage,
-          &good->driverImage, &good->heatmapImage, &good->maskImage}) {
+          &good->driverImage, &good->heatmapImage}) {
         ASSERT_FALSE(rel->empty());
         EXPECT_TRUE(fs::exists(out / *rel)) << *rel;
     }
     for (const std::string* rel :
-         {&good->bandWidthImage, &good->errorExr, &good->zoomReferenceImage, &good->zoomDriverImage,
-          &good->zoomHeatmapImage})
+         {&good->maskImage, &good->bandWidthImage, &good->errorExr, &good->zoomReferenceImage,
+          &good->zoomDriverImage, &good->zoomHeatmapImage})
         EXPECT_TRUE(rel->empty()) << *rel;
-    for (const char* f :
-         {"provoking-cpu-band.png", "provoking-cpu-error.exr", "provoking-cpu-zoom-driver.png"})
+    // A mask with no pixel outside the band would be the driver image dimmed (issue 13).
+    for (const char* f : {"provoking-cpu-mask.png", "provoking-cpu-band.png",
+                          "provoking-cpu-error.exr", "provoking-cpu-zoom-driver.png"})
         EXPECT_FALSE(fs::exists(out / "images" / "good" / f)) << f;
 }
 
