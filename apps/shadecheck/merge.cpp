@@ -1,9 +1,13 @@
 #include "merge.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <ostream>
 #include <set>
+#include <utility>
 
 #include "output_folder.h"
 #include "report_files.h"
@@ -54,18 +58,53 @@ Result<RunReport> mergeReports(const std::vector<RunReport>& shards) {
 
 namespace {
 
+// A file by its device and inode: the names of one file have the same.
+using FileId = std::pair<dev_t, ino_t>;
+
+// The folder `from` copied into `to`, a name already there replaced: each of its files
+// copied once, a file's further names (a run's equal images are names of one file,
+// image_store.h) hard links to that copy, or copies of their own where a link cannot be
+// made. `copied` holds each file's first copy.
+Result<void> copyKeepingLinks(const fs::path& from, const fs::path& to,
+                              std::map<FileId, fs::path>& copied) {
+    std::error_code ec;
+    fs::create_directories(to, ec);
+    if (ec) return Error{ec.message(), {to.string()}};
+    for (fs::recursive_directory_iterator it(from, ec), end; !ec && it != end; it.increment(ec)) {
+        const fs::path target = to / it->path().lexically_relative(from);
+        if (it->is_directory(ec)) {
+            fs::create_directories(target, ec);
+            continue;
+        }
+        struct stat info {};
+        if (::stat(it->path().c_str(), &info) != 0 || !S_ISREG(info.st_mode)) continue;
+        auto [first, added] = copied.try_emplace(FileId{info.st_dev, info.st_ino}, target);
+        if (!added) {
+            fs::create_hard_link(first->second, target, ec);
+            if (!ec) continue;
+            ec.clear();  // a file system without links, or a name taken: a copy
+        }
+        // A name taken is replaced by a new file, never written through: it may be a link.
+        std::error_code ignored;
+        fs::remove(target, ignored);
+        fs::copy_file(it->path(), target, ec);
+        if (ec) return Error{ec.message(), {it->path().string()}};
+    }
+    if (ec) return Error{ec.message(), {from.string()}};
+    return {};
+}
+
 // The merged run's files and the shards' images (their paths relative to the run folder
-// kept) in `dir`.
+// kept, and their hard links) in `dir`.
 Result<void> writeMergedRun(const std::string& dir, const RunReport& merged,
                             const std::vector<std::string>& shardDirs) {
     if (Result<void> w = writeRunFiles(dir, merged); !w) return w;
+    std::map<FileId, fs::path> copied;
     for (const std::string& shard : shardDirs) {
         fs::path images = fs::path(shard) / "images";
         if (!fs::is_directory(images)) continue;
-        std::error_code ec;
-        fs::copy(images, fs::path(dir) / "images",
-                 fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
-        if (ec) return Error{ec.message(), {images.string()}};
+        if (Result<void> c = copyKeepingLinks(images, fs::path(dir) / "images", copied); !c)
+            return c;
     }
     return {};
 }

@@ -1,6 +1,8 @@
 // Shards (--fraction N --fraction-start K) and `shadecheck merge`: real runs of real cases.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <map>
 #include <set>
 
 #include "merge.h"
@@ -22,6 +24,16 @@ class ShardTest : public harness_test::RunFixture {
             writeCase(std::string(id) + ".toml", quadCase(id));
         writeCase("b/wrong.toml", quadCase("wrong"));
         writeCase("b/bad.toml", "[image]\nwidth = = 4\n");
+    }
+    // The files below a run's images/ by their path there, with their inodes.
+    static std::map<std::string, ino_t> inodes(const fs::path& run) {
+        std::map<std::string, ino_t> files;
+        for (const auto& e : fs::recursive_directory_iterator(run / "images")) {
+            struct stat info {};
+            if (e.is_regular_file() && ::stat(e.path().c_str(), &info) == 0)
+                files[e.path().lexically_relative(run).string()] = info.st_ino;
+        }
+        return files;
     }
     // results.json without the times, which differ from run to run.
     std::string withoutTimes(const std::string& out) {
@@ -73,6 +85,22 @@ TEST_F(ShardTest, ShardsCoverEveryCaseOnceAndTheirMergeIsTheFullRun) {
             EXPECT_TRUE(fs::exists(dir_ / "merged" / c.driverImage)) << c.driverImage;
         }
     }
+    // Every shard's image is in the merged run, a copy; two names of one file in a shard
+    // (equal images, image_store.h) are two names of one file there too.
+    const std::map<std::string, ino_t> merged = inodes(dir_ / "merged");
+    std::size_t linked = 0;
+    for (const std::string& shard : shardDirs) {
+        std::map<ino_t, std::string> firstName;
+        for (const auto& [rel, inode] : inodes(shard)) {
+            ASSERT_TRUE(merged.count(rel)) << rel;
+            EXPECT_NE(merged.at(rel), inode) << rel;
+            auto [first, added] = firstName.try_emplace(inode, rel);
+            if (added) continue;
+            ++linked;
+            EXPECT_EQ(merged.at(rel), merged.at(first->second)) << rel << " " << first->second;
+        }
+    }
+    EXPECT_GT(linked, 0u);
 }
 
 TEST_F(ShardTest, ABadFractionIsBadInput) {
