@@ -209,7 +209,11 @@ Result<void> writeWhole(const std::string& path, Write write) {
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
-    if (ec) return Error{ec.message(), {path}};
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        return Error{ec.message(), {path}};
+    }
     return {};
 }
 

@@ -189,6 +189,24 @@ TEST(ImageIo, ExrRoundTripKeepsTheChannelNamesAndTheFloats) {
     EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+TEST(ImageIo, AFileThatCannotBePutInPlaceIsAnErrorAndLeavesNoTemporaryFile) {
+    // A folder (not empty) where the file should go: the temporary file is written, and the
+    // rename fails.
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "shadecheck-rename-fails";
+    std::filesystem::remove_all(dir);
+    for (const std::string name : {"out.png", "out.exr"}) {
+        std::filesystem::create_directories(dir / name / "inside");
+        const std::string path = (dir / name).string();
+        Result<void> w = name == "out.png" ? writePng(path, Image(2, 2))
+                                           : writeExr(path, 1, 1, {"error"}, {0.5f});
+        EXPECT_FALSE(w.ok()) << name;
+        EXPECT_FALSE(std::filesystem::exists(path + ".tmp")) << name;
+        EXPECT_TRUE(std::filesystem::is_directory(dir / name / "inside")) << name;
+    }
+    std::filesystem::remove_all(dir);
+}
+
 TEST(ImageIo, MissingFileIsAnErrorNamingIt) {
     Result<Image> r = readPng("/nonexistent/shadecheck.png", 4096);
     ASSERT_FALSE(r.ok());
