@@ -163,8 +163,12 @@ bool decodePng(PngBytes* bytes, png_bytep* rows, png_uint_32 width, png_uint_32 
     return true;
 }
 
-// Encodes `rows` (RGBA, 8 bits a channel) as a PNG in `file`: zlib's default level, libpng's
-// adaptive filters. Returns false with `errors` set.
+// Encodes `rows` (RGBA, 8 bits a channel) as a PNG in `file`: zlib's default level (6), every
+// row filtered by Sub (the difference to the pixel on its left). On this machine Sub alone was
+// both faster and smaller than libpng's adaptive choice among the five filters: the 654
+// distinct images of a default run encoded in 308 ms instead of 405 and took 1.21 MB instead
+// of 1.25; a 1024 x 1024 lit torus 65 ms instead of 95, 225 KB instead of 251. Returns false
+// with `errors` set.
 bool encodePng(std::FILE* file, png_bytep* rows, png_uint_32 width, png_uint_32 height,
                PngErrors* errors) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, errors, pngError, pngWarning);
@@ -178,6 +182,7 @@ bool encodePng(std::FILE* file, png_bytep* rows, png_uint_32 width, png_uint_32 
         return false;
     }
     png_init_io(png, file);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
     png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
