@@ -86,6 +86,21 @@ Result<void> checkPngHeader(const std::vector<unsigned char>& bytes, int maxSide
         return Error{"the PNG is " + std::to_string(width) + "x" + std::to_string(height) +
                          ": its width and height must be 1 to " + std::to_string(maxSide),
                      {path}};
+    // 5.3: each chunk is a 4-byte length, a 4-byte type, the data and a 4-byte CRC. A length
+    // that runs past the end of the file is refused here: libpng allocates a chunk's length
+    // before it reads the chunk (a tEXt claiming 1.3 GB in a file of 250 bytes took 1.4 GB,
+    // found by fuzz_png_reader), so every chunk must fit in the bytes there are.
+    for (std::size_t at = 8; at + 8 <= bytes.size();) {
+        const std::uint32_t length = bigEndian32(&bytes[at]);
+        if (length > bytes.size() - at - 8 || bytes.size() - at - 8 - length < 4)
+            return Error{"a PNG chunk at byte " + std::to_string(at) + " claims " +
+                             std::to_string(length) + " bytes, more than the file has left",
+                         {path}};
+        if (std::equal(bytes.begin() + static_cast<std::ptrdiff_t>(at) + 4,
+                       bytes.begin() + static_cast<std::ptrdiff_t>(at) + 8, "IEND"))
+            break;
+        at += 12 + std::size_t{length};
+    }
     return {};
 }
 
@@ -127,8 +142,8 @@ void readPngBytes(png_structp png, png_bytep out, png_size_t n) {
 // tRNS chunk becomes alpha, a missing alpha is 255, and 16-bit channels are rounded to the
 // nearest 8-bit value (v * 255 / 65535). No gamma or color space is applied: like
 // glTexImage2D, the texels are the file's own values. Returns false with `errors` set.
-bool decodePng(PngBytes* bytes, png_bytep* rows, png_uint_32 width, png_uint_32 height,
-               PngErrors* errors) {
+bool decodeRows(PngBytes* bytes, png_bytep* rows, png_uint_32 width, png_uint_32 height,
+                PngErrors* errors) {
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, errors, pngError, pngWarning);
     if (!png) {
         std::snprintf(errors->message, sizeof errors->message, "out of memory");
@@ -224,19 +239,24 @@ Result<void> writeWhole(const std::string& path, Write write) {
 
 }  // namespace
 
+Result<Image> decodePng(const std::vector<unsigned char>& bytes, int maxSide,
+                        const std::string& name) {
+    if (Result<void> header = checkPngHeader(bytes, maxSide, name); !header) return header.error();
+    Image image(static_cast<int>(bigEndian32(&bytes[16])),
+                static_cast<int>(bigEndian32(&bytes[20])));
+    std::vector<png_bytep> rows = rowPointers(image);
+    PngBytes input{bytes.data(), bytes.size(), 0};
+    PngErrors errors;
+    if (!decodeRows(&input, rows.data(), static_cast<png_uint_32>(image.width),
+                    static_cast<png_uint_32>(image.height), &errors))
+        return Error{std::string("not a readable PNG: ") + errors.message, {name}};
+    return image;
+}
+
 Result<Image> readPng(const std::string& path, int maxSide) {
     Result<std::vector<unsigned char>> bytes = readRegularFile(path, maxPngBytes);
     if (!bytes) return bytes.error();
-    if (Result<void> header = checkPngHeader(*bytes, maxSide, path); !header) return header.error();
-    Image image(static_cast<int>(bigEndian32(&(*bytes)[16])),
-                static_cast<int>(bigEndian32(&(*bytes)[20])));
-    std::vector<png_bytep> rows = rowPointers(image);
-    PngBytes input{bytes->data(), bytes->size(), 0};
-    PngErrors errors;
-    if (!decodePng(&input, rows.data(), static_cast<png_uint_32>(image.width),
-                   static_cast<png_uint_32>(image.height), &errors))
-        return Error{std::string("not a readable PNG: ") + errors.message, {path}};
-    return image;
+    return decodePng(*bytes, maxSide, path);
 }
 
 Result<void> writePng(const std::string& path, const Image& image) {

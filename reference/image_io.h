@@ -25,6 +25,10 @@ inline constexpr std::uintmax_t maxPngBytes = std::uintmax_t{256} << 20;
 // header gives a width and height of at most maxSide: the header is checked before anything
 // of the image's size is allocated, and the file must be at most maxPngBytes long.
 Result<Image> readPng(const std::string& path, int maxSide);
+// What readPng does with a file's bytes once read: the signature and the IHDR header
+// checked, then the image decoded. `name` is the file the errors name.
+Result<Image> decodePng(const std::vector<unsigned char>& bytes, int maxSide,
+                        const std::string& name);
 // Writes the file whole or not at all (a temporary file renamed into place).
 Result<void> writePng(const std::string& path, const Image& image);
 

@@ -55,6 +55,15 @@ foreach(name case_parser results_json)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer ${SHADECHECK_FUZZ_SANITIZERS})
 endforeach()
 
+# The PNG reader (texture files): image_io.cpp compiled here under the same flags, over the
+# system's libpng and OpenEXR (not instrumented: what is checked is the code around them).
+add_executable(fuzz_png_reader fuzz_png_reader.cpp ${root}/reference/image_io.cpp)
+target_include_directories(fuzz_png_reader PRIVATE ${root}/reference)
+target_compile_options(fuzz_png_reader PRIVATE
+    -fsanitize=fuzzer-no-link ${SHADECHECK_FUZZ_SANITIZERS} -fno-omit-frame-pointer)
+target_link_libraries(fuzz_png_reader PRIVATE PNG::PNG OpenEXR::OpenEXR)
+target_link_options(fuzz_png_reader PRIVATE -fsanitize=fuzzer ${SHADECHECK_FUZZ_SANITIZERS})
+
 # A bounded run of each target on a fresh corpus seeded from its seeds; fails on any crash,
 # leak, timeout or out-of-memory (run_fuzzer.cmake).
 set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds)
@@ -70,6 +79,13 @@ add_test(NAME fuzz.results_json
                  -DSEEDS=${seeds}/results_json -DPATTERN=*
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run-results_json
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+add_test(NAME fuzz.png_reader
+         COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_png_reader>
+                 -DDICTIONARY=${CMAKE_CURRENT_SOURCE_DIR}/png_reader.dict
+                 -DSECONDS=${SHADECHECK_FUZZ_SECONDS}
+                 "-DSEEDS=${seeds}/png_reader;${root}/cases" -DPATTERN=*.png
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run-png_reader
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 # Every key the catalogue's cases and the committed results use is in the dictionaries.
 add_test(NAME fuzz.dictionaries
          COMMAND ${CMAKE_COMMAND} -DCASE_DICTIONARY=${case_dictionary}
@@ -77,6 +93,6 @@ add_test(NAME fuzz.dictionaries
                  -DRESULTS=${seeds}/results_json
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_dictionaries.cmake)
 math(EXPR fuzz_timeout "${SHADECHECK_FUZZ_SECONDS} + 120")
-set_tests_properties(fuzz.case_parser fuzz.results_json PROPERTIES
+set_tests_properties(fuzz.case_parser fuzz.results_json fuzz.png_reader PROPERTIES
     LABELS fuzz TIMEOUT ${fuzz_timeout} ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1")
 set_tests_properties(fuzz.dictionaries PROPERTIES LABELS fuzz TIMEOUT 30)

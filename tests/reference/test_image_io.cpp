@@ -122,12 +122,20 @@ TEST_F(HandMadePng, AnAdam7InterlacedImageIsDeinterlaced) {
 TEST_F(HandMadePng, ATruncatedOrCorruptedFileIsAnErrorNamingIt) {
     std::vector<std::uint8_t> good = pngBytes(2, 1, 8, rgb, 0, {}, {0, 1, 2, 3, 4, 5, 6});
     ASSERT_TRUE(read(good).ok());
+    // Cut inside IDAT: the chunk claims more bytes than the file has left.
     std::vector<std::uint8_t> truncated(good.begin(), good.end() - 20);
     Result<Image> cut = read(truncated);
     ASSERT_FALSE(cut.ok());
-    EXPECT_NE(formatError(cut.error()).find(path_.string() + ": not a readable PNG"),
+    EXPECT_NE(formatError(cut.error()).find(path_.string() + ": a PNG chunk at byte 33 claims"),
               std::string::npos)
         << formatError(cut.error());
+    // Cut between chunks, before IEND: libpng finds the end.
+    std::vector<std::uint8_t> noEnd(good.begin(), good.end() - 12);
+    Result<Image> ended = read(noEnd);
+    ASSERT_FALSE(ended.ok());
+    EXPECT_NE(formatError(ended.error()).find(path_.string() + ": not a readable PNG"),
+              std::string::npos)
+        << formatError(ended.error());
     std::vector<std::uint8_t> corrupted = good;
     corrupted[good.size() - 12 - 5] ^= 0x40;  // a byte of IDAT's data: its CRC no longer holds
     EXPECT_FALSE(read(corrupted).ok());
@@ -250,6 +258,23 @@ TEST(ImageIo, LoadCaseParsesAndLoadsTexturesOrSaysWhichFileIsMissing) {
     ASSERT_TRUE(checker.ok()) << formatError(checker.error());
     EXPECT_EQ(checker->objects[0].texture->image.texels.size(), 4u * 8u * 4u);  // 4 x 8 RGBA
     std::filesystem::remove_all(dir);
+}
+
+TEST_F(HandMadePng, AChunkLongerThanTheRestOfTheFileIsRefusedBeforeLibpngAllocatesIt) {
+    // A tEXt chunk whose length field claims 1.3 GB in a file of a few dozen bytes: libpng
+    // allocates a chunk's length before reading it (1.4 GB, fuzz_png_reader's finding).
+    std::vector<std::uint8_t> bytes =
+        pngBytes(1, 1, 8, rgb, 0, {{"tEXt", {'k', 0, 'v'}}}, {0, 1, 2, 3});
+    const std::size_t lengthAt = 8 + 25;  // the signature, then IHDR's 12 + 13 bytes
+    ASSERT_EQ(std::string(bytes.begin() + lengthAt + 4, bytes.begin() + lengthAt + 8), "tEXt");
+    bytes[lengthAt] = 0x4E;  // 0x4E530016 = 1314062358
+    bytes[lengthAt + 1] = 0x53;
+    bytes[lengthAt + 2] = 0x00;
+    bytes[lengthAt + 3] = 0x16;
+    Result<Image> img = read(bytes);
+    ASSERT_FALSE(img.ok());
+    EXPECT_EQ(img.error().message,
+              "a PNG chunk at byte 33 claims 1314062358 bytes, more than the file has left");
 }
 
 }  // namespace
