@@ -178,12 +178,16 @@ bool decodeRows(PngBytes* bytes, png_bytep* rows, png_uint_32 width, png_uint_32
     return true;
 }
 
-// Encodes `rows` (RGBA, 8 bits a channel) as a PNG in `file`: zlib's default level (6), every
-// row filtered by Sub (the difference to the pixel on its left). On this machine Sub alone was
-// both faster and smaller than libpng's adaptive choice among the five filters: the 654
-// distinct images of a default run encoded in 308 ms instead of 405 and took 1.21 MB instead
-// of 1.25; a 1024 x 1024 lit torus 65 ms instead of 95, 225 KB instead of 251. Returns false
-// with `errors` set.
+// Encodes `rows` (RGBA, 8 bits a channel) as a PNG in `file`: every row filtered by Sub (the
+// difference to the pixel on its left), deflated at zlib's level 4. Measured on this machine
+// against libpng's defaults (level 6, an adaptive choice among the five filters), on the 654
+// distinct images of a default run and the 13 of a 1024 x 1024 lit, textured torus:
+//   level 6, adaptive: 405 ms, 1.25 MB;  torus 1075 ms, 2.87 MB
+//   level 6, Sub:      286 ms, 1.21 MB;  torus 723 ms, 2.62 MB
+//   level 4, Sub:      203 ms, 1.28 MB;  torus 298 ms, 3.03 MB
+// Level 1 would take 13% (default run) and 39% (torus) less time than level 4, for files 18%
+// and 29% larger; level 4 keeps a default run's folder under 10 MB.
+// Returns false with `errors` set.
 bool encodePng(std::FILE* file, png_bytep* rows, png_uint_32 width, png_uint_32 height,
                PngErrors* errors) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, errors, pngError, pngWarning);
@@ -198,6 +202,7 @@ bool encodePng(std::FILE* file, png_bytep* rows, png_uint_32 width, png_uint_32 
     }
     png_init_io(png, file);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_set_compression_level(png, 4);
     png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
