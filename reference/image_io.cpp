@@ -104,10 +104,6 @@ Result<void> checkPngHeader(const std::vector<unsigned char>& bytes, int maxSide
     return {};
 }
 
-}  // namespace
-
-namespace {
-
 // libpng reports an error by calling its error function, which must not return: it keeps the
 // message and jumps back to the setjmp of the function that called libpng. Everything those
 // functions hold across setjmp is plain data owned by their callers, so the jump skips no
