@@ -39,7 +39,8 @@ class Rasterizer {
             band_.widest.assign(band_.size(), Cause::none);
             band_.coverageAmbiguous.assign(band_.size(), 0);
             definiteKey_.resize(band_.size());
-            pair_.resize(band_.size());
+            pairAt_.assign(band_.size(), 0);
+            rowPairs_.resize(static_cast<std::size_t>(c.height));
             anyFragment_.assign(band_.size(), 0);
         }
         positionError_ = vertexPositionError(c, precision);
@@ -61,10 +62,12 @@ class Rasterizer {
     void beginPass(Pass pass) {
         pass_ = pass;
         if (pass == Pass::band)
-            for (std::size_t p = 0; p < pair_.size(); ++p) {
-                pair_[p].close();
-                if (pair_[p].best < definiteKey_[p]) definiteKey_[p] = pair_[p].best;
-            }
+            for (std::vector<PixelPair>& row : rowPairs_)
+                for (PixelPair& pair : row) {
+                    pair.cover.close();
+                    if (pair.cover.best < definiteKey_[pair.pixel])
+                        definiteKey_[pair.pixel] = pair.cover.best;
+                }
     }
 
     // Records every fragment at pixel (x, y), GL window coordinates, into `trace`.
@@ -334,7 +337,7 @@ class Rasterizer {
             // key hides (beginPass), never this one's alone. One that fails the clear test
             // leaves the pixel uncovered where it takes it.
             if (!cov.surely && cov.pairSurely)
-                pair_[p].add(object, k, passesClear(depth), cov.byRule);
+                pairAt(p).add(object, k, passesClear(depth), cov.byRule);
         }
         if (!cov.byRule) return false;
         if (c_.render.depthTest) {
@@ -401,7 +404,25 @@ class Rasterizer {
     BandImage band_;
     std::vector<double> storedDepth_;    // the nominal image's depth buffer, cleared to 1
     std::vector<DepthKey> definiteKey_;  // the winning surely covering fragment's key
-    std::vector<SharedEdgeCover> pair_;  // depth_order.h
+    // Near shared edges only: a pixel's SharedEdgeCover (depth_order.h) lives in its row's
+    // list, which only the thread drawing that row's strip touches; pairAt_[p] is its place
+    // there plus one, 0 for none. Most pixels have none: one for every pixel (64 bytes each,
+    // constructed one by one) made a band at 1024 x 1024 take 261 ms instead of 99.
+    struct PixelPair {
+        std::size_t pixel;
+        SharedEdgeCover cover;
+    };
+    SharedEdgeCover& pairAt(std::size_t p) {
+        std::uint32_t& at = pairAt_[p];
+        std::vector<PixelPair>& row = rowPairs_[p / static_cast<std::size_t>(band_.width)];
+        if (at == 0) {
+            row.push_back({p, {}});
+            at = static_cast<std::uint32_t>(row.size());
+        }
+        return row[at - 1].cover;
+    }
+    std::vector<std::uint32_t> pairAt_;
+    std::vector<std::vector<PixelPair>> rowPairs_;
     std::vector<std::uint8_t> anyFragment_;
     double positionError_ = 0.0;
     double edgeTolerance_ = 0.0;
