@@ -69,10 +69,16 @@ std::uint32_t bigEndian32(const unsigned char* p) {
            std::uint32_t{p[3]};
 }
 
+struct PngSize {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+};
+
 // PNG (ISO/IEC 15948) section 5.2: the signature; 5.3 and 11.2.2: the first chunk is IHDR,
-// 13 bytes of data, the width and height first, 4-byte big-endian integers each.
-Result<void> checkPngHeader(const std::vector<unsigned char>& bytes, int maxSide,
-                            const std::string& path) {
+// 13 bytes of data, the width and height first, 4-byte big-endian integers each. The size
+// the header gives.
+Result<PngSize> checkPngHeader(const std::vector<unsigned char>& bytes, int maxSide,
+                               const std::string& path) {
     static constexpr unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
     if (bytes.size() < 8 || !std::equal(signature, signature + 8, bytes.begin()))
         return Error{"not a PNG file (its first bytes are not PNG's signature)", {path}};
@@ -101,7 +107,7 @@ Result<void> checkPngHeader(const std::vector<unsigned char>& bytes, int maxSide
             break;
         at += 12 + std::size_t{length};
     }
-    return {};
+    return PngSize{width, height};
 }
 
 // libpng reports an error by calling its error function, which must not return: it keeps the
@@ -242,14 +248,13 @@ Result<void> writeWhole(const std::string& path, Write write) {
 
 Result<Image> decodePng(const std::vector<unsigned char>& bytes, int maxSide,
                         const std::string& name) {
-    if (Result<void> header = checkPngHeader(bytes, maxSide, name); !header) return header.error();
-    Image image(static_cast<int>(bigEndian32(&bytes[16])),
-                static_cast<int>(bigEndian32(&bytes[20])));
+    Result<PngSize> size = checkPngHeader(bytes, maxSide, name);
+    if (!size) return size.error();
+    Image image(static_cast<int>(size->width), static_cast<int>(size->height));
     std::vector<png_bytep> rows = rowPointers(image);
     PngBytes input{bytes.data(), bytes.size(), 0};
     PngErrors errors;
-    if (!decodeRows(&input, rows.data(), static_cast<png_uint_32>(image.width),
-                    static_cast<png_uint_32>(image.height), &errors))
+    if (!decodeRows(&input, rows.data(), size->width, size->height, &errors))
         return Error{std::string("not a readable PNG: ") + errors.message, {name}};
     return image;
 }
