@@ -8,6 +8,7 @@ add_library(shadecheck_reference STATIC
     case_limits.cpp
     case_parser.cpp
     geometry.cpp
+    heap.cpp
     image.cpp
     judge.cpp
     perturbation.cpp

@@ -15,6 +15,7 @@
 #include "case_parser.h"
 #include "fragment.h"
 #include "geometry.h"
+#include "heap.h"
 #include "judge.h"
 #include "lighting.h"
 #include "pipeline.h"
@@ -256,6 +257,44 @@ void triangleSetup(benchmark::State& state) {
 }
 BENCHMARK(triangleSetup)->Arg(128)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// The reference's whole image of bench study b's scene: the lecture's torus of 128 x 64
+// segments, Gouraud, one positional light with specular, at Arg x Arg pixels; the nominal
+// image alone (renderNominal) and with its band (renderReference). Items are pixels.
+std::string lectureTorus(int size) {
+    return "summary = \"microbench: the lecture's torus\"\n[image]\nwidth = " +
+           std::to_string(size) + "\nheight = " + std::to_string(size) +
+           "\n[camera]\nprojection = \"perspective\"\nfovy = 40\nnear = 1\nfar = 20\n"
+           "eye = [0, 3, 4]\ncenter = [0, 0, 0]\n[render]\nlighting = true\n"
+           "depth_test = true\n[[lights]]\nspace = \"world\"\nposition = [2, 3, 2, 1]\n"
+           "[[objects]]\nshape = \"torus\"\nR1 = 1\nR2 = 0.35\nN1 = 128\nN2 = 64\n"
+           "[objects.material]\ndiffuse = [0.8, 0.5, 0.3, 1]\nspecular = [0.5, 0.5, 0.5, 1]\n"
+           "shininess = 20\n";
+}
+
+template <bool Band>
+void torusImage(benchmark::State& state) {
+    const int size = static_cast<int>(state.range(0));
+    const Case c = caseOf(lectureTorus(size));
+    const SceneGeometry g = buildGeometry(c);
+    const PrecisionProfile profile;
+    for (auto _ : state) {
+        if constexpr (Band)
+            benchmark::DoNotOptimize(renderReference(c, g, profile));
+        else
+            benchmark::DoNotOptimize(renderNominal(c, g, profile));
+    }
+    state.SetItemsProcessed(state.iterations() * size * size);
+    state.SetLabel(std::string("per pixel, ") + (Band ? "nominal + band" : "nominal"));
+}
+void torusNominal(benchmark::State& s) {
+    torusImage<false>(s);
+}
+void torusBand(benchmark::State& s) {
+    torusImage<true>(s);
+}
+BENCHMARK(torusNominal)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(torusBand)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The judge of a 256 x 256 image against its band (band and strict modes).
 void judgeImage(benchmark::State& state) {
     const Case c = caseOf(kLitPlane);
@@ -274,4 +313,13 @@ BENCHMARK(judgeImage)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 }  // namespace
 }  // namespace shadecheck
 
-BENCHMARK_MAIN();
+// BENCHMARK_MAIN, with the heap kept as shadecheck keeps it (heap.h): the renders measured
+// here reuse their memory as a run's cases do.
+int main(int argc, char** argv) {
+    shadecheck::keepFreedMemory();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

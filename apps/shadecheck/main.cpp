@@ -1,5 +1,4 @@
 // shadecheck: the command line (DESIGN.md fixes its subcommands and options).
-#include <malloc.h>
 #include <signal.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
@@ -17,6 +16,7 @@
 #include "case_parser.h"
 #include "compare.h"
 #include "explain.h"
+#include "heap.h"
 #include "image_io.h"
 #include "merge.h"
 #include "probe.h"
@@ -123,12 +123,7 @@ void blockStopSignalsHereafter() {
 }  // namespace
 
 int main(int argc, char** argv) {
-    // The reference allocates images, depth buffers and vertex arrays of tens of MB for each
-    // case. glibc would map each from the kernel and unmap it on free, so every case paid
-    // for its pages again (page faults were a third of the reference's time): keep freed
-    // memory in the heap, for the next case to reuse. Peak memory is unchanged.
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    keepFreedMemory();
 
     // A file past the size limit (ulimit -f) is a write error, EFBIG, that the command
     // reports and cleans up after, not the end of the process by SIGXFSZ.
