@@ -3,6 +3,8 @@
 #include <cmath>
 #include <utility>
 
+#include "parallel.h"
+
 namespace shadecheck {
 
 const char* causeName(Cause c) {
@@ -23,7 +25,11 @@ const char* causeName(Cause c) {
 
 Image BandImage::nominalImage() const {
     Image image(width, height);
-    for (std::size_t i = 0; i < nominal.size(); ++i) image.rgba[i] = toUnorm8(nominal[i]);
+    // Split over the cores: at 1024 x 1024 this was a tenth of the nominal image's time, on
+    // one thread.
+    parallelFor(nominal.size(), 1 << 18, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) image.rgba[i] = toUnorm8(nominal[i]);
+    });
     return image;
 }
 

@@ -32,7 +32,7 @@ class Rasterizer {
         band_.width = c.width;
         band_.height = c.height;
         band_.nominal.resize(band_.size() * 4);
-        storedDepth_.assign(band_.size(), 1.0);
+        storedDepth_.resize(band_.size());
         if (bands == Bands::on) {
             band_.lo.resize(band_.size() * 4);
             band_.hi.resize(band_.size() * 4);
@@ -47,13 +47,19 @@ class Rasterizer {
         edgeTolerance_ = 2.0 * positionError_;
         depthTolerance_ = c.render.depthTest ? precision.relativeError : 0.0;
         ordered_ = ordersFragments(c.render);
-        for (int k = 0; k < 4; ++k) {
-            const float b = background(k);
-            for (std::size_t p = 0; p < band_.size(); ++p) band_.nominal[p * 4 + k] = b;
-            if (bands == Bands::on)
-                for (std::size_t p = 0; p < band_.size(); ++p)
-                    band_.lo[p * 4 + k] = band_.hi[p * 4 + k] = b;
-        }
+    }
+
+    // Clears rows [rows.begin, rows.end) (GL window y) to the background and the cleared
+    // depth 1.0: each strip's thread clears its own rows before it draws them.
+    void clear(Rows rows) {
+        const float b[4] = {background(0), background(1), background(2), background(3)};
+        const std::size_t first = band_.index(0, c_.height - rows.end) * 4;
+        const std::size_t last = band_.index(0, c_.height - rows.begin) * 4;
+        for (std::size_t i = first; i < last; ++i) band_.nominal[i] = b[i % 4];
+        if (bands_ == Bands::on)
+            for (std::size_t i = first; i < last; ++i) band_.lo[i] = band_.hi[i] = b[i % 4];
+        std::fill(storedDepth_.begin() + static_cast<std::ptrdiff_t>(first / 4),
+                  storedDepth_.begin() + static_cast<std::ptrdiff_t>(last / 4), 1.0);
     }
 
     // Pixels beyond its edges a triangle may still cover.
@@ -226,17 +232,20 @@ class Rasterizer {
         const Object& object = *t.object;
         const Needs needs = needsOf(object);
         const int y0 = std::max(t.y0, rows.begin), y1 = std::min(t.y1, rows.end - 1);
-        // The edge tolerance as a value of each edge function: distance times length.
-        const double reach[3] = {edgeTolerance_ * t.edgeLength[0], edgeTolerance_ * t.edgeLength[1],
-                                 edgeTolerance_ * t.edgeLength[2]};
+        // The edge tolerance as a value of each edge function: distance times length. The
+        // nominal image alone needs only the tie rule's decision, which has none.
+        std::array<double, 3> reach{};
+        if (bands_ == Bands::on)
+            for (std::size_t k = 0; k < 3; ++k) reach[k] = edgeTolerance_ * t.edgeLength[k];
         // Flat shading without a texture gives every fragment of the triangle one color and
         // one band (the provoking vertex's, with no slope): each is evaluated once.
         const bool constant =
             t.provoking && !object.texture && !object.normalMap && trace_ == nullptr;
         std::optional<Rgba> flatColor;
         std::optional<FragmentBand> flatBand;
-        for (int y = y0; y <= y1; ++y)
-            for (int x = t.x0; x <= t.x1; ++x) {
+        for (int y = y0; y <= y1; ++y) {
+            const Columns columns = columnsReaching(t, y, reach);
+            for (int x = columns.begin; x <= columns.end; ++x) {
                 double px = x + 0.5, py = y + 0.5;  // the pixel center (GL 2.1 section 3.5.1)
                 double e[3];
                 Coverage cov;
@@ -245,10 +254,11 @@ class Rasterizer {
                     const WindowVertex& b = v[kTriangleEdges[k].second];
                     e[k] = edge(a, b, px, py);
                     bool ruleInside = e[k] > 0.0 || (e[k] == 0.0 && ownsEdge(a, b));
-                    cov.may = e[k] >= -reach[k];
-                    cov.ambiguous = cov.ambiguous || e[k] < reach[k];
-                    cov.surely = cov.surely && e[k] >= reach[k];
-                    cov.pairSurely = cov.pairSurely && (t.shared[k] || e[k] >= reach[k]);
+                    const double r = reach[static_cast<std::size_t>(k)];
+                    cov.may = e[k] >= -r;
+                    cov.ambiguous = cov.ambiguous || e[k] < r;
+                    cov.surely = cov.surely && e[k] >= r;
+                    cov.pairSurely = cov.pairSurely && (t.shared[k] || e[k] >= r);
                     cov.byRule = cov.byRule && ruleInside;
                 }
                 if (!cov.may) continue;
@@ -286,6 +296,7 @@ class Rasterizer {
                     if (traced) record(t, b, e, depth, cov, n ? *n : inputs(), fb);
                 }
             }
+        }
     }
 
   private:
@@ -448,14 +459,15 @@ BandImage drawPasses(const Case& c, const SceneGeometry& geometry, const VertexS
     const TriangleSetup setup =
         setUpTriangles(c, geometry, stage, precision, raster.margin(), bands == Bands::on);
     const int height = setup.stripHeight;
-    auto drawStrip = [&](std::size_t s, Rows rows) {
+    auto drawStrip = [&](std::size_t s, Rows rows, Pass pass) {
+        if (pass == Pass::nominal) raster.clear(rows);
         for (std::uint32_t t : setup.strips[s]) raster.rasterize(setup.triangles[t], rows);
     };
     for (Pass pass : {Pass::nominal, Pass::band}) {
         if (pass == Pass::band && bands == Bands::off) break;
         raster.beginPass(pass);
         if (trace) {
-            drawStrip(static_cast<std::size_t>(trace->y / height), {trace->y, trace->y + 1});
+            drawStrip(static_cast<std::size_t>(trace->y / height), {trace->y, trace->y + 1}, pass);
             continue;
         }
         // The strips go to the cores as each finishes its last: each strip's pixels are
@@ -463,7 +475,7 @@ BandImage drawPasses(const Case& c, const SceneGeometry& geometry, const VertexS
         const std::size_t strips = setup.strips.size();
         forEachParallel(strips, workerCount(strips, 1), [&](std::size_t s) {
             const int begin = static_cast<int>(s) * height;
-            drawStrip(s, {begin, std::min(begin + height, c.height)});
+            drawStrip(s, {begin, std::min(begin + height, c.height)}, pass);
         });
     }
     return raster.finish();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "camera.h"
 #include "parallel.h"
@@ -191,6 +192,38 @@ void markSharedEdges(std::vector<SetupTriangle>& triangles) {
 }
 
 }  // namespace
+
+Columns columnsReaching(const SetupTriangle& t, int y, const std::array<double, 3>& threshold) {
+    Columns out{t.x0, t.x1};
+    const double py = y + 0.5;
+    for (std::size_t k = 0; k < 3; ++k) {
+        const WindowVertex& a = t.v[static_cast<std::size_t>(kTriangleEdges[k].first)];
+        const WindowVertex& b = t.v[static_cast<std::size_t>(kTriangleEdges[k].second)];
+        // edge(a, b, px, py) = dx (py - ay) - dy (px - ax): linear in px, decreasing where
+        // dy > 0. A horizontal edge is the same along the row, and left to the pixel test.
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        if (dy == 0.0) continue;
+        // Over the box, the evaluated function is within 3 units in the last place of its
+        // terms' magnitudes of its exact value, and the bound's numerator below rounds by 3
+        // more: 8 DBL_EPSILON (16 units) covers both.
+        const double width = std::max(std::abs(t.x0 + 0.5 - a.x), std::abs(t.x1 + 0.5 - a.x));
+        const double magnitude =
+            std::abs(dx) * std::abs(py - a.y) + std::abs(dy) * width + threshold[k];
+        const double slack = 8.0 * std::numeric_limits<double>::epsilon() * magnitude;
+        // The center px = x + 0.5 where the exact value reaches -threshold - slack. The
+        // division and the sum round the bound by far less than the 1/1024 pixel kept.
+        const double bound = a.x + (dx * (py - a.y) + threshold[k] + slack) / dy - 0.5;
+        constexpr double kKept = 1.0 / 1024;
+        if (!std::isfinite(bound)) continue;
+        if (dy > 0.0 && bound < out.end)
+            out.end = static_cast<int>(std::max(std::floor(bound + kKept), -1.0));
+        else if (dy < 0.0 && bound > out.begin)
+            out.begin = static_cast<int>(std::min(std::ceil(bound - kKept), 1.0e9));
+    }
+    out.begin = std::max(out.begin, t.x0);
+    out.end = std::min(out.end, t.x1);
+    return out;
+}
 
 TriangleSetup setUpTriangles(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
                              const PrecisionProfile& precision, double margin,

@@ -41,6 +41,18 @@ struct SetupTriangle {
 // The edges of triangle k: (v1, v2), (v2, v0), (v0, v1).
 constexpr std::array<std::pair<int, int>, 3> kTriangleEdges = {{{1, 2}, {2, 0}, {0, 1}}};
 
+// Columns [begin, end], inclusive (begin > end: none).
+struct Columns {
+    int begin = 0;
+    int end = -1;
+};
+
+// The columns of row y (GL window y) within the triangle's box whose centers may have
+// edge(a, b, x + 0.5, y + 0.5) >= -threshold[k] for every edge k, as that function is
+// evaluated in double: a superset, wider by the function's rounding error and half a pixel,
+// so that testing only these columns decides every pixel as testing the whole box does.
+Columns columnsReaching(const SetupTriangle& t, int y, const std::array<double, 3>& threshold);
+
 struct TriangleSetup {
     std::vector<SetupTriangle> triangles;  // in draw order
     int stripHeight = 16;

@@ -15,9 +15,11 @@ add_executable(test_reference
     test_precision.cpp
     test_probe_measure.cpp
     test_raster.cpp
+    test_raster_setup.cpp
     test_robustness.cpp
     test_shade.cpp
     test_exact_unorm.cpp
+    test_image.cpp
     test_texels.cpp
     test_texture.cpp
     test_texture_filtered_value.cpp
