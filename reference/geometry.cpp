@@ -27,11 +27,17 @@ class MeshWriter {
     // One triangle a, b, c in this order (GL's provoking vertex is c). Degenerate
     // triangles, as at a sphere's poles, are dropped.
     void triangle(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c) {
-        if (length(cross(b.position - a.position, c.position - a.position)) == 0.0) return;
-        for (const SurfacePoint* p : {&a, &b, &c}) out_.push_back(vertex(*p));
+        triangle(a, b, c, vertex(a), vertex(b), vertex(c));
     }
+    // The same with the three points' vertices already made by vertex().
+    void triangle(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c,
+                  const Vertex& va, const Vertex& vb, const Vertex& vc) {
+        if (length(cross(b.position - a.position, c.position - a.position)) == 0.0) return;
+        out_.insert(out_.end(), {va, vb, vc});
+    }
+    void reserve(std::size_t triangles) { out_.reserve(out_.size() + 3 * triangles); }
 
-  private:
+    // A point's vertex in world space, as the float inputs GL takes.
     Vertex vertex(const SurfacePoint& p) const {
         Vec3d pw = transformPoint(worldFromObject_, p.position);
         Vec3d nw = normalize(transformDirection(normalFromObject_, p.normal));
@@ -56,21 +62,41 @@ class MeshWriter {
 // normals point to (GL's front face).
 template <class Surface>
 void grid(MeshWriter& mesh, int nu, int nv, Surface surface) {
-    auto at = [&](int i, int j) { return surface(i, j); };
+    // Each grid point and its vertex once: a point is in up to six triangles.
+    const std::size_t row = static_cast<std::size_t>(nv) + 1;
+    std::vector<SurfacePoint> points;
+    std::vector<Vertex> vertices;
+    points.reserve((static_cast<std::size_t>(nu) + 1) * row);
+    vertices.reserve(points.capacity());
+    for (int i = 0; i <= nu; ++i)
+        for (int j = 0; j <= nv; ++j) {
+            points.push_back(surface(i, j));
+            vertices.push_back(mesh.vertex(points.back()));
+        }
+    auto index = [&](int i, int j) {
+        return static_cast<std::size_t>(i) * row + static_cast<std::size_t>(j);
+    };
+    mesh.reserve(2 * static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv));
     for (int i = 0; i < nu; ++i)
         for (int j = 0; j < nv; ++j) {
-            SurfacePoint p00 = at(i, j), p10 = at(i + 1, j), p11 = at(i + 1, j + 1),
-                         p01 = at(i, j + 1);
+            const std::size_t k00 = index(i, j), k10 = index(i + 1, j), k11 = index(i + 1, j + 1),
+                              k01 = index(i, j + 1);
+            const SurfacePoint &p00 = points[k00], &p10 = points[k10], &p11 = points[k11],
+                               &p01 = points[k01];
+            auto triangle = [&](std::size_t a, std::size_t b, std::size_t c) {
+                mesh.triangle(points[a], points[b], points[c], vertices[a], vertices[b],
+                              vertices[c]);
+            };
             // The cell's orientation from its diagonals: robust where an edge collapses, as
             // at a sphere's pole.
             Vec3d geometric = cross(p11.position - p00.position, p01.position - p10.position);
             Vec3d shading = p00.normal + p10.normal + p11.normal + p01.normal;
             if (dot(geometric, shading) >= 0.0) {
-                mesh.triangle(p00, p10, p11);
-                mesh.triangle(p00, p11, p01);
+                triangle(k00, k10, k11);
+                triangle(k00, k11, k01);
             } else {
-                mesh.triangle(p00, p01, p11);
-                mesh.triangle(p00, p11, p10);
+                triangle(k00, k01, k11);
+                triangle(k00, k11, k10);
             }
         }
 }
