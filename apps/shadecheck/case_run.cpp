@@ -1,6 +1,7 @@
 #include "case_run.h"
 
 #include <future>
+#include <mutex>
 #include <optional>
 
 #include "analytic.h"
@@ -60,7 +61,8 @@ class CaseRunner {
           pc_(cx.cases[plan.caseIndex]),
           drawn_(plan.rows.size()),
           judged_(plan.rows.size()),
-          views_(plan.views.size()) {}
+          views_(plan.views.size()),
+          workerLocks_(cx.backends.size()) {}
 
     CaseOutcome run() {
         startReference();
@@ -116,12 +118,29 @@ class CaseRunner {
 
     std::string truthPath() { return truth_.valid() ? truth_.get().second : ""; }
 
-    // Backend b's rows, then its views, in the plan's order: one worker, one thread.
+    // Backend b's rows, then its views, in the plan's order, drawn by its one worker one
+    // after another. Each drawn row is judged and written on a thread of its own, since it
+    // waits for its band: the worker meanwhile draws the next.
     void drawBackend(std::size_t b) {
-        for (std::size_t i = 0; i < plan_.rows.size(); ++i)
-            if (plan_.rows[i].backend == b) drawn_[i] = drawRow(i);
+        std::vector<std::future<void>> finishing;
+        for (std::size_t i = 0; i < plan_.rows.size(); ++i) {
+            const PlannedRow& row = plan_.rows[i];
+            if (row.backend != b) continue;
+            if (!row.skipReason.empty()) {
+                drawn_[i] = skippedRow(row);
+                continue;
+            }
+            CaseResult r = newRow(row);
+            RenderReply reply = render(row, r);
+            finishing.push_back(
+                std::async(std::launch::async,
+                           [this, i, r = std::move(r), reply = std::move(reply)]() mutable {
+                               drawn_[i] = finishRow(i, std::move(r), std::move(reply));
+                           }));
+        }
         for (std::size_t i = 0; i < plan_.views.size(); ++i)
             if (plan_.views[i].backend == b) views_[i] = drawView(plan_.views[i]);
+        for (std::future<void>& f : finishing) f.get();
     }
 
     CaseResult newRow(const PlannedRow& row) const {
@@ -134,18 +153,23 @@ class CaseRunner {
         return r;
     }
 
-    DrawnRow drawRow(std::size_t index) {
-        const PlannedRow& row = plan_.rows[index];
+    DrawnRow skippedRow(const PlannedRow& row) {
         DrawnRow d;
         CaseResult& r = d.result = newRow(row);
         r.analyticImage = truthPath();
-        if (!row.skipReason.empty()) {
-            r.status = Status::skip;
-            r.reason = row.skipReason;
-            r.baseline = row.baseline;
-            return d;
-        }
-        if (std::optional<Drawing> drawing = draw(row, r)) {
+        r.status = Status::skip;
+        r.reason = row.skipReason;
+        r.baseline = row.baseline;
+        return d;
+    }
+
+    // A drawn row judged, its images written, and drawn once more where it failed.
+    DrawnRow finishRow(std::size_t index, CaseResult rendered, RenderReply reply) {
+        const PlannedRow& row = plan_.rows[index];
+        DrawnRow d;
+        CaseResult& r = d.result = std::move(rendered);
+        r.analyticImage = truthPath();
+        if (std::optional<Drawing> drawing = judged(row, std::move(reply), r)) {
             const BandImage& band = bands_[row.band].get();
             writeRowImages(cx_.images, cx_.scales, band, drawing->image, drawing->judgement, r);
             if (plan_.driverPairs)
@@ -183,9 +207,22 @@ class CaseRunner {
     // Renders the row and judges the image, setting r's status, reason and judgement;
     // returns the image, if there is one that could be judged.
     std::optional<Drawing> draw(const PlannedRow& row, CaseResult& r) {
+        RenderReply reply = render(row, r);
+        return judged(row, std::move(reply), r);
+    }
+
+    // The row drawn by its backend's worker, which one thread at a time may ask; sets r's
+    // render time.
+    RenderReply render(const PlannedRow& row, CaseResult& r) {
+        const std::lock_guard<std::mutex> lock(workerLocks_[row.backend]);
         RenderReply reply =
             cx_.workers[row.backend]->render({plan_.caseIndex, row.path}, cx_.timeoutSeconds);
         r.timeMs = reply.timeMs;
+        return reply;
+    }
+
+    // The reply judged against the row's band, as draw() does.
+    std::optional<Drawing> judged(const PlannedRow& row, RenderReply reply, CaseResult& r) {
         if (reply.kind != RenderReply::Kind::image) {
             setFailure(reply, r);
             return std::nullopt;
@@ -220,8 +257,10 @@ class CaseRunner {
     }
 
     VariantDrawing drawView(const PlannedView& view) {
+        std::unique_lock<std::mutex> lock(workerLocks_[view.backend]);
         RenderReply reply = cx_.workers[view.backend]->render(
             {plan_.caseIndex, view.path, view.variant}, cx_.timeoutSeconds);
+        lock.unlock();
         VariantDrawing d;
         if (reply.kind == RenderReply::Kind::image) {
             const std::string& backend = cx_.backends[view.backend].name;
@@ -273,6 +312,7 @@ class CaseRunner {
     std::vector<DrawnRow> drawn_;                     // by plan row
     std::vector<std::optional<JudgedImage>> judged_;  // by plan row, for the driver pairs
     std::vector<VariantDrawing> views_;               // by plan view
+    std::vector<std::mutex> workerLocks_;             // by backend: one request at a time
 };
 
 }  // namespace
