@@ -74,7 +74,8 @@ std::string ImageStore::store(const std::string& rel, const Digest& content,
                               const std::function<Result<void>(const std::string&)>& encode) {
     std::string unlinkable;  // the first file a link to failed
     {
-        std::lock_guard<std::mutex> lock(firstMutex_);
+        std::unique_lock<std::mutex> lock(firstMutex_);
+        contentWritten_.wait(lock, [&] { return !writingContent_.contains(content); });
         // `rel` is about to hold `content`: no longer the first file of anything else.
         if (auto held = firstContent_.find(rel); held != firstContent_.end()) {
             if (held->second == content) return rel;
@@ -85,13 +86,27 @@ std::string ImageStore::store(const std::string& rel, const Digest& content,
             if (link(first->second, rel)) return rel;
             unlinkable = first->second;
         }
+        writingContent_.insert(content);
     }
-    Result<void> w = encode((fs::path(runFolder_) / rel).string());
+    auto written = [&] {  // the content is no longer being written: waiters look again
+        writingContent_.erase(content);
+        contentWritten_.notify_all();
+    };
+    Result<void> w;
+    try {
+        w = encode((fs::path(runFolder_) / rel).string());
+    } catch (...) {
+        const std::lock_guard<std::mutex> lock(firstMutex_);
+        written();
+        throw;
+    }
+    // Registered as the first file in the same hold of the mutex that lets waiters go on.
+    std::lock_guard<std::mutex> lock(firstMutex_);
+    written();
     if (!w) {
         report(formatError(w.error()));
         return "";
     }
-    std::lock_guard<std::mutex> lock(firstMutex_);
     auto [first, added] = firstFile_.try_emplace(content, rel);
     // A first file that could not be linked to gives its place to this one.
     if (!added && first->second == unlinkable) {

@@ -13,10 +13,12 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <functional>
 #include <iosfwd>
 #include <map>
 #include <mutex>
+#include <set>
 #include <shared_mutex>
 #include <string>
 #include <vector>
@@ -76,6 +78,10 @@ class ImageStore {
     std::mutex firstMutex_;
     std::map<Digest, std::string> firstFile_;
     std::map<std::string, Digest> firstContent_;
+    // Contents a thread is writing: another thread with the same content waits for that
+    // file, to link to it, rather than write a second copy beside it.
+    std::set<Digest> writingContent_;
+    std::condition_variable contentWritten_;
     std::atomic<bool> failed_ = false;
 };
 

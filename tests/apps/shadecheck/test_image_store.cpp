@@ -219,7 +219,8 @@ TEST(ImageStore, EqualImagesFromManyThreadsAreEachWhole) {
         threads.emplace_back([&, t] {
             for (int i = 0; i < kImages; ++i)
                 paths[t].push_back(store.png("case-" + std::to_string(i),
-                                             "thread-" + std::to_string(t), pattern(6, 6, i % 3)));
+                                             "thread-" + std::to_string(t),
+                                             pattern(128, 128, i % 3)));
         });
     for (std::thread& th : threads) th.join();
     EXPECT_EQ(err.str(), "");
@@ -227,16 +228,14 @@ TEST(ImageStore, EqualImagesFromManyThreadsAreEachWhole) {
     for (int t = 0; t < kThreads; ++t)
         for (int i = 0; i < kImages; ++i) {
             const std::string& rel = paths[t][i];
-            Result<Image> back = readPng((run.dir / rel).string(), 16);
+            Result<Image> back = readPng((run.dir / rel).string(), 128);
             ASSERT_TRUE(back) << rel;
-            EXPECT_EQ(back->rgba, pattern(6, 6, i % 3).rgba) << rel;
+            EXPECT_EQ(back->rgba, pattern(128, 128, i % 3).rgba) << rel;
             inodes.insert(run.info(rel).st_ino);
         }
-    // Three distinct images. Threads that miss the same content at once may each encode it,
-    // but a thread misses a content at most once: once its own file is written, the content
-    // has a first file.
-    EXPECT_GE(inodes.size(), 3u);
-    EXPECT_LE(inodes.size(), static_cast<std::size_t>(3 * kThreads));
+    // Three distinct images, each written once: a thread that meets a content another is
+    // writing waits for that file and links to it.
+    EXPECT_EQ(inodes.size(), 3u);
 }
 
 }  // namespace
