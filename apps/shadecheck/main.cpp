@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <string_view>
 
 #include "backend.h"
 #include "backend_list.h"
@@ -123,6 +124,10 @@ void blockStopSignalsHereafter() {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // The commands that render catalogues; the others are over before a restart would pay.
+    if (argc > 1 && (std::string_view(argv[1]) == "run" || std::string_view(argv[1]) == "bench" ||
+                     std::string_view(argv[1]) == "stress"))
+        restartWithHugePages(argv);
     keepFreedMemory();
 
     // A file past the size limit (ulimit -f) is a write error, EFBIG, that the command

@@ -20,6 +20,7 @@ add_executable(test_reference
     test_shade.cpp
     test_exact_unorm.cpp
     test_image.cpp
+    test_heap.cpp
     test_texels.cpp
     test_texture.cpp
     test_texture_filtered_value.cpp
