@@ -157,8 +157,8 @@ BenchStudy finishTessellation(const TessellationPlan& p, const BenchSettings& s,
     for (std::size_t l = 0; l < p.gouraud.size(); ++l) {
         const Case& g = p.gouraud[l];
         const Torus& torus = std::get<Torus>(g.objects[0].shape);
-        const CoverageRegions regions = caseRegions(g);
         const SceneGeometry geometry = buildGeometry(g);
+        const CoverageRegions regions = caseRegions(g, geometry);
         auto row = [&](const std::string& backend, const std::string& path, const char* view,
                        const std::string& ms, const Image& image) {
             std::vector<std::string> r = {backend,

@@ -111,8 +111,9 @@ class CaseRunner {
                      }).share();
             // The silhouette and the interior, for the artefact views' errors from the truth.
             if (!plan_.variants.empty())
-                regions_ =
-                    std::async(std::launch::async, [this] { return caseRegions(pc_.c); }).share();
+                regions_ = std::async(std::launch::async, [this] {
+                               return caseRegions(pc_.c, pc_.geometry);
+                           }).share();
         }
     }
 

@@ -24,19 +24,25 @@ CoverageRegions coverageRegions(int width, int height, const std::vector<std::ui
     return out;
 }
 
-std::vector<TessellatedCoverage> tessellatedCoverage(const Case& c) {
+std::vector<TessellatedCoverage> tessellatedCoverage(const Case& c, const SceneGeometry& geometry) {
     // Unlit white objects on a black background: the red channel's band is 1 where the
     // surface surely covers the pixel, 0 where it surely does not, and spans both otherwise.
+    // Flat, so that each triangle's one color is evaluated once: the shade model changes no
+    // coverage and no depth.
     Case coverage = c;
     coverage.background = {0.0, 0.0, 0.0, 0.0};
     coverage.render.lighting = false;
+    coverage.render.shadeModel = ShadeModel::flat;
     coverage.perturbations.clear();
     for (Object& o : coverage.objects) {
         o.color = {1.0, 1.0, 1.0, 1.0};
         o.texture.reset();
         o.normalMap.reset();
     }
-    BandImage band = renderReference(coverage, buildGeometry(coverage), PrecisionProfile{});
+    // The case's geometry in white: an object's color is only its vertices' color.
+    SceneGeometry white = geometry;
+    for (Vertex& v : white.vertices) std::fill(std::begin(v.color), std::end(v.color), 1.0f);
+    BandImage band = renderReference(coverage, white, PrecisionProfile{});
     std::vector<TessellatedCoverage> out(band.size(), TessellatedCoverage::maybe);
     for (std::size_t p = 0; p < band.size(); ++p) {
         if (band.lo[p * 4] > 0.5f)
@@ -47,8 +53,9 @@ std::vector<TessellatedCoverage> tessellatedCoverage(const Case& c) {
     return out;
 }
 
-CoverageRegions caseRegions(const Case& c) {
-    return coverageRegions(c.width, c.height, analyticCoverage(c), tessellatedCoverage(c));
+CoverageRegions caseRegions(const Case& c, const SceneGeometry& geometry) {
+    return coverageRegions(c.width, c.height, analyticCoverage(c),
+                           tessellatedCoverage(c, geometry));
 }
 
 CoverageSplit splitByRegion(const std::vector<float>& perPixelLsb, const CoverageRegions& regions) {

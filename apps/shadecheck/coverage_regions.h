@@ -36,10 +36,10 @@ CoverageRegions coverageRegions(int width, int height, const std::vector<std::ui
 // The tessellated surface's coverage: the reference's band of the case drawn unlit in white
 // on black, untextured, at the spec's minimum precision (PrecisionProfile{}); a pixel whose
 // band reaches both sides of one half may be covered or not.
-std::vector<TessellatedCoverage> tessellatedCoverage(const Case& c);
+std::vector<TessellatedCoverage> tessellatedCoverage(const Case& c, const SceneGeometry& geometry);
 
-// Both of the above for the case.
-CoverageRegions caseRegions(const Case& c);
+// Both of the above for the case, whose geometry (buildGeometry(c)) is given.
+CoverageRegions caseRegions(const Case& c, const SceneGeometry& geometry);
 
 // Per-pixel differences in LSB (differenceLsb) summed up per region.
 CoverageSplit splitByRegion(const std::vector<float>& perPixelLsb, const CoverageRegions& regions);

@@ -64,7 +64,7 @@ TEST(CoverageRegions, ACoarseSpheresSilhouetteIsTheRingBetweenItsOutlineAndItsPo
     Object o;
     o.shape = Sphere{0.7, 8, 4};
     c.objects.push_back(o);
-    CoverageRegions r = caseRegions(c);
+    CoverageRegions r = caseRegions(c, buildGeometry(c));
     ASSERT_EQ(r.region.size(), 4096u);
     auto at = [](int i) { return (2 * i + 1) / 64.0 - 1.0; };
     for (int y = 0; y < 64; ++y)
