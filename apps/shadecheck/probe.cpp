@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <thread>
@@ -36,8 +37,12 @@ const char* failureStatus(RenderReply::Kind kind) {
 ProbeRun runProbes(const std::vector<std::string>& backends, double timeoutSeconds,
                    const BackendFactory& makeBackend, StopActions* stop, std::size_t jobs) {
     const std::vector<Probe> probes = probeCatalogue();
-    // Tessellated before the fork: the worker shares them.
-    std::vector<PreparedCase> cases;
+    // Tessellated before the fork: the worker shares them. On the heap, not on this
+    // thread's stack: a run draws the probes on a thread of its own, and in a forked child
+    // glibc hands the stacks of the parent's other threads to the threads the driver starts
+    // (worker.h), which overwrote the list there.
+    const auto owned = std::make_unique<std::vector<PreparedCase>>();
+    std::vector<PreparedCase>& cases = *owned;
     for (const Probe& p : probes) cases.push_back({p.c, buildGeometry(p.c)});
 
     // Each backend in a worker of its own, up to `jobs` at once; the rows in the backends'

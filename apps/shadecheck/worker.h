@@ -47,7 +47,11 @@ class BackendWorker {
   public:
     // Forks a child that starts the backend; an error says why it could not start. The
     // child leads a process group of its own (its driver's processes with it); `stop`,
-    // where given, kills that group on SIGINT or SIGTERM (stop_signals.h).
+    // where given, kills that group on SIGINT or SIGTERM (stop_signals.h). The child reads
+    // `cases` as the parent had them at the fork (a restart forks again): they must outlive
+    // the worker, and must not lie on the stack of a thread other than main's or the one
+    // that forks, since in the child glibc gives those stacks to the threads the driver
+    // starts.
     static Result<std::unique_ptr<BackendWorker>> start(const std::string& backendName,
                                                         const BackendFactory& factory,
                                                         const std::vector<PreparedCase>& cases,

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "pipeline.h"
 #include "probe.h"
@@ -48,8 +49,42 @@ class FloatBackend final : public Backend {
     BackendInfo info_;
 };
 
+// The reference, behind threads as a driver starts them: each writes over a MB of its stack.
+// In a forked child glibc gives these threads the stacks the parent's other threads had.
+class ThreadedBackend final : public Backend {
+  public:
+    ThreadedBackend() : reference_(std::move(*createBackend("reference"))) {
+        info_ = reference_->describe();
+        info_.name = "threaded-test";
+        std::vector<std::thread> threads;
+        for (int t = 0; t < 4; ++t)
+            threads.emplace_back([] {
+                volatile unsigned char scratch[1 << 20];
+                for (std::size_t i = 0; i < sizeof scratch; ++i) scratch[i] = 0xab;
+            });
+        for (std::thread& t : threads) t.join();
+    }
+    const BackendInfo& describe() const override { return info_; }
+    std::optional<std::string> unsupportedReason(const Case& c,
+                                                 const std::string& path) const override {
+        return reference_->unsupportedReason(c, path);
+    }
+    Result<Image> render(const Case& c, const SceneGeometry& g, const std::string& path) override {
+        return reference_->render(c, g, path);
+    }
+    Result<FloatReadback> renderFloat(const Case& c, const SceneGeometry& g,
+                                      const std::string& path) override {
+        return reference_->renderFloat(c, g, path);
+    }
+
+  private:
+    std::unique_ptr<Backend> reference_;
+    BackendInfo info_;
+};
+
 Result<std::unique_ptr<Backend>> makeBackend(const std::string& name) {
     if (name == "float-test") return std::unique_ptr<Backend>(new FloatBackend);
+    if (name == "threaded-test") return std::unique_ptr<Backend>(new ThreadedBackend);
     return createBackend(name);
 }
 
@@ -114,6 +149,24 @@ TEST(ProbeRun, BackendsProbedAtOnceKeepTheirOrder) {
     }
     EXPECT_EQ(together.rows.front().backend, "reference");
     EXPECT_EQ(together.rows.back().backend, "float-test");
+}
+
+TEST(ProbeRun, ProbesRunFromAThreadOfTheirOwnReadTheirCasesInTheChild) {
+    // As a run draws them: runProbes on a thread that is not main's, its workers forked from
+    // threads of its own, and drivers that start threads in the child. Each worker reads the
+    // probes' cases as the parent had them: every row as from the main thread.
+    const std::vector<std::string> names = {"threaded-test", "reference"};
+    const ProbeRun fromMain = runProbes(names, 30.0, makeBackend, nullptr, 2);
+    ProbeRun fromThread;
+    std::thread([&] { fromThread = runProbes(names, 30.0, makeBackend, nullptr, 2); }).join();
+    ASSERT_EQ(fromThread.rows.size(), fromMain.rows.size());
+    ASSERT_GT(fromThread.rows.size(), 20u);
+    for (std::size_t i = 0; i < fromThread.rows.size(); ++i) {
+        EXPECT_EQ(fromThread.rows[i].status, fromMain.rows[i].status)
+            << fromThread.rows[i].backend << " " << fromThread.rows[i].probe << ": "
+            << fromThread.rows[i].message;
+        EXPECT_NE(fromThread.rows[i].status, "crash") << fromThread.rows[i].probe;
+    }
 }
 
 TEST(ProbeRun, ACrashIsARowAndTheOtherProbesStillRun) {
