@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -186,6 +187,13 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
     fs::path absolute = fs::absolute(o.outDir, ec);
     if (!ec) report.runFolder = absolute.lexically_normal().generic_string();
 
+    // The probes, when the run is whole: small, one worker per backend, drawn beside the
+    // cases (a worker's start and its drivers' compiles overlap the cases' reference work).
+    std::future<ProbeRun> probes;
+    if (o.probes && o.filter.empty() && o.fraction == 1)
+        probes = std::async(std::launch::async, [&] {
+            return runProbes(o.backends, o.timeoutSeconds, o.makeBackend, &stop, o.jobs);
+        });
     Backends backends = startBackends(o, *cases, stop, out);
     for (const BackendSlot& s : backends.slots) {
         if (s.info)
@@ -229,9 +237,7 @@ int runCases(const RunOptions& o, std::ostream& out, std::ostream& err) {
     }
     if (cache.on()) out << cache.summary() << "\n";
     backends = {};  // the workers stop
-    // The probes, when the run is whole: small, one worker per backend after the cases.
-    if (o.probes && o.filter.empty() && o.fraction == 1)
-        report.probes = runProbes(o.backends, o.timeoutSeconds, o.makeBackend, &stop, o.jobs);
+    if (probes.valid()) report.probes = probes.get();
     Result<void> written =
         (*folder)->write([&](const std::string& dir) { return writeRunFiles(dir, report); });
     if (written) written = (*folder)->commit();

@@ -29,7 +29,7 @@ struct RunOptions {
     // --cache DIR: the reference cache's folder (reference_cache.h); empty: no cache
     // (--no-cache, and the library's default: only the command line picks the user's).
     std::string cacheDir;
-    // The drivers' probes after the cases, in a whole run (no --filter, no --fraction);
+    // The drivers' probes beside the cases, in a whole run (no --filter, no --fraction);
     // `stress` turns them off: they measure the drivers, not its scenes.
     bool probes = true;
     BackendFactory makeBackend = createBackend;
