@@ -98,7 +98,15 @@ class CaseRunner {
         for (Variant v : plan_.variants)
             referenceVariants_.push_back(std::async(std::launch::async, [this, v] {
                 VariantDrawing d;
-                d.image = cx_.cache.variantImage(pc_, v);
+                // The case's own shading: its band's nominal image is the view, since the
+                // nominal image of smooth and Phong shading does not depend on the profile
+                // (test_nominal_image).
+                const bool asDrawn =
+                    !bands_.empty() && pc_.c.perturbations.empty() &&
+                    caseForVariant(pc_.c, v).render.shadeModel == pc_.c.render.shadeModel &&
+                    pc_.c.render.shadeModel != ShadeModel::flat;
+                d.image =
+                    asDrawn ? bands_.front().get().nominalImage() : cx_.cache.variantImage(pc_, v);
                 d.imagePath =
                     cx_.images.png(pc_.c.id, std::string("reference-") + variantName(v), *d.image);
                 return d;

@@ -49,5 +49,36 @@ TEST(NominalImage, IsTheFullReferencesNominalImageForEveryCase) {
     EXPECT_EQ(drawn, 4 * files->size());
 }
 
+// Smooth and Phong shaded, the nominal image does not depend on the precision profile (only
+// flat shading's provoking vertex does): a run takes a Gouraud or Phong case's view from its
+// band's nominal image, whatever profile the band was drawn at (case_run.cpp).
+TEST(NominalImage, SmoothAndPhongDoNotDependOnTheProfile) {
+    Result<std::vector<CaseFile>> files =
+        findCaseFiles(std::string(SHADECHECK_SOURCE_DIR) + "/cases");
+    ASSERT_TRUE(files.ok()) << formatError(files.error());
+    PrecisionProfile coarse;
+    coarse.subpixelBits = 2;
+    coarse.subtexelBits = 2;
+    coarse.filteredValueBits = 0;
+    coarse.colorBits = 5;
+    coarse.relativeError = 1e-3;
+    coarse.provokingVertex = PrecisionProfile::ProvokingVertex::first;
+    std::size_t drawn = 0;
+    for (const CaseFile& f : *files) {
+        Result<Case> c = loadCase(f.path, f.id);
+        ASSERT_TRUE(c.ok()) << formatError(c.error());
+        const SceneGeometry g = buildGeometry(*c);
+        for (ShadeModel model : {ShadeModel::smooth, ShadeModel::phong}) {
+            Case v = *c;
+            v.render.shadeModel = model;
+            const Image atDefault = renderNominal(v, g, PrecisionProfile{});
+            const Image atCoarse = renderReference(v, g, coarse).nominalImage();
+            EXPECT_EQ(differingPixels(atDefault, atCoarse), 0u) << f.id;
+            ++drawn;
+        }
+    }
+    EXPECT_EQ(drawn, 2 * files->size());
+}
+
 }  // namespace
 }  // namespace shadecheck
