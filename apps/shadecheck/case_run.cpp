@@ -66,6 +66,7 @@ class CaseRunner {
 
     CaseOutcome run() {
         startReference();
+        startReferenceArtefacts();
         forEachParallel(cx_.backends.size(), cx_.jobs, [&](std::size_t b) { drawBackend(b); });
         CaseOutcome out;
         for (std::size_t i = 0; i < plan_.rows.size(); ++i) {
@@ -177,6 +178,11 @@ class CaseRunner {
         const PlannedRow& row = plan_.rows[index];
         DrawnRow d;
         CaseResult& r = d.result = std::move(rendered);
+        // The driver's image of the case's size needs no band: written now, while the band
+        // may still be drawn (writeRowImages then finds it written).
+        if (reply.kind == RenderReply::Kind::image && reply.image.width == pc_.c.width &&
+            reply.image.height == pc_.c.height)
+            cx_.images.png(pc_.c.id, rowImageBase(r.backend, r.path), reply.image);
         r.analyticImage = truthPath();
         if (std::optional<Drawing> drawing = judged(row, std::move(reply), r)) {
             const BandImage& band = bands_[row.band].get();
@@ -285,29 +291,44 @@ class CaseRunner {
         return d;
     }
 
-    // The interpolation artefacts (the reference's, then each source's in the plan's order)
-    // and the driver pairs (in the rows' order).
-    void views(CaseOutcome& out) {
+    // A source's interpolation artefacts, once the truth and its regions are drawn.
+    InterpolationArtefacts artefactsOf(const SourceVariants& drawn) {
         const Image* truth = truth_.valid() ? &truth_.get().first : nullptr;
         const CoverageRegions* regions = regions_.valid() ? &regions_.get() : nullptr;
-        const std::string& id = pc_.c.id;
-        if (referenceVariants_.size() == 2) {
-            SourceVariants reference{"reference", referenceVariants_[0].get(),
-                                     referenceVariants_[1].get()};
-            out.artefacts.push_back(interpolationArtefacts(cx_.images, cx_.scales.heatmapLsb, id,
-                                                           reference, truth, truthPath(), regions));
+        return interpolationArtefacts(cx_.images, cx_.scales.heatmapLsb, pc_.c.id, drawn, truth,
+                                      truthPath(), regions);
+    }
+
+    // The reference's artefacts, begun as soon as its views are drawn: the drivers may
+    // still be drawing.
+    void startReferenceArtefacts() {
+        if (referenceVariants_.size() != 2) return;
+        referenceArtefacts_ = std::async(std::launch::async, [this] {
+            return artefactsOf(SourceVariants{"reference", referenceVariants_[0].get(),
+                                              referenceVariants_[1].get()});
+        });
+    }
+
+    // The interpolation artefacts (the reference's, then each source's in the plan's order)
+    // and the driver pairs (in the rows' order), each on a thread of its own.
+    void views(CaseOutcome& out) {
+        std::vector<std::future<InterpolationArtefacts>> drivers;
+        if (referenceArtefacts_.valid())
             for (std::size_t i = 0; i + 1 < plan_.views.size(); i += 2) {
                 const PlannedView& v = plan_.views[i];
-                SourceVariants drawn{sourceOf(cx_.backends[v.backend].name, v.path),
-                                     std::move(views_[i]), std::move(views_[i + 1])};
-                out.artefacts.push_back(interpolationArtefacts(
-                    cx_.images, cx_.scales.heatmapLsb, id, drawn, truth, truthPath(), regions));
+                drivers.push_back(
+                    std::async(std::launch::async,
+                               [this, i, source = sourceOf(cx_.backends[v.backend].name, v.path)] {
+                                   return artefactsOf(SourceVariants{source, std::move(views_[i]),
+                                                                     std::move(views_[i + 1])});
+                               }));
             }
-        }
         std::vector<JudgedImage> images;
         for (std::optional<JudgedImage>& j : judged_)
             if (j) images.push_back(std::move(*j));
-        out.differences = driverDifferences(cx_.images, cx_.scales.heatmapLsb, id, images);
+        out.differences = driverDifferences(cx_.images, cx_.scales.heatmapLsb, pc_.c.id, images);
+        if (referenceArtefacts_.valid()) out.artefacts.push_back(referenceArtefacts_.get());
+        for (std::future<InterpolationArtefacts>& f : drivers) out.artefacts.push_back(f.get());
     }
 
     const CasePlan& plan_;
@@ -322,6 +343,8 @@ class CaseRunner {
     std::vector<std::optional<JudgedImage>> judged_;  // by plan row, for the driver pairs
     std::vector<VariantDrawing> views_;               // by plan view
     std::vector<std::mutex> workerLocks_;             // by backend: one request at a time
+    // Last: its thread reads the futures above, so it is joined before they go.
+    std::future<InterpolationArtefacts> referenceArtefacts_;  // with two variants
 };
 
 }  // namespace

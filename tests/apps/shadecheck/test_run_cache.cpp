@@ -13,7 +13,7 @@ class RunCache : public RunFixture {
   protected:
     void writeCatalogue() {
         writeCase("quad.toml", quadCase("a quad"));
-        writeCase("sphere.toml", kLitSphere);        // a band, two variants, the analytic truth
+        writeCase("sphere.toml", kLitSphere);        // a band, the Phong variant, the truth
         writeCase("wrong.toml", quadCase("wrong"));  // a failing row: its images too
     }
     // Every file below a run folder, by relative path, with its bytes; results.json with
@@ -66,15 +66,15 @@ TEST_F(RunCache, ASecondRunIsByteIdenticalAndComputesNothingAgain) {
     RunOptions first = options({"provoking"}, "first");
     first.cacheDir = (dir_ / "cache").string();
     EXPECT_EQ(run(first), 1) << out_.str() << err_.str();  // the "wrong" case fails
-    // The quads: a band and the analytic truth each; the sphere: a band, gouraud, phong and
-    // the truth (one backend: one profile).
-    EXPECT_NE(out_.str().find(": 0 hits, 8 misses"), std::string::npos) << out_.str();
-    EXPECT_EQ(cacheEntries(), 8u);
+    // The quads: a band and the analytic truth each; the Gouraud sphere: a band, phong and
+    // the truth, its Gouraud view being its band's nominal image (one backend: one profile).
+    EXPECT_NE(out_.str().find(": 0 hits, 7 misses"), std::string::npos) << out_.str();
+    EXPECT_EQ(cacheEntries(), 7u);
 
     RunOptions second = first;
     second.outDir = (dir_ / "second").string();
     EXPECT_EQ(run(second), 1) << out_.str() << err_.str();
-    EXPECT_NE(out_.str().find(": 8 hits, 0 misses"), std::string::npos) << out_.str();
+    EXPECT_NE(out_.str().find(": 7 hits, 0 misses"), std::string::npos) << out_.str();
 
     const std::map<std::string, std::string> a = files("first"), b = files("second");
     EXPECT_GT(a.size(), 10u);
