@@ -85,7 +85,9 @@ class CaseRunner {
 
     // The bands, the reference's image, its variants and the analytic truth, each on a
     // thread of its own while the drivers draw (in their own processes), each from the
-    // reference cache where the case is unchanged.
+    // reference cache where the case is unchanged. The bands come first, since every row
+    // waits for them: the rest is drawn after them, while the rows are judged, in the
+    // memory the bands' drawing freed.
     void startReference() {
         for (const PrecisionProfile& p : plan_.bands)
             bands_.push_back(std::async(std::launch::async, [this, p] {
@@ -106,6 +108,7 @@ class CaseRunner {
                     !bands_.empty() && pc_.c.perturbations.empty() &&
                     caseForVariant(pc_.c, v).render.shadeModel == pc_.c.render.shadeModel &&
                     pc_.c.render.shadeModel != ShadeModel::flat;
+                awaitBands();
                 d.image =
                     asDrawn ? bands_.front().get().nominalImage() : cx_.cache.variantImage(pc_, v);
                 d.imagePath =
@@ -114,6 +117,7 @@ class CaseRunner {
             }));
         if (plan_.analyticTruth) {
             truth_ = std::async(std::launch::async, [this] {
+                         awaitBands();
                          Image truth = cx_.cache.analyticTruth(pc_);
                          std::string path = cx_.images.png(pc_.c.id, "analytic", truth);
                          return std::pair{std::move(truth), std::move(path)};
@@ -121,9 +125,14 @@ class CaseRunner {
             // The silhouette and the interior, for the artefact views' errors from the truth.
             if (!plan_.variants.empty())
                 regions_ = std::async(std::launch::async, [this] {
+                               awaitBands();
                                return caseRegions(pc_.c, pc_.geometry);
                            }).share();
         }
+    }
+
+    void awaitBands() const {
+        for (const std::shared_future<BandImage>& b : bands_) b.wait();
     }
 
     std::string truthPath() { return truth_.valid() ? truth_.get().second : ""; }
