@@ -145,8 +145,9 @@ class CaseRunner {
         for (std::size_t i = 0; i < plan_.rows.size(); ++i) {
             const PlannedRow& row = plan_.rows[i];
             if (row.backend != b) continue;
-            if (!row.skipReason.empty()) {
-                drawn_[i] = skippedRow(row);
+            if (!row.skipReason.empty()) {  // it names the truth: it waits, the worker not
+                finishing.push_back(std::async(
+                    std::launch::async, [this, i] { drawn_[i] = skippedRow(plan_.rows[i]); }));
                 continue;
             }
             CaseResult r = newRow(row);
