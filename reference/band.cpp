@@ -33,7 +33,20 @@ Image BandImage::nominalImage() const {
     return image;
 }
 
+namespace {
+
+// Whether every value is a finite number: one pass the compiler can vectorize, the common
+// case of a judge, which asks for every row.
+bool allFinite(const std::vector<float>& values) {
+    bool finite = true;
+    for (float v : values) finite &= std::isfinite(v);
+    return finite;
+}
+
+}  // namespace
+
 std::optional<NonFiniteValue> firstNonFinite(const BandImage& b) {
+    if (allFinite(b.nominal) && allFinite(b.lo) && allFinite(b.hi)) return std::nullopt;
     for (std::size_t i = 0; i < b.size() * 4; ++i)
         for (const auto& [plane, values] :
              {std::pair{"nominal", &b.nominal}, std::pair{"lo", &b.lo}, std::pair{"hi", &b.hi}}) {
