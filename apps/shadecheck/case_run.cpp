@@ -104,10 +104,8 @@ class CaseRunner {
                 // The case's own shading: its band's nominal image is the view, since the
                 // nominal image of smooth and Phong shading does not depend on the profile
                 // (test_nominal_image).
-                const bool asDrawn =
-                    !bands_.empty() && pc_.c.perturbations.empty() &&
-                    caseForVariant(pc_.c, v).render.shadeModel == pc_.c.render.shadeModel &&
-                    pc_.c.render.shadeModel != ShadeModel::flat;
+                const bool asDrawn = !bands_.empty() && pc_.c.perturbations.empty() &&
+                                     shadeModelOf(pc_.c, v) == pc_.c.render.shadeModel;
                 awaitBands();
                 d.image =
                     asDrawn ? bands_.front().get().nominalImage() : cx_.cache.variantImage(pc_, v);
@@ -189,13 +187,15 @@ class CaseRunner {
         DrawnRow d;
         CaseResult& r = d.result = std::move(rendered);
         // The driver's image of the case's size needs no band: written now, while the band
-        // may still be drawn (writeRowImages then finds it written).
+        // may still be drawn, and named by the row once it is judged.
+        std::string driverImage;
         if (reply.kind == RenderReply::Kind::image && reply.image.width == pc_.c.width &&
             reply.image.height == pc_.c.height)
-            cx_.images.png(pc_.c.id, rowImageBase(r.backend, r.path), reply.image);
+            driverImage = cx_.images.png(pc_.c.id, rowImageBase(r.backend, r.path), reply.image);
         r.analyticImage = truthPath();
         if (std::optional<Drawing> drawing = judged(row, std::move(reply), r)) {
             const BandImage& band = bands_[row.band].get();
+            r.driverImage = driverImage;
             writeRowImages(cx_.images, cx_.scales, band, drawing->image, drawing->judgement, r);
             if (plan_.driverPairs)
                 judged_[index] = judgedImage(sourceOf(r.backend, r.path), band, drawing->image);

@@ -18,7 +18,6 @@ void writeRowImages(ImageStore& store, const ImageScales& scales, const BandImag
     const std::string& id = r.caseId;
     const std::string base = rowImageBase(r.backend, r.path);
     const Image heatmap = errorHeatmap(j, scales.heatmapLsb);
-    r.driverImage = store.png(id, base, driver);
     r.heatmapImage = store.png(id, base + "-heatmap", heatmap);
     // With no pixel outside the band, the mask is the driver image dimmed and says nothing
     // (issue 13: a lighter report).

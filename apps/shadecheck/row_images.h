@@ -1,5 +1,6 @@
-// The images of one judged conformance row: the driver's image, its error heatmap and cause
-// mask, the band's width, the float error maps (OpenEXR) and the worst region magnified.
+// The images of one judged conformance row beside the driver's image: its error heatmap
+// and cause mask, the band's width, the float error maps (OpenEXR) and the worst region
+// magnified.
 #pragma once
 
 #include "band.h"
@@ -22,8 +23,9 @@ struct ImageScales {
 std::string rowImageBase(const std::string& backend, const std::string& path);
 
 // Writes the row's images and sets their paths in `r` (r.caseId, backend, path and status
-// set): a passing row gets its driver image and heatmap only, and a row with no pixel
-// outside its band (a pass, or an unexpected pass) no cause mask.
+// set): a passing row gets its heatmap only, and a row with no pixel outside its band (a
+// pass, or an unexpected pass) no cause mask. The driver's image itself (r.driverImage) is
+// the caller's: a run writes it before the band is ready (case_run.cpp).
 void writeRowImages(ImageStore& store, const ImageScales& scales, const BandImage& band,
                     const Image& driver, const PixelJudgement& j, CaseResult& r);
 

@@ -16,10 +16,21 @@ const char* variantName(Variant v) {
     return "?";
 }
 
+ShadeModel shadeModelOf(const Case& c, Variant v) {
+    switch (v) {
+        case Variant::asWritten:
+            return c.render.shadeModel;
+        case Variant::gouraud:
+            return ShadeModel::smooth;
+        case Variant::phong:
+            return ShadeModel::phong;
+    }
+    return c.render.shadeModel;
+}
+
 Case caseForVariant(const Case& c, Variant v) {
     Case drawn = c;
-    if (v == Variant::gouraud) drawn.render.shadeModel = ShadeModel::smooth;
-    if (v == Variant::phong) drawn.render.shadeModel = ShadeModel::phong;
+    drawn.render.shadeModel = shadeModelOf(c, v);
     return drawn;
 }
 

@@ -14,8 +14,11 @@ enum class Variant : std::uint8_t { asWritten, gouraud, phong };
 // "as written", "gouraud", "phong".
 const char* variantName(Variant v);
 
-// The case drawn as `v`: as written, or with the shade model smooth (Gouraud) or phong. The
-// shade model does not change the tessellation: the case's geometry serves every variant.
+// The shade model of the case drawn as `v`: its own as written, else smooth (Gouraud) or
+// phong.
+ShadeModel shadeModelOf(const Case& c, Variant v);
+// The case drawn as `v`, with shadeModelOf(c, v). The shade model does not change the
+// tessellation: the case's geometry serves every variant.
 Case caseForVariant(const Case& c, Variant v);
 
 // Whether the Gouraud/Phong comparison means something for the case: lighting on, a lit
