@@ -9,7 +9,6 @@ add_library(shadecheck_reference STATIC
     case_parser.cpp
     geometry.cpp
     heap.cpp
-    image.cpp
     judge.cpp
     perturbation.cpp
     pipeline.cpp

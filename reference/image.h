@@ -23,7 +23,15 @@ struct Image {
 };
 
 // Float to UNORM8 by round to nearest after clamping to [0, 1] (GL 2.1 section 2.14.9,
-// Vulkan's float-to-UNORM rule): the correctly rounded value.
-std::uint8_t toUnorm8(double c);
+// Vulkan's float-to-UNORM rule): the correctly rounded value, half away from zero; NaN
+// gives 0. Inline and without branches, so that a loop over an image vectorizes.
+inline std::uint8_t toUnorm8(double c) {
+    const double clamped = c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
+    // v is in [0, 255], so the cast is floor and v - floor(v) is exact (Sterbenz), which
+    // v + 0.5 would not be just below a half.
+    const double v = clamped * 255.0;
+    const int i = static_cast<int>(v);
+    return static_cast<std::uint8_t>(i + (v - i >= 0.5 ? 1 : 0));
+}
 
 }  // namespace shadecheck

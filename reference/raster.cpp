@@ -127,16 +127,18 @@ class Rasterizer {
     // Phong lights the pixel, with its band ends only for the band; the eye-space position
     // and normal where Phong does; the texture coordinates where the object samples a
     // texture; the inputs one pixel right and up (their values only) for the band's slopes
-    // and a texture's level of detail.
+    // and a texture's level of detail. The nominal value takes only the texture coordinates
+    // from those neighbours (its level of detail), the band also their color and eye space.
     struct Needs {
-        bool shade = true, shadeBands = true, eye = true, texcoord = true, derivatives = true;
+        bool shade = true, shadeBands = true, eye = true, texcoord = true, derivatives = true,
+             slopes = true;
     };
     Needs needsOf(const Object& o) const {
         if (trace_) return {};
         const bool phong = c_.render.lighting && c_.render.shadeModel == ShadeModel::phong;
         const bool band = pass_ == Pass::band;
         const bool textured = o.texture.has_value() || o.normalMap.has_value();
-        return {!phong, band, phong, textured, band || textured};
+        return {!phong, band, phong, textured, band || textured, band};
     }
 
     // The fragment's inputs at window barycentrics b, added into f (zero): perspective-correct,
@@ -146,8 +148,8 @@ class Rasterizer {
                      FragmentInputs& f) const {
         const auto& v = t.v;
         double w[3] = {b[0] * v[0].invW, b[1] * v[1].invW, b[2] * v[2].invW};
-        double sum = w[0] + w[1] + w[2];
-        for (double& x : w) x /= sum;
+        const double scale = 1.0 / (w[0] + w[1] + w[2]);
+        for (double& x : w) x *= scale;
         const double(&tw)[3] =
             c_.render.texcoordInterpolation == TexcoordInterpolation::affine ? b : w;
         const bool blend = needs.shade && !t.provoking;
@@ -197,11 +199,14 @@ class Rasterizer {
         if (needs.derivatives) {
             Needs values = needs;
             values.shadeBands = false;
+            values.shade = values.shade && needs.slopes;
+            values.eye = values.eye && needs.slopes;
             auto at = [&](double px, double py, FragmentInputs& f) {
                 const auto& v = t.v;
-                double bb[3] = {edge(v[1], v[2], px, py) / t.area,
-                                edge(v[2], v[0], px, py) / t.area,
-                                edge(v[0], v[1], px, py) / t.area};
+                const double e[3] = {edge(v[1], v[2], px, py), edge(v[2], v[0], px, py),
+                                     edge(v[0], v[1], px, py)};
+                double bb[3];
+                barycentrics(t, e, bb);
                 interpolate(t, bb, values, f);
             };
             at(x + 1.5, y + 0.5, n.fx);
@@ -231,7 +236,12 @@ class Rasterizer {
         const auto& v = t.v;
         const Object& object = *t.object;
         const Needs needs = needsOf(object);
-        const int y0 = std::max(t.y0, rows.begin), y1 = std::min(t.y1, rows.end - 1);
+        // The tie rule takes only pixels near the vertices: the nominal image alone looks no
+        // further, the band's passes decide the rest of the box by their tolerances.
+        const PixelBox rule = centersNearVertices(t);
+        const bool ruleOnly = bands_ == Bands::off;
+        const int y0 = std::max(ruleOnly ? rule.y0 : t.y0, rows.begin);
+        const int y1 = std::min(ruleOnly ? rule.y1 : t.y1, rows.end - 1);
         // The edge tolerance as a value of each edge function: distance times length. The
         // nominal image alone needs only the tie rule's decision, which has none.
         std::array<double, 3> reach{};
@@ -243,8 +253,11 @@ class Rasterizer {
             t.provoking && !object.texture && !object.normalMap && trace_ == nullptr;
         std::optional<Rgba> flatColor;
         std::optional<FragmentBand> flatBand;
+        const RowSpans spans(t, reach);
         for (int y = y0; y <= y1; ++y) {
-            const Columns columns = columnsReaching(t, y, reach);
+            Columns columns = spans.at(y);
+            if (ruleOnly)
+                columns = {std::max(columns.begin, rule.x0), std::min(columns.end, rule.x1)};
             for (int x = columns.begin; x <= columns.end; ++x) {
                 double px = x + 0.5, py = y + 0.5;  // the pixel center (GL 2.1 section 3.5.1)
                 double e[3];
@@ -262,7 +275,9 @@ class Rasterizer {
                     cov.byRule = cov.byRule && ruleInside;
                 }
                 if (!cov.may) continue;
-                double b[3] = {e[0] / t.area, e[1] / t.area, e[2] / t.area};
+                cov.byRule = cov.byRule && rule.contains(x, y);
+                double b[3];
+                barycentrics(t, e, b);
                 // Window z from the plane through the three vertices (GL 2.1 section
                 // 3.5.1), written from vertex 0, so that a constant z is exactly that
                 // constant and two such triangles at one depth tie exactly.

@@ -25,8 +25,9 @@ struct Primitive {
 
 class Setup {
   public:
-    Setup(const Case& c, const VertexStage& stage, const PrecisionProfile& precision, double margin)
-        : c_(c), stage_(stage), precision_(precision), margin_(margin) {}
+    Setup(const Case& c, const VertexStage& stage, const PrecisionProfile& precision, double margin,
+          bool edgeLengths)
+        : c_(c), stage_(stage), precision_(precision), margin_(margin), edgeLengths_(edgeLengths) {}
 
     // The primitive's fan triangles appended to `out`; vertices clipping makes go to `store`.
     void primitive(const Primitive& p, std::size_t sequence, std::vector<SetupTriangle>& out,
@@ -97,7 +98,9 @@ class Setup {
             std::swap(v[1], v[2]);
             t.area = -t.area;
         }
-        for (int e = 0; e < 3; ++e) {
+        t.inverseArea = 1.0 / t.area;
+        if (!std::isfinite(t.inverseArea)) t.inverseArea = 0.0;
+        for (int e = 0; e < 3 && edgeLengths_; ++e) {
             const WindowVertex& a = v[kTriangleEdges[e].first];
             const WindowVertex& b = v[kTriangleEdges[e].second];
             t.edgeLength[e] = std::hypot(b.x - a.x, b.y - a.y);
@@ -127,6 +130,7 @@ class Setup {
     const VertexStage& stage_;
     const PrecisionProfile& precision_;
     double margin_;
+    bool edgeLengths_;
 };
 
 // How often triangles, wound counter-clockwise on screen, run along each edge each way: an
@@ -193,9 +197,25 @@ void markSharedEdges(std::vector<SetupTriangle>& triangles) {
 
 }  // namespace
 
-Columns columnsReaching(const SetupTriangle& t, int y, const std::array<double, 3>& threshold) {
-    Columns out{t.x0, t.x1};
-    const double py = y + 0.5;
+PixelBox centersNearVertices(const SetupTriangle& t) {
+    // The pixels p of [first, last] with p + 0.5 in [lo - s, hi + s].
+    auto axis = [](double lo, double hi, int first, int last) {
+        const double s = 1.0 / 1024 + 8.0 * std::numeric_limits<double>::epsilon() *
+                                          std::max(std::abs(lo), std::abs(hi));
+        const double from = std::ceil(lo - s - 0.5), to = std::floor(hi + s - 0.5);
+        return std::pair{from > first ? static_cast<int>(std::min(from, last + 1.0)) : first,
+                         to < last ? static_cast<int>(std::max(to, first - 1.0)) : last};
+    };
+    const auto& v = t.v;
+    const auto [x0, x1] =
+        axis(std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}), t.x0, t.x1);
+    const auto [y0, y1] =
+        axis(std::min({v[0].y, v[1].y, v[2].y}), std::max({v[0].y, v[1].y, v[2].y}), t.y0, t.y1);
+    return {x0, x1, y0, y1};
+}
+
+RowSpans::RowSpans(const SetupTriangle& t, const std::array<double, 3>& threshold)
+    : x0_(t.x0), x1_(t.x1) {
     for (std::size_t k = 0; k < 3; ++k) {
         const WindowVertex& a = t.v[static_cast<std::size_t>(kTriangleEdges[k].first)];
         const WindowVertex& b = t.v[static_cast<std::size_t>(kTriangleEdges[k].second)];
@@ -203,38 +223,46 @@ Columns columnsReaching(const SetupTriangle& t, int y, const std::array<double, 
         // dy > 0. A horizontal edge is the same along the row, and left to the pixel test.
         const double dx = b.x - a.x, dy = b.y - a.y;
         if (dy == 0.0) continue;
+        const double width = std::max(std::abs(t.x0 + 0.5 - a.x), std::abs(t.x1 + 0.5 - a.x));
+        edges_[static_cast<std::size_t>(count_++)] = {
+            a.x, a.y, dx, dy, std::abs(dx), std::abs(dy) * width + threshold[k], threshold[k]};
+    }
+}
+
+Columns RowSpans::at(int y) const {
+    Columns out{x0_, x1_};
+    const double py = y + 0.5;
+    for (int k = 0; k < count_; ++k) {
+        const Edge& e = edges_[static_cast<std::size_t>(k)];
         // Over the box, the evaluated function is within 3 units in the last place of its
         // terms' magnitudes of its exact value, and the bound's numerator below rounds by 3
         // more: 8 DBL_EPSILON (16 units) covers both.
-        const double width = std::max(std::abs(t.x0 + 0.5 - a.x), std::abs(t.x1 + 0.5 - a.x));
-        const double magnitude =
-            std::abs(dx) * std::abs(py - a.y) + std::abs(dy) * width + threshold[k];
+        const double magnitude = e.absDx * std::abs(py - e.ay) + e.rowFree;
         const double slack = 8.0 * std::numeric_limits<double>::epsilon() * magnitude;
         // The center px = x + 0.5 where the exact value reaches -threshold - slack. The
         // division and the sum round the bound by far less than the 1/1024 pixel kept.
-        const double bound = a.x + (dx * (py - a.y) + threshold[k] + slack) / dy - 0.5;
+        const double bound = e.ax + (e.dx * (py - e.ay) + e.threshold + slack) / e.dy - 0.5;
         constexpr double kKept = 1.0 / 1024;
         if (!std::isfinite(bound)) continue;
-        if (dy > 0.0 && bound < out.end)
+        if (e.dy > 0.0 && bound < out.end)
             out.end = static_cast<int>(std::max(std::floor(bound + kKept), -1.0));
-        else if (dy < 0.0 && bound > out.begin)
+        else if (e.dy < 0.0 && bound > out.begin)
             out.begin = static_cast<int>(std::min(std::ceil(bound - kKept), 1.0e9));
     }
-    out.begin = std::max(out.begin, t.x0);
-    out.end = std::min(out.end, t.x1);
+    out.begin = std::max(out.begin, x0_);
+    out.end = std::min(out.end, x1_);
     return out;
 }
 
 TriangleSetup setUpTriangles(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
-                             const PrecisionProfile& precision, double margin,
-                             bool findSharedEdges) {
+                             const PrecisionProfile& precision, double margin, bool forBands) {
     std::vector<Primitive> primitives;
     for (const Draw& d : geometry.draws)
         for (std::size_t i = d.firstVertex; i + 2 < d.firstVertex + d.vertexCount; i += 3)
             primitives.push_back({i, &c.objects[d.objectIndex]});
 
     // The primitives in contiguous chunks, one a thread, joined in draw order.
-    const Setup setup(c, stage, precision, margin);
+    const Setup setup(c, stage, precision, margin, forBands);
     const std::size_t chunks = workerCount(primitives.size(), 4096);
     std::vector<std::vector<SetupTriangle>> parts(chunks);
     TriangleSetup out;
@@ -251,7 +279,7 @@ TriangleSetup setUpTriangles(const Case& c, const SceneGeometry& geometry, const
     out.triangles.reserve(total);
     for (auto& p : parts) out.triangles.insert(out.triangles.end(), p.begin(), p.end());
 
-    if (findSharedEdges) markSharedEdges(out.triangles);
+    if (forBands) markSharedEdges(out.triangles);
 
     const int strips = (c.height + out.stripHeight - 1) / out.stripHeight;
     out.strips.resize(static_cast<std::size_t>(strips));

@@ -25,8 +25,9 @@ double vertexPositionError(const Case& c, const PrecisionProfile& precision);
 // A triangle ready to rasterize: counter-clockwise on screen, positive area.
 struct SetupTriangle {
     std::array<WindowVertex, 3> v{};
-    double area = 0.0;  // the edge function of v0 -> v1 at v2: twice the area
-    std::array<double, 3> edgeLength{};
+    double area = 0.0;                   // the edge function of v0 -> v1 at v2: twice the area
+    double inverseArea = 0.0;            // 1 / area, where that is finite; else 0
+    std::array<double, 3> edgeLength{};  // with bands only (setUpTriangles)
     // Edge k (v1 -> v2, v2 -> v0, v0 -> v1) is run the other way by another triangle: a
     // shared edge, whose pixels the tie rule gives to exactly one of the two.
     std::array<bool, 3> shared{};
@@ -41,17 +42,54 @@ struct SetupTriangle {
 // The edges of triangle k: (v1, v2), (v2, v0), (v0, v1).
 constexpr std::array<std::pair<int, int>, 3> kTriangleEdges = {{{1, 2}, {2, 0}, {0, 1}}};
 
+// The window barycentrics of a point from its edge functions e (edges as kTriangleEdges):
+// e_k / area, as products with 1 / area (a division per triangle, not three per pixel).
+inline void barycentrics(const SetupTriangle& t, const double (&e)[3], double (&b)[3]) {
+    for (int k = 0; k < 3; ++k) b[k] = t.inverseArea != 0.0 ? e[k] * t.inverseArea : e[k] / t.area;
+}
+
 // Columns [begin, end], inclusive (begin > end: none).
 struct Columns {
     int begin = 0;
     int end = -1;
 };
 
+// Pixels [x0, x1] x [y0, y1], inclusive (GL window y); empty where x0 > x1 or y0 > y1.
+struct PixelBox {
+    int x0 = 0, x1 = -1, y0 = 0, y1 = -1;
+    bool contains(int x, int y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+};
+
+// The pixels of the triangle's box whose centers lie within the box of its vertices, give or
+// take 1/1024 pixel and the coordinates' rounding. Outside the vertices an edge function is
+// negative, so the tie rule takes no pixel there: the nominal decision looks no further.
+PixelBox centersNearVertices(const SetupTriangle& t);
+
 // The columns of row y (GL window y) within the triangle's box whose centers may have
 // edge(a, b, x + 0.5, y + 0.5) >= -threshold[k] for every edge k, as that function is
 // evaluated in double: a superset, wider by the function's rounding error and half a pixel,
 // so that testing only these columns decides every pixel as testing the whole box does.
-Columns columnsReaching(const SetupTriangle& t, int y, const std::array<double, 3>& threshold);
+// What does not change from row to row is worked out once per triangle.
+class RowSpans {
+  public:
+    RowSpans(const SetupTriangle& t, const std::array<double, 3>& threshold);
+    Columns at(int y) const;
+
+  private:
+    struct Edge {
+        double ax, ay, dx, dy;
+        double absDx;      // |dx|
+        double rowFree;    // the magnitude's terms that do not depend on the row
+        double threshold;  // the edge's threshold
+    };
+    std::array<Edge, 3> edges_{};
+    int count_ = 0;  // the edges that are not horizontal, first in edges_
+    int x0_, x1_;
+};
+inline Columns columnsReaching(const SetupTriangle& t, int y,
+                               const std::array<double, 3>& threshold) {
+    return RowSpans(t, threshold).at(y);
+}
 
 struct TriangleSetup {
     std::vector<SetupTriangle> triangles;  // in draw order
@@ -61,10 +99,9 @@ struct TriangleSetup {
 };
 
 // Every primitive of the geometry set up. `margin`: pixels beyond its edges a triangle may
-// still reach (the snapping tolerance). `findSharedEdges`: whether to mark shared edges
-// (the band needs them; the nominal image does not).
+// still reach (the snapping tolerance). `forBands`: whether to find the edges' lengths and
+// the shared edges, which the band needs and the nominal image does not.
 TriangleSetup setUpTriangles(const Case& c, const SceneGeometry& geometry, const VertexStage& stage,
-                             const PrecisionProfile& precision, double margin,
-                             bool findSharedEdges);
+                             const PrecisionProfile& precision, double margin, bool forBands);
 
 }  // namespace shadecheck

@@ -1,7 +1,8 @@
 // columnsReaching (raster_setup.h) against the edge functions evaluated at every pixel of
 // the box: no pixel the test would take lies outside the columns, for triangles of every
 // shape, at every threshold; and for an ordinary triangle the columns are the covered
-// pixels and at most one more at each end.
+// pixels and at most one more at each end. centersNearVertices against boxes worked out by
+// hand, and against the same test at threshold 0.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -87,10 +88,33 @@ TEST(ColumnsReaching, CentersExactlyOnAnEdgeAreKept) {
     }
 }
 
+TEST(CentersNearVertices, TheBoxIsThePixelsWhoseCentersTheVerticesSpan) {
+    // Centers x + 0.5 in [2.2, 17.6] and y + 0.5 in [1.3, 12.9]: x 2..17, y 1..12.
+    const PixelBox box = centersNearVertices(triangleOf(2.2, 1.3, 17.6, 4.1, 8.4, 12.9, 32, 32));
+    EXPECT_EQ(box.x0, 2);
+    EXPECT_EQ(box.x1, 17);
+    EXPECT_EQ(box.y0, 1);
+    EXPECT_EQ(box.y1, 12);
+    // Clamped to the triangle's box, itself within the viewport.
+    const PixelBox edge = centersNearVertices(triangleOf(-5.0, -5.0, 40.0, 3.0, 3.0, 40.0, 8, 8));
+    EXPECT_EQ(edge.x0, 0);
+    EXPECT_EQ(edge.x1, 7);
+    EXPECT_EQ(edge.y0, 0);
+    EXPECT_EQ(edge.y1, 7);
+}
+
+TEST(CentersNearVertices, ACenterWithinA1024thOfAPixelOfTheVerticesIsKept) {
+    // Pixel 4's center is 4.5: 0.0005 beyond the vertices' largest x is kept, 0.0015 is not.
+    EXPECT_EQ(centersNearVertices(triangleOf(1.0, 1.0, 4.4995, 2.0, 2.0, 6.0, 16, 16)).x1, 4);
+    EXPECT_EQ(centersNearVertices(triangleOf(1.0, 1.0, 4.4985, 2.0, 2.0, 6.0, 16, 16)).x1, 3);
+    EXPECT_EQ(centersNearVertices(triangleOf(4.5005, 1.0, 9.0, 2.0, 6.0, 6.0, 16, 16)).x0, 4);
+    EXPECT_EQ(centersNearVertices(triangleOf(4.5015, 1.0, 9.0, 2.0, 6.0, 6.0, 16, 16)).x0, 5);
+}
+
 TEST(ColumnsReaching, NoPixelTakenIsLeftOutOfRandomTriangles) {
     std::mt19937_64 rng(13);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    int taken = 0;
+    int taken = 0, onlyNear = 0;
     for (int i = 0; i < 3000; ++i) {
         // Ordinary, sliver, nearly horizontal and nearly vertical edges, vertices far
         // outside the box, on pixel centers, and thresholds from none to several pixels.
@@ -121,8 +145,18 @@ TEST(ColumnsReaching, NoPixelTakenIsLeftOutOfRandomTriangles) {
             threshold[k] = tolerance * std::hypot(b.x - a.x, b.y - a.y);
         }
         taken += checkRows(t, threshold);
+        // The pixels the edge test takes with no tolerance lie near the vertices.
+        const PixelBox box = centersNearVertices(t);
+        for (int y = t.y0; y <= t.y1; ++y)
+            for (int x = t.x0; x <= t.x1; ++x)
+                if (reaches(t, x, y, {})) {
+                    EXPECT_TRUE(box.contains(x, y))
+                        << "pixel (" << x << ", " << y << "), triangle " << i;
+                    ++onlyNear;
+                }
     }
     EXPECT_GT(taken, 100000);
+    EXPECT_GT(onlyNear, 20000);
 }
 
 }  // namespace
