@@ -76,15 +76,21 @@ Image errorHeatmap(const PixelJudgement& judgement, double scaleLsb) {
 
 Image lsbHeatmap(const std::vector<float>& perPixelLsb, int width, int height, double scaleLsb) {
     Image image(width, height);
+    // Most pixels repeat their neighbour's error (0 most of all): its color is kept.
+    double last = 0.0;
+    Rgb8 color = magmaColor(0.0);
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
                             static_cast<std::size_t>(x);
             double error = i < perPixelLsb.size() ? perPixelLsb[i] : 0.0;
-            // On the fixed scale; NaN (no comparison possible) saturates.
-            double t =
-                scaleLsb > 0.0 ? error / scaleLsb : (error > 0.0 || std::isnan(error) ? 1.0 : 0.0);
-            setPixel(image, x, y, magmaColor(t));
+            if (!(error == last)) {
+                last = error;
+                // On the fixed scale; NaN (no comparison possible) saturates.
+                color = magmaColor(scaleLsb > 0.0 ? error / scaleLsb
+                                                  : (error > 0.0 || std::isnan(error) ? 1.0 : 0.0));
+            }
+            setPixel(image, x, y, color);
         }
     }
     return image;

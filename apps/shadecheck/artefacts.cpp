@@ -37,15 +37,24 @@ DifferenceStats compare(ImageStore& store, double heatmapLsb, const std::string&
 DifferenceStats differenceStats(const std::vector<float>& perPixelLsb) {
     DifferenceStats s;
     if (perPixelLsb.empty()) return s;
-    std::vector<float> sorted = perPixelLsb;
-    std::sort(sorted.begin(), sorted.end());
+    // One pass for the largest and the sum (exact for differences of 8-bit values, which are
+    // whole numbers), and a selection, not a sort, for the percentile.
     double sum = 0.0;
-    for (float v : sorted) sum += v;
-    s.maxLsb = sorted.back();
-    s.meanLsb = sum / static_cast<double>(sorted.size());
+    float largest = perPixelLsb.front();
+    for (float v : perPixelLsb) {
+        sum += v;
+        largest = std::max(largest, v);
+    }
+    s.maxLsb = largest;
+    s.meanLsb = sum / static_cast<double>(perPixelLsb.size());
     // The smallest value that at least 99% of the pixels do not exceed.
-    auto rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(sorted.size())));
-    s.p99Lsb = sorted[std::max<std::size_t>(rank, 1) - 1];
+    const auto rank =
+        static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(perPixelLsb.size())));
+    std::vector<float> values = perPixelLsb;
+    const auto at =
+        values.begin() + static_cast<std::ptrdiff_t>(std::max<std::size_t>(rank, 1) - 1);
+    std::nth_element(values.begin(), at, values.end());
+    s.p99Lsb = *at;
     return s;
 }
 
