@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 #include "case.h"
@@ -19,7 +20,9 @@ constexpr double kFar = std::numeric_limits<double>::infinity();
 // triangle's window z is constant, so the plane equation (3.5.1) gives that constant.
 struct DepthKey {
     double order = kFar;
-    double tiebreak = kFar;
+    // Plus or minus the primitive's place in the draw order: primitives are counted in 32
+    // bits (each is set up in memory), so the key is 16 bytes, one for every pixel.
+    std::int32_t tiebreak = std::numeric_limits<std::int32_t>::max();
     bool exact = false;
     bool operator<(const DepthKey& k) const {
         return order < k.order || (order == k.order && tiebreak < k.tiebreak);
@@ -36,8 +39,8 @@ inline bool ordersFragments(const RenderState& r) {
 
 // The fragment's key in the order that decides the visible fragment (DepthKey).
 inline DepthKey depthKey(const RenderState& r, double depth, bool exact, std::size_t sequence) {
-    const double n = static_cast<double>(sequence);
-    if (!r.depthTest || r.depthFunc == DepthFunc::always) return {-n, 0.0};
+    const auto n = static_cast<std::int32_t>(sequence);
+    if (!r.depthTest || r.depthFunc == DepthFunc::always) return {-static_cast<double>(n), 0};
     const DepthFunc f = r.depthFunc;
     const bool greater = f == DepthFunc::greater || f == DepthFunc::gequal;
     const bool strict = f == DepthFunc::less || f == DepthFunc::greater;

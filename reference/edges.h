@@ -30,13 +30,14 @@ inline EdgeKey edgeKey(const WindowVertex& a, const WindowVertex& b) {
 inline bool forward(const WindowVertex& a, const WindowVertex& b) {
     return std::tie(a.x, a.y) < std::tie(b.x, b.y);
 }
-// How often triangles, wound counter-clockwise on screen, run along an edge each way. Only
-// an edge run both ways has its two triangles on opposite sides of it; at a silhouette a
-// front and a back triangle fold onto the same side and run it the same way.
+// Which ways triangles, wound counter-clockwise on screen, have run along an edge. Only an
+// edge run both ways has its two triangles on opposite sides of it; at a silhouette a front
+// and a back triangle fold onto the same side and run it the same way.
 struct EdgeUse {
-    int forward = 0;
-    int backward = 0;
-    bool sealed() const { return forward > 0 && backward > 0; }
+    bool forward = false;
+    bool backward = false;
+    void run(bool forwardWay) { (forwardWay ? forward : backward) = true; }
+    bool sealed() const { return forward && backward; }
 };
 
 // The edge function of a -> b at p: positive on the left, twice the signed area.

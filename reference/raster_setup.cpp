@@ -146,7 +146,7 @@ class EdgeTable {
     }
 
     // The slot of triangle t's edge e, counted once more in its direction.
-    std::size_t add(std::size_t t, int e) {
+    std::uint32_t add(std::size_t t, int e) {
         const auto [a, b] = ends(t, e);
         const EdgeKey key = edgeKey(a, b);
         for (std::size_t h = hash(key) & mask_;; h = (h + 1) & mask_) {
@@ -154,15 +154,15 @@ class EdgeTable {
             if (s.edge == 0) s.edge = static_cast<std::uint32_t>(3 * t + e + 1);
             const auto [sa, sb] = ends((s.edge - 1) / 3, static_cast<int>((s.edge - 1) % 3));
             if (edgeKey(sa, sb) == key) {
-                ++(forward(a, b) ? s.use.forward : s.use.backward);
-                return h;
+                s.use.run(forward(a, b));
+                return static_cast<std::uint32_t>(h);
             }
         }
     }
-    bool sealed(std::size_t slot) const { return slots_[slot].use.sealed(); }
+    bool sealed(std::uint32_t slot) const { return slots_[slot].use.sealed(); }
 
   private:
-    struct Slot {
+    struct Slot {                // 8 bytes
         std::uint32_t edge = 0;  // 3 triangle + edge + 1; 0: empty
         EdgeUse use;
     };
@@ -188,7 +188,7 @@ class EdgeTable {
 
 void markSharedEdges(std::vector<SetupTriangle>& triangles) {
     EdgeTable table(triangles);
-    std::vector<std::size_t> slots(3 * triangles.size());
+    std::vector<std::uint32_t> slots(3 * triangles.size());
     for (std::size_t t = 0; t < triangles.size(); ++t)
         for (int e = 0; e < 3; ++e) slots[3 * t + e] = table.add(t, e);
     for (std::size_t t = 0; t < triangles.size(); ++t)
@@ -270,14 +270,17 @@ TriangleSetup setUpTriangles(const Case& c, const SceneGeometry& geometry, const
     forEachParallel(chunks, chunks, [&](std::size_t k) {
         const std::size_t begin = primitives.size() * k / chunks;
         const std::size_t end = primitives.size() * (k + 1) / chunks;
-        parts[k].reserve(end - begin);
+        // The first chunk has room for all (most primitives make one triangle): the others
+        // are appended to it, and it is not copied. Room not written is never touched.
+        parts[k].reserve(k == 0 ? primitives.size() : end - begin);
         for (std::size_t i = begin; i < end; ++i)
             setup.primitive(primitives[i], i, parts[k], out.clipped[k]);
     });
-    std::size_t total = 0;
-    for (const auto& p : parts) total += p.size();
-    out.triangles.reserve(total);
-    for (auto& p : parts) out.triangles.insert(out.triangles.end(), p.begin(), p.end());
+    out.triangles = std::move(parts[0]);
+    for (std::size_t k = 1; k < chunks; ++k) {
+        out.triangles.insert(out.triangles.end(), parts[k].begin(), parts[k].end());
+        parts[k] = {};
+    }
 
     if (forBands) markSharedEdges(out.triangles);
 

@@ -99,7 +99,7 @@ class DistinctVertices {
         for (std::size_t h = hash(all[i], object) & mask_;; h = (h + 1) & mask_) {
             Slot& slot = slots_[h];
             if (slot.vertex == kEmpty) {
-                slot = {i, object};
+                slot = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(object)};
                 return i;
             }
             if (slot.object == object &&
@@ -109,10 +109,11 @@ class DistinctVertices {
     }
 
   private:
-    static constexpr std::size_t kEmpty = ~std::size_t{0};
+    // 8 bytes: vertices are numbered in 32 bits (VertexStage::vertexOf), objects fewer.
+    static constexpr std::uint32_t kEmpty = ~std::uint32_t{0};
     struct Slot {
-        std::size_t vertex = kEmpty;
-        std::size_t object = 0;
+        std::uint32_t vertex = kEmpty;
+        std::uint32_t object = 0;
     };
     static std::size_t hash(const Vertex& v, std::size_t object) {
         std::uint64_t words[sizeof(Vertex) / 8];

@@ -30,10 +30,10 @@ TEST(Edges, AnEdgeHasOneKeyBothWaysAndIsSealedOnlyWhenRunBothWays) {
     EXPECT_FALSE(edgeKey(a, b) == edgeKey(a, at(3, 2)));
     EXPECT_NE(forward(a, b), forward(b, a));
     EdgeUse use;
-    ++(forward(a, b) ? use.forward : use.backward);
-    ++(forward(a, b) ? use.forward : use.backward);
+    use.run(forward(a, b));
+    use.run(forward(a, b));
     EXPECT_FALSE(use.sealed());  // a silhouette: two triangles on one side
-    ++(forward(b, a) ? use.forward : use.backward);
+    use.run(forward(b, a));
     EXPECT_TRUE(use.sealed());
 }
 
