@@ -136,10 +136,12 @@ class CaseRunner {
     std::string truthPath() { return truth_.valid() ? truth_.get().second : ""; }
 
     // Backend b's rows, then its views, in the plan's order, drawn by its one worker one
-    // after another. Each drawn row is judged and written on a thread of its own, since it
-    // waits for its band: the worker meanwhile draws the next.
+    // after another; a view of a row's own shading is that row's image. Each drawn row is
+    // judged and written on a thread of its own, since it waits for its band: the worker
+    // meanwhile draws the next.
     void drawBackend(std::size_t b) {
         std::vector<std::future<void>> finishing;
+        std::vector<bool> drawnAsRow(plan_.views.size());  // by plan view
         for (std::size_t i = 0; i < plan_.rows.size(); ++i) {
             const PlannedRow& row = plan_.rows[i];
             if (row.backend != b) continue;
@@ -150,6 +152,17 @@ class CaseRunner {
             }
             CaseResult r = newRow(row);
             RenderReply reply = render(row, r);
+            // The view of the row's own shading is the row's image, not a second drawing
+            // (written on a thread of its own: the worker draws on).
+            if (reply.kind == RenderReply::Kind::image)
+                for (std::size_t v = 0; v < plan_.views.size(); ++v)
+                    if (isOwnView(plan_.views[v], row)) {
+                        drawnAsRow[v] = true;
+                        finishing.push_back(std::async(
+                            std::launch::async, [this, v, image = reply.image]() mutable {
+                                views_[v] = viewOf(plan_.views[v], std::move(image));
+                            }));
+                    }
             finishing.push_back(
                 std::async(std::launch::async,
                            [this, i, r = std::move(r), reply = std::move(reply)]() mutable {
@@ -157,7 +170,7 @@ class CaseRunner {
                            }));
         }
         for (std::size_t i = 0; i < plan_.views.size(); ++i)
-            if (plan_.views[i].backend == b) views_[i] = drawView(plan_.views[i]);
+            if (plan_.views[i].backend == b && !drawnAsRow[i]) views_[i] = drawView(plan_.views[i]);
         for (std::future<void>& f : finishing) f.get();
     }
 
@@ -187,15 +200,13 @@ class CaseRunner {
         DrawnRow d;
         CaseResult& r = d.result = std::move(rendered);
         // The driver's image of the case's size needs no band: written now, while the band
-        // may still be drawn, and named by the row once it is judged.
-        std::string driverImage;
+        // may still be drawn. The row names it even where the judge then refuses the band.
         if (reply.kind == RenderReply::Kind::image && reply.image.width == pc_.c.width &&
             reply.image.height == pc_.c.height)
-            driverImage = cx_.images.png(pc_.c.id, rowImageBase(r.backend, r.path), reply.image);
+            r.driverImage = cx_.images.png(pc_.c.id, rowImageBase(r.backend, r.path), reply.image);
         r.analyticImage = truthPath();
         if (std::optional<Drawing> drawing = judged(row, std::move(reply), r)) {
             const BandImage& band = bands_[row.band].get();
-            r.driverImage = driverImage;
             writeRowImages(cx_.images, cx_.scales, band, drawing->image, drawing->judgement, r);
             if (plan_.driverPairs)
                 judged_[index] = judgedImage(sourceOf(r.backend, r.path), band, drawing->image);
@@ -281,20 +292,29 @@ class CaseRunner {
         return traceText(*trace, &driver);
     }
 
+    // Whether the view is the row's case as written: the same backend, path and shading.
+    bool isOwnView(const PlannedView& view, const PlannedRow& row) const {
+        return view.backend == row.backend && view.path == row.path &&
+               shadeModelOf(pc_.c, view.variant) == pc_.c.render.shadeModel;
+    }
+
+    // The view drawn as `image`, written.
+    VariantDrawing viewOf(const PlannedView& view, Image image) {
+        VariantDrawing d;
+        const std::string& backend = cx_.backends[view.backend].name;
+        d.imagePath = cx_.images.png(
+            pc_.c.id, rowImageBase(backend, view.path) + "-" + variantName(view.variant), image);
+        d.image = std::move(image);
+        return d;
+    }
+
     VariantDrawing drawView(const PlannedView& view) {
         std::unique_lock<std::mutex> lock(workerLocks_[view.backend]);
         RenderReply reply = cx_.workers[view.backend]->render(
             {plan_.caseIndex, view.path, view.variant}, cx_.timeoutSeconds);
         lock.unlock();
+        if (reply.kind == RenderReply::Kind::image) return viewOf(view, std::move(reply.image));
         VariantDrawing d;
-        if (reply.kind == RenderReply::Kind::image) {
-            const std::string& backend = cx_.backends[view.backend].name;
-            d.imagePath = cx_.images.png(
-                pc_.c.id, rowImageBase(backend, view.path) + "-" + variantName(view.variant),
-                reply.image);
-            d.image = std::move(reply.image);
-            return d;
-        }
         CaseResult r;
         setFailure(reply, r);
         d.failure = std::string(statusName(r.status)) + (r.reason.empty() ? "" : ", " + r.reason);
