@@ -285,6 +285,9 @@ void widenToRepresentable(Hull& hull, int bits) {
 int wrapTexel(TextureWrap wrap, std::int64_t i, int size) {
     if (size <= 1) return 0;
     const auto n = static_cast<std::int64_t>(size);
+    // Within the texels every wrap mode leaves the index as it is: the common case, without
+    // the divisions below.
+    if (i >= 0 && i < n) return static_cast<int>(i);
     switch (wrap) {
         case TextureWrap::repeat: {
             const std::int64_t m = i % n;

@@ -155,6 +155,15 @@ TEST(TexelAt, ByteOver255WithTheAlphaOfAnRgbTextureOne) {
     EXPECT_TRUE(isUsable(kRgb));
 }
 
+TEST(TexelAt, EveryByteIsExactlyItsQuotientBy255) {
+    // One RGBA texel per byte value in its red channel, the divisor kept from the compiler.
+    TexelImage all{256, 1, TexelFormat::rgba, std::vector<std::uint8_t>(256 * 4, 0)};
+    for (int k = 0; k < 256; ++k)
+        all.texels[static_cast<std::size_t>(k) * 4] = static_cast<std::uint8_t>(k);
+    volatile double divisor = 255.0;
+    for (int k = 0; k < 256; ++k) EXPECT_EQ(texelAt(all, k, 0)[0], k / divisor) << k;
+}
+
 TEST(PaddedRows, RowsStartAtMultiplesOfTheAlignment) {
     const std::vector<std::uint8_t> four = paddedRows(kRgb, 4);
     ASSERT_EQ(four.size(), 16u);  // 6 bytes of texels + 2 of padding, two rows

@@ -141,6 +141,27 @@ TEST(SampleTexture, RepeatFarFromZero) {
     }
 }
 
+// u is fmod(s, period) * width, bit for bit (the sign of a zero too), for REPEAT (period 1)
+// and MIRRORED_REPEAT (period 2), at every magnitude up to beyond 2^53.
+TEST(TextureTaps, UIsTheRemainderOfWholePeriodsTimesTheWidth) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::vector<double> values = {0.0,          -0.0,          0.5,    -0.5,         1.0,
+                                  -1.0,         2.0,           -3.0,   0x1p52 - 0.5, 0x1p52,
+                                  0x1p53 + 2.0, -0x1p53 - 1.0, 1e-300, -5e-324};
+    for (int i = 0; i < 20000; ++i) values.push_back(unit(rng) * std::pow(10.0, i % 19 - 3));
+    for (TextureWrap wrap : {TextureWrap::repeat, TextureWrap::mirroredRepeat}) {
+        const Texture tex = twoByTwo(TextureFilter::nearest, wrap);
+        const double period = wrap == TextureWrap::repeat ? 1.0 : 2.0;
+        for (double s : values) {
+            const double u = textureTaps(tex, s, 0.5, 0.5).u;
+            const double expected = std::fmod(s, period) * 2;
+            EXPECT_TRUE(u == expected && std::signbit(u) == std::signbit(expected))
+                << "s = " << s << ": u = " << u << ", fmod gives " << expected;
+        }
+    }
+}
+
 // CLAMP_TO_EDGE: far outside [0, 1] the edge texels, never the other side.
 TEST(SampleTexture, ClampToEdgeGivesTheEdgeTexels) {
     for (TextureFilter filter : {TextureFilter::nearest, TextureFilter::linear}) {
