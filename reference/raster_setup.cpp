@@ -133,7 +133,7 @@ class Setup {
     bool edgeLengths_;
 };
 
-// How often triangles, wound counter-clockwise on screen, run along each edge each way: an
+// Which ways triangles, wound counter-clockwise on screen, run along each edge: an
 // open-addressing table over the edges' window-space ends. A slot names the first edge of
 // its key as (triangle, edge), so it holds no copy of the key.
 class EdgeTable {
@@ -145,7 +145,7 @@ class EdgeTable {
         mask_ = capacity - 1;
     }
 
-    // The slot of triangle t's edge e, counted once more in its direction.
+    // The slot of triangle t's edge e, marked as run in its direction.
     std::uint32_t add(std::size_t t, int e) {
         const auto [a, b] = ends(t, e);
         const EdgeKey key = edgeKey(a, b);

@@ -86,10 +86,6 @@ class RowSpans {
     int count_ = 0;  // the edges that are not horizontal, first in edges_
     int x0_, x1_;
 };
-inline Columns columnsReaching(const SetupTriangle& t, int y,
-                               const std::array<double, 3>& threshold) {
-    return RowSpans(t, threshold).at(y);
-}
 
 struct TriangleSetup {
     std::vector<SetupTriangle> triangles;  // in draw order

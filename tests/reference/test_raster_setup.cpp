@@ -1,4 +1,4 @@
-// columnsReaching (raster_setup.h) against the edge functions evaluated at every pixel of
+// RowSpans (raster_setup.h) against the edge functions evaluated at every pixel of
 // the box: no pixel the test would take lies outside the columns, for triangles of every
 // shape, at every threshold; and for an ordinary triangle the columns are the covered
 // pixels and at most one more at each end. centersNearVertices against boxes worked out by
@@ -44,7 +44,7 @@ bool reaches(const SetupTriangle& t, int x, int y, const std::array<double, 3>& 
 int checkRows(const SetupTriangle& t, const std::array<double, 3>& threshold) {
     int taken = 0;
     for (int y = t.y0; y <= t.y1; ++y) {
-        const Columns c = columnsReaching(t, y, threshold);
+        const Columns c = RowSpans(t, threshold).at(y);
         for (int x = t.x0; x <= t.x1; ++x)
             if (reaches(t, x, y, threshold)) {
                 EXPECT_TRUE(x >= c.begin && x <= c.end)
@@ -57,12 +57,12 @@ int checkRows(const SetupTriangle& t, const std::array<double, 3>& threshold) {
     return taken;
 }
 
-TEST(ColumnsReaching, AnOrdinaryTriangleGetsItsPixelsAndAtMostOneMoreAtEachEnd) {
+TEST(RowSpans, AnOrdinaryTriangleGetsItsPixelsAndAtMostOneMoreAtEachEnd) {
     const SetupTriangle t = triangleOf(2.2, 1.3, 17.6, 4.1, 8.4, 12.9, 32, 32);
     const std::array<double, 3> none{};
     EXPECT_GT(checkRows(t, none), 50);
     for (int y = t.y0; y <= t.y1; ++y) {
-        const Columns c = columnsReaching(t, y, none);
+        const Columns c = RowSpans(t, none).at(y);
         int first = t.x1 + 1, last = t.x0 - 1;
         for (int x = t.x0; x <= t.x1; ++x)
             if (reaches(t, x, y, none)) first = std::min(first, x), last = std::max(last, x);
@@ -76,13 +76,13 @@ TEST(ColumnsReaching, AnOrdinaryTriangleGetsItsPixelsAndAtMostOneMoreAtEachEnd) 
     }
 }
 
-TEST(ColumnsReaching, CentersExactlyOnAnEdgeAreKept) {
+TEST(RowSpans, CentersExactlyOnAnEdgeAreKept) {
     // Edges through pixel centers: x = 4.5 and the diagonal through (4.5, 4.5).
     const SetupTriangle t = triangleOf(4.5, 0.5, 12.5, 8.5, 4.5, 8.5, 16, 16);
     const std::array<double, 3> none{};
     checkRows(t, none);
     for (int y = 0; y < 8; ++y) {
-        const Columns c = columnsReaching(t, y, none);
+        const Columns c = RowSpans(t, none).at(y);
         EXPECT_LE(c.begin, 4) << "row " << y;
         EXPECT_GE(c.end, 4 + y) << "row " << y;
     }
@@ -111,7 +111,7 @@ TEST(CentersNearVertices, ACenterWithinA1024thOfAPixelOfTheVerticesIsKept) {
     EXPECT_EQ(centersNearVertices(triangleOf(4.5015, 1.0, 9.0, 2.0, 6.0, 6.0, 16, 16)).x0, 5);
 }
 
-TEST(ColumnsReaching, NoPixelTakenIsLeftOutOfRandomTriangles) {
+TEST(RowSpans, NoPixelTakenIsLeftOutOfRandomTriangles) {
     std::mt19937_64 rng(13);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int taken = 0, onlyNear = 0;
