@@ -8,8 +8,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "image_io.h"
-#include "pipeline.h"
 #include "results_json.h"
 #include "run.h"
 #include "run_fixture.h"
@@ -155,73 +153,6 @@ TEST(Artefacts, ARunDrawsTheVariantsButReportsOnlyTheCases) {
         EXPECT_FALSE(fs::exists(dir / "out" / "images" / "lit.sphere" / (base + "-mask.png")));
         EXPECT_FALSE(fs::exists(dir / "out" / "images" / "lit.sphere" / (base + "-band.png")));
     }
-    fs::remove_all(dir);
-}
-
-// Draws the reference's own image and appends a line to a file for every render.
-class CountingBackend final : public Backend {
-  public:
-    explicit CountingBackend(fs::path log) : log_(std::move(log)) {
-        info_.name = "counting";
-        info_.api = "test";
-        info_.renderer = "a backend that counts its renders";
-        info_.paths = {"cpu"};
-    }
-    const BackendInfo& describe() const override { return info_; }
-    std::optional<std::string> unsupportedReason(const Case&, const std::string&) const override {
-        return std::nullopt;
-    }
-    Result<Image> render(const Case& c, const SceneGeometry& g, const std::string&) override {
-        const ShadeModel m = c.render.shadeModel;
-        std::ofstream(log_, std::ios::app) << (m == ShadeModel::flat    ? "flat"
-                                               : m == ShadeModel::phong ? "phong"
-                                                                        : "smooth")
-                                           << "\n";
-        return renderReference(c, g, info_.precision).nominalImage();
-    }
-    Result<FloatReadback> renderFloat(const Case&, const SceneGeometry&,
-                                      const std::string&) override {
-        return Error{"counting has no float target"};
-    }
-
-  private:
-    BackendInfo info_;
-    fs::path log_;
-};
-
-TEST(Artefacts, TheViewOfARowsOwnShadingIsTheRowsImageNotASecondDrawing) {
-    fs::path dir = fs::temp_directory_path() / "shadecheck-artefacts-own-view";
-    fs::remove_all(dir);
-    fs::create_directories(dir / "cases" / "lit");
-    std::ofstream(dir / "cases" / "lit" / "sphere.toml") << harness_test::kLitSphere;
-    const fs::path log = dir / "renders.txt";
-    RunOptions o;
-    o.casesDir = (dir / "cases").string();
-    o.outDir = (dir / "out").string();
-    o.backends = {"counting"};
-    o.makeBackend = [log](const std::string& name) -> Result<std::unique_ptr<Backend>> {
-        if (name == "counting") return std::unique_ptr<Backend>(new CountingBackend(log));
-        return createBackend(name);
-    };
-    std::ostringstream out, err;
-    EXPECT_EQ(runCases(o, out, err), 0) << out.str() << err.str();
-
-    // The sphere is smooth-shaded: the row, then the Phong view; the Gouraud view is the row.
-    std::ifstream in(log);
-    std::vector<std::string> renders;
-    for (std::string line; std::getline(in, line);) renders.push_back(line);
-    EXPECT_EQ(renders, (std::vector<std::string>{"smooth", "phong"}));
-    const fs::path images = dir / "out" / "images" / "lit.sphere";
-    Result<Image> row = readPng((images / "counting-cpu.png").string(), 64);
-    Result<Image> gouraud = readPng((images / "counting-cpu-gouraud.png").string(), 64);
-    ASSERT_TRUE(row && gouraud);
-    EXPECT_EQ(row->rgba, gouraud->rgba);
-    Result<RunReport> r = parseResultsJson(readFile(dir / "out" / "results.json"));
-    ASSERT_TRUE(r.ok());
-    ASSERT_EQ(r->artefacts.size(), 2u);  // the reference's and the counting backend's
-    EXPECT_EQ(r->artefacts[1].gouraudImage, "images/lit.sphere/counting-cpu-gouraud.png");
-    EXPECT_EQ(r->artefacts[1].phongImage, "images/lit.sphere/counting-cpu-phong.png");
-    EXPECT_TRUE(r->artefacts[1].notExpressible.empty());
     fs::remove_all(dir);
 }
 

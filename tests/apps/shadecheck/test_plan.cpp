@@ -1,6 +1,6 @@
 // A case's plan: its rows, the bands they need and the variants its views draw; and a run
 // with a backend that records every request, which sees each (case, backend, path, variant)
-// drawn once and each row settled once.
+// drawn once, a view of the case's own shading not drawn at all, and each row settled once.
 #include "plan.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <set>
 
 #include "case_parser.h"
+#include "image_io.h"
 #include "pipeline.h"
 #include "run_fixture.h"
 
@@ -190,6 +191,40 @@ TEST_F(PlannedRun, EachRequestIsDrawnOnceAndEachRowSettledOnce) {
     EXPECT_NE(out_.str().find("[4/4] "), std::string::npos) << out_.str();  // rows, not cases
     // The artefacts of the sphere: the reference's and each path's.
     EXPECT_EQ(r.artefacts.size(), 3u);
+}
+
+TEST_F(PlannedRun, AViewOfTheCasesOwnShadingIsTheRowsImageNotASecondDrawing) {
+    writeCase("lit/sphere.toml", kLitSphere);  // smooth: its Gouraud view is the case itself
+    const fs::path log = dir_ / "requests.log";
+    RunOptions o = options({"recorder"});
+    o.makeBackend = [log](const std::string&) -> Result<std::unique_ptr<Backend>> {
+        return std::unique_ptr<Backend>(new RecordingBackend(log));
+    };
+    ASSERT_EQ(run(o), 0) << out_.str() << err_.str();
+
+    std::map<std::string, int> drawn;
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);) ++drawn[line];
+    const std::map<std::string, int> expected = {{"lit.sphere one smooth", 1},
+                                                 {"lit.sphere two smooth", 1},
+                                                 {"lit.sphere one phong", 1},
+                                                 {"lit.sphere two phong", 1}};
+    EXPECT_EQ(drawn, expected);
+    // Each path's Gouraud view is its row's image, under the view's own name.
+    const RunReport r = results();
+    ASSERT_EQ(r.artefacts.size(), 3u);  // the reference's and each path's
+    for (const char* path : {"one", "two"}) {
+        const fs::path images = dir_ / "out" / "images" / "lit.sphere";
+        const std::string base = std::string("recorder-") + path;
+        Result<Image> row = readPng((images / (base + ".png")).string(), 64);
+        Result<Image> gouraud = readPng((images / (base + "-gouraud.png")).string(), 64);
+        ASSERT_TRUE(row && gouraud) << path;
+        EXPECT_EQ(row->rgba, gouraud->rgba) << path;
+    }
+    for (const InterpolationArtefacts& a : r.artefacts) {
+        EXPECT_TRUE(a.notExpressible.empty()) << a.source;
+        EXPECT_FALSE(a.gouraudImage.empty() || a.phongImage.empty()) << a.source;
+    }
 }
 
 TEST_F(PlannedRun, NoSelectedCaseStartsNoBackend) {
