@@ -23,8 +23,7 @@ set(parser_sources
     ${root}/reference/exact_unorm.cpp)
 set(reader_sources
     ${root}/reports/results_json.cpp ${root}/reports/run_report.cpp
-    ${root}/backends/backend_info_json.cpp ${root}/reference/band.cpp
-    ${root}/reference/image.cpp)
+    ${root}/backends/backend_info_json.cpp ${root}/reference/band.cpp)
 add_library(shadecheck_fuzz_code STATIC ${parser_sources} ${reader_sources})
 target_include_directories(shadecheck_fuzz_code PUBLIC
     ${root}/reference ${root}/reports ${root}/backends)
