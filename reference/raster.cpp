@@ -130,15 +130,14 @@ class Rasterizer {
     // and a texture's level of detail. The nominal value takes only the texture coordinates
     // from those neighbours (its level of detail), the band also their color and eye space.
     struct Needs {
-        bool shade = true, shadeBands = true, eye = true, texcoord = true, derivatives = true,
-             slopes = true;
+        bool shade = true, shadeBands = true, eye = true, texcoord = true, derivatives = true;
     };
     Needs needsOf(const Object& o) const {
         if (trace_) return {};
         const bool phong = c_.render.lighting && c_.render.shadeModel == ShadeModel::phong;
         const bool band = pass_ == Pass::band;
         const bool textured = o.texture.has_value() || o.normalMap.has_value();
-        return {!phong, band, phong, textured, band || textured, band};
+        return {!phong, band, phong, textured, band || textured};
     }
 
     // The fragment's inputs at window barycentrics b, added into f (zero): perspective-correct,
@@ -197,10 +196,11 @@ class Rasterizer {
         Neighbourhood n;
         interpolate(t, b, needs, n.f);
         if (needs.derivatives) {
+            // Their values only; their color and eye space only for the band's slopes.
             Needs values = needs;
             values.shadeBands = false;
-            values.shade = values.shade && needs.slopes;
-            values.eye = values.eye && needs.slopes;
+            values.shade = needs.shade && needs.shadeBands;
+            values.eye = needs.eye && needs.shadeBands;
             auto at = [&](double px, double py, FragmentInputs& f) {
                 const auto& v = t.v;
                 const double e[3] = {edge(v[1], v[2], px, py), edge(v[2], v[0], px, py),

@@ -104,8 +104,8 @@ class CaseRunner {
                 // The case's own shading: its band's nominal image is the view, since the
                 // nominal image of smooth and Phong shading does not depend on the profile
                 // (test_nominal_image).
-                const bool asDrawn = !bands_.empty() && pc_.c.perturbations.empty() &&
-                                     shadeModelOf(pc_.c, v) == pc_.c.render.shadeModel;
+                const bool asDrawn =
+                    !bands_.empty() && pc_.c.perturbations.empty() && drawsAsWritten(pc_.c, v);
                 awaitBands();
                 d.image =
                     asDrawn ? bands_.front().get().nominalImage() : cx_.cache.variantImage(pc_, v);
@@ -295,7 +295,7 @@ class CaseRunner {
     // Whether the view is the row's case as written: the same backend, path and shading.
     bool isOwnView(const PlannedView& view, const PlannedRow& row) const {
         return view.backend == row.backend && view.path == row.path &&
-               shadeModelOf(pc_.c, view.variant) == pc_.c.render.shadeModel;
+               drawsAsWritten(pc_.c, view.variant);
     }
 
     // The view drawn as `image`, written.

@@ -28,6 +28,10 @@ ShadeModel shadeModelOf(const Case& c, Variant v) {
     return c.render.shadeModel;
 }
 
+bool drawsAsWritten(const Case& c, Variant v) {
+    return shadeModelOf(c, v) == c.render.shadeModel;
+}
+
 Case caseForVariant(const Case& c, Variant v) {
     Case drawn = c;
     drawn.render.shadeModel = shadeModelOf(c, v);

@@ -17,6 +17,8 @@ const char* variantName(Variant v);
 // The shade model of the case drawn as `v`: its own as written, else smooth (Gouraud) or
 // phong.
 ShadeModel shadeModelOf(const Case& c, Variant v);
+// Whether drawing the case as `v` draws it as written: a view that is the case's own row.
+bool drawsAsWritten(const Case& c, Variant v);
 // The case drawn as `v`, with shadeModelOf(c, v). The shade model does not change the
 // tessellation: the case's geometry serves every variant.
 Case caseForVariant(const Case& c, Variant v);

@@ -56,6 +56,16 @@ TEST(InterpolationVariants, AVariantChangesOnlyTheShadeModel) {
     EXPECT_EQ(phong.id, c.id);  // the variant is no id
 }
 
+TEST(InterpolationVariants, OnlyTheCasesOwnShadingDrawsItAsWritten) {
+    Case c = parsed(kLitSphere);  // smooth
+    EXPECT_TRUE(drawsAsWritten(c, Variant::asWritten));
+    EXPECT_TRUE(drawsAsWritten(c, Variant::gouraud));
+    EXPECT_FALSE(drawsAsWritten(c, Variant::phong));
+    c.render.shadeModel = ShadeModel::flat;
+    EXPECT_FALSE(drawsAsWritten(c, Variant::gouraud));
+    EXPECT_FALSE(drawsAsWritten(c, Variant::phong));
+}
+
 BackendSlot slot(const std::string& name, std::vector<std::string> paths, int subpixelBits,
                  const std::string& reason = "") {
     BackendInfo info;
