@@ -1,10 +1,12 @@
 #include "heap.h"
 
 #include <malloc.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdlib>
-#include <string>
+#include <string_view>
 
 namespace shadecheck {
 
@@ -14,23 +16,27 @@ void keepFreedMemory() {
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
 }
 
-void restartWithHugePages(char** argv) {
+bool adviseHugePages(std::size_t bytes) {
 #if SHADECHECK_ASAN
-    // The sanitizer's allocator replaces glibc's, which would read the tunable.
-    (void)argv;
+    // The sanitizer's allocator replaces glibc's heap.
+    (void)bytes;
+    return false;
 #else
-    constexpr const char* kTunable = "glibc.malloc.hugetlb";
     const char* tunables = std::getenv("GLIBC_TUNABLES");
-    std::string value = tunables ? tunables : "";
-    if (value.find(kTunable) != std::string::npos) return;
-    value += (value.empty() ? "" : ":") + std::string(kTunable) + "=1";
-    if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
-    execv("/proc/self/exe", argv);
-    // The restart failed: go on without, and leave the environment as it was.
-    if (tunables)
-        setenv("GLIBC_TUNABLES", tunables, 1);
-    else
-        unsetenv("GLIBC_TUNABLES");
+    if (tunables &&
+        std::string_view(tunables).find("glibc.malloc.hugetlb") != std::string_view::npos)
+        return false;
+    // One block, below the mapping threshold, extends the heap by `bytes` without touching
+    // its pages; freed, it joins the top of the heap, which is never trimmed below 1 GiB.
+    void* block = std::malloc(bytes);
+    if (!block) return false;
+    const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+    const auto begin = (reinterpret_cast<std::uintptr_t>(block) + page - 1) / page * page;
+    const auto end = (reinterpret_cast<std::uintptr_t>(block) + bytes) / page * page;
+    const bool advised =
+        end > begin && madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) == 0;
+    std::free(block);
+    return advised;
 #endif
 }
 

@@ -1,6 +1,8 @@
 // The process's heap: how freed memory is kept for the next render, and in what pages.
 #pragma once
 
+#include <cstddef>
+
 // Whether AddressSanitizer's allocator replaces glibc's (GCC defines the first, Clang has
 // the second).
 #if defined(__SANITIZE_ADDRESS__)
@@ -25,12 +27,16 @@ namespace shadecheck {
 // of 38. A process's setting, made once by main() before any thread starts.
 void keepFreedMemory();
 
-// Restarts the process (the same executable and arguments) with glibc's malloc asked to
-// back its heap with transparent huge pages (the tunable glibc.malloc.hugetlb=1, which only
-// the environment sets), unless the environment already says how: a 1024 x 1024 torus of
-// 131072 triangles then takes 1.5 s to run instead of 2.1, with a tenth of the page faults.
-// Returns where there is nothing to do or the restart failed (the process goes on as it
-// is). Call first thing in main(), with main's argv.
-void restartWithHugePages(char** argv);
+// More than the default run's peak (280 MB) and the 1024 x 1024 torus run's (290 MB), below
+// keepFreedMemory's mapping threshold; only the pages a render touches are ever backed.
+constexpr std::size_t kAdvisedHeapBytes = std::size_t{768} << 20;
+
+// Asks the kernel to back the next `bytes` of the heap with transparent huge pages (madvise
+// mode, the default here), unless GLIBC_TUNABLES already says how (glibc.malloc.hugetlb): a
+// first block extends the heap by that much, untouched, and goes back to its top, where
+// keepFreedMemory keeps it. Renders then fault in 2 MB at a time: a 1024 x 1024 torus of
+// 131072 triangles takes 1.5 s to run instead of 2.1. Whether the advice was taken. Call
+// after keepFreedMemory, before any thread starts.
+bool adviseHugePages(std::size_t bytes = kAdvisedHeapBytes);
 
 }  // namespace shadecheck

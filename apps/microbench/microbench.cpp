@@ -316,8 +316,8 @@ BENCHMARK(judgeImage)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 // BENCHMARK_MAIN, with the heap kept as shadecheck keeps it (heap.h): the renders measured
 // here reuse their memory as a run's cases do.
 int main(int argc, char** argv) {
-    shadecheck::restartWithHugePages(argv);
     shadecheck::keepFreedMemory();
+    shadecheck::adviseHugePages();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();

@@ -124,11 +124,8 @@ void blockStopSignalsHereafter() {
 }  // namespace
 
 int main(int argc, char** argv) {
-    // The commands that render catalogues; the others are over before a restart would pay.
-    if (argc > 1 && (std::string_view(argv[1]) == "run" || std::string_view(argv[1]) == "bench" ||
-                     std::string_view(argv[1]) == "stress"))
-        restartWithHugePages(argv);
     keepFreedMemory();
+    adviseHugePages();
 
     // A file past the size limit (ulimit -f) is a write error, EFBIG, that the command
     // reports and cleans up after, not the end of the process by SIGXFSZ.

@@ -1,15 +1,16 @@
-// restartWithHugePages (heap.h): the process runs again, the same executable with the same
-// arguments, with glibc.malloc.hugetlb=1 added to the tunables it had; a setting already
-// there is left alone. The restarted process is this test binary, running only
-// Heap.RestartedProcessWritesItsTunables, which writes what it was given to a file.
+// keepFreedMemory and adviseHugePages (heap.h), each in a child process of its own, since
+// both change the process's heap for good: a block allocated after the advice lies in a
+// mapping the kernel may back with huge pages (VmFlags "hg" in /proc/self/smaps), and a
+// setting of glibc.malloc.hugetlb in the environment is left alone.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+#include <sstream>
 #include <string>
 
 #include "heap.h"
@@ -17,62 +18,88 @@
 namespace shadecheck {
 namespace {
 
-constexpr const char* kReportTo = "SHADECHECK_HEAP_TEST_REPORT";
-
-TEST(Heap, RestartedProcessWritesItsTunables) {
-    const char* path = std::getenv(kReportTo);
-    if (!path) GTEST_SKIP() << "only as the process the other Heap tests restart";
-    const char* tunables = std::getenv("GLIBC_TUNABLES");
-    std::ofstream(path) << (tunables ? tunables : "(none)");
+// The VmFlags line of the mapping of /proc/self/smaps that holds `address`; empty if none.
+std::string vmFlagsAt(const void* address) {
+    const auto at = reinterpret_cast<std::uintptr_t>(address);
+    std::ifstream smaps("/proc/self/smaps");
+    std::string line;
+    bool inside = false;
+    while (std::getline(smaps, line)) {
+        std::uintptr_t begin = 0, end = 0;
+        char dash = 0;
+        std::istringstream range(line);
+        if (range >> std::hex >> begin >> dash >> end && dash == '-')
+            inside = begin <= at && at < end;
+        else if (inside && line.rfind("VmFlags:", 0) == 0)
+            return line;
+    }
+    return "";
 }
 
-// GLIBC_TUNABLES as the process restarted from a child with `before` saw it.
-std::string tunablesAfterRestart(const char* before) {
-    const std::string report =
-        (std::filesystem::temp_directory_path() / ("heap-test-" + std::to_string(getpid())))
-            .string();
-    std::filesystem::remove(report);
+// The flags of the middle of a 64 MB block allocated after adviseHugePages(256 MB), with
+// GLIBC_TUNABLES set to `tunables` (nullptr: unset), as a child process found them: "advised:
+// FLAGS" or "not advised: FLAGS".
+std::string flagsAfterAdvice(const char* tunables) {
+    int pipeEnds[2];
+    if (pipe(pipeEnds) != 0) return "no pipe";
     const pid_t child = fork();
     if (child == 0) {
-        if (before)
-            setenv("GLIBC_TUNABLES", before, 1);
+        close(pipeEnds[0]);
+        if (tunables)
+            setenv("GLIBC_TUNABLES", tunables, 1);
         else
             unsetenv("GLIBC_TUNABLES");
-        setenv(kReportTo, report.c_str(), 1);
-        std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-        std::string filter = "--gtest_filter=Heap.RestartedProcessWritesItsTunables";
-        char* argv[] = {self.data(), filter.data(), nullptr};
-        restartWithHugePages(argv);
-        // No restart: report what this process has.
-        const char* now = std::getenv("GLIBC_TUNABLES");
-        std::ofstream(report) << "not restarted: " << (now ? now : "(none)");
+        keepFreedMemory();
+        const bool advised = adviseHugePages(std::size_t{256} << 20);
+        constexpr std::size_t kBytes = std::size_t{64} << 20;
+        char* block = static_cast<char*>(std::malloc(kBytes));
+        // Its middle: its first bytes may share a page with the heap before the advice.
+        const std::string text =
+            (advised ? "advised: " : "not advised: ") + vmFlagsAt(block + kBytes / 2);
+        std::free(block);
+        (void)!write(pipeEnds[1], text.data(), text.size());
         _exit(0);
     }
+    close(pipeEnds[1]);
+    std::string text;
+    char buffer[256];
+    for (ssize_t n; (n = read(pipeEnds[0], buffer, sizeof buffer)) > 0;)
+        text.append(buffer, static_cast<std::size_t>(n));
+    close(pipeEnds[0]);
     int status = 0;
     waitpid(child, &status, 0);
-    std::ifstream in(report);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::filesystem::remove(report);
     return text;
 }
 
-#if SHADECHECK_ASAN
-constexpr bool kRestarts = false;  // the sanitizer's allocator would not read the tunable
-#else
-constexpr bool kRestarts = true;
-#endif
-
-TEST(Heap, RestartAddsTheHugePageTunable) {
-    EXPECT_EQ(tunablesAfterRestart(nullptr),
-              kRestarts ? "glibc.malloc.hugetlb=1" : "not restarted: (none)");
-    EXPECT_EQ(tunablesAfterRestart("glibc.malloc.arena_max=2"),
-              kRestarts ? "glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1"
-                        : "not restarted: glibc.malloc.arena_max=2");
+bool hasHugePageFlag(const std::string& text) {
+    return (text + " ").find(" hg ") != std::string::npos;
 }
 
-TEST(Heap, ASettingAlreadyMadeIsLeftAlone) {
-    EXPECT_EQ(tunablesAfterRestart("glibc.malloc.hugetlb=0"),
-              "not restarted: glibc.malloc.hugetlb=0");
+#if SHADECHECK_ASAN
+constexpr bool kAdvises = false;  // the sanitizer's allocator replaces glibc's heap
+#else
+constexpr bool kAdvises = true;
+#endif
+
+TEST(Heap, ABlockAllocatedAfterTheAdviceMayBeHugePages) {
+    if (!std::filesystem::exists("/sys/kernel/mm/transparent_hugepage"))
+        GTEST_SKIP() << "this kernel has no transparent huge pages";
+    for (const char* tunables : {static_cast<const char*>(nullptr), "glibc.malloc.arena_max=1"}) {
+        const std::string text = flagsAfterAdvice(tunables);
+        SCOPED_TRACE(tunables ? tunables : "(no tunables)");
+        ASSERT_EQ(text.rfind(kAdvises ? "advised: VmFlags:" : "not advised: ", 0), 0u) << text;
+        EXPECT_EQ(hasHugePageFlag(text), kAdvises) << text;
+    }
+}
+
+TEST(Heap, ASettingInTheEnvironmentIsLeftAlone) {
+    for (const char* tunables :
+         {"glibc.malloc.hugetlb=0", "glibc.malloc.arena_max=2:glibc.malloc.hugetlb=0"}) {
+        const std::string text = flagsAfterAdvice(tunables);
+        SCOPED_TRACE(tunables);
+        EXPECT_EQ(text.rfind("not advised: ", 0), 0u) << text;
+        EXPECT_FALSE(hasHugePageFlag(text)) << text;
+    }
 }
 
 }  // namespace
