@@ -233,20 +233,18 @@ class Rasterizer {
     // fragment that surely covers each pixel; the band pass widens each pixel's band by
     // every fragment that may be the visible one.
     void rasterize(const SetupTriangle& t, Rows rows) {
+        if (bands_ == Bands::off) return rasterizeNominal(t, rows);
         const auto& v = t.v;
         const Object& object = *t.object;
         const Needs needs = needsOf(object);
-        // The tie rule takes only pixels near the vertices: the nominal image alone looks no
-        // further, the band's passes decide the rest of the box by their tolerances.
+        // The tie rule takes only pixels near the vertices; the band's passes decide the rest
+        // of the box by their tolerances.
         const PixelBox rule = centersNearVertices(t);
-        const bool ruleOnly = bands_ == Bands::off;
-        const int y0 = std::max(ruleOnly ? rule.y0 : t.y0, rows.begin);
-        const int y1 = std::min(ruleOnly ? rule.y1 : t.y1, rows.end - 1);
-        // The edge tolerance as a value of each edge function: distance times length. The
-        // nominal image alone needs only the tie rule's decision, which has none.
+        const int y0 = std::max(t.y0, rows.begin);
+        const int y1 = std::min(t.y1, rows.end - 1);
+        // The edge tolerance as a value of each edge function: distance times length.
         std::array<double, 3> reach{};
-        if (bands_ == Bands::on)
-            for (std::size_t k = 0; k < 3; ++k) reach[k] = edgeTolerance_ * t.edgeLength[k];
+        for (std::size_t k = 0; k < 3; ++k) reach[k] = edgeTolerance_ * t.edgeLength[k];
         // Flat shading without a texture gives every fragment of the triangle one color and
         // one band (the provoking vertex's, with no slope): each is evaluated once.
         const bool constant =
@@ -255,9 +253,7 @@ class Rasterizer {
         std::optional<FragmentBand> flatBand;
         const RowSpans spans(t, reach);
         for (int y = y0; y <= y1; ++y) {
-            Columns columns = spans.at(y);
-            if (ruleOnly)
-                columns = {std::max(columns.begin, rule.x0), std::min(columns.end, rule.x1)};
+            const Columns columns = spans.at(y);
             for (int x = columns.begin; x <= columns.end; ++x) {
                 double px = x + 0.5, py = y + 0.5;  // the pixel center (GL 2.1 section 3.5.1)
                 double e[3];
@@ -315,6 +311,54 @@ class Rasterizer {
     }
 
   private:
+    // The nominal image alone (no bands, no trace): the pixels the tie rule takes, which lie
+    // near the vertices (centersNearVertices), the depth test and the color, as `rasterize`
+    // decides them with bands.
+    void rasterizeNominal(const SetupTriangle& t, Rows rows) {
+        const auto& v = t.v;
+        const Object& object = *t.object;
+        const Needs needs = needsOf(object);
+        const PixelBox rule = centersNearVertices(t);
+        const int y0 = std::max(rule.y0, rows.begin);
+        const int y1 = std::min(rule.y1, rows.end - 1);
+        bool owns[3];
+        for (int k = 0; k < 3; ++k)
+            owns[k] = ownsEdge(v[kTriangleEdges[k].first], v[kTriangleEdges[k].second]);
+        const bool constant = t.provoking && !object.texture && !object.normalMap;
+        std::optional<Rgba> flatColor;
+        const RowSpans spans(t, {});
+        for (int y = y0; y <= y1; ++y) {
+            const Columns columns = spans.at(y);
+            const int x1 = std::min(columns.end, rule.x1);
+            for (int x = std::max(columns.begin, rule.x0); x <= x1; ++x) {
+                const double px = x + 0.5, py = y + 0.5;
+                double e[3];
+                bool byRule = true;
+                for (int k = 0; k < 3 && byRule; ++k) {
+                    e[k] = edge(v[kTriangleEdges[k].first], v[kTriangleEdges[k].second], px, py);
+                    byRule = e[k] > 0.0 || (e[k] == 0.0 && owns[k]);
+                }
+                if (!byRule) continue;
+                double b[3];
+                barycentrics(t, e, b);
+                const double depth = v[0].z + b[1] * (v[1].z - v[0].z) + b[2] * (v[2].z - v[0].z);
+                if (c_.render.depthTest && !(depth >= 0.0 && depth <= 1.0)) continue;
+                const std::size_t p = band_.index(x, c_.height - 1 - y);
+                if (!replacesStoredDepth(p, depth)) continue;
+                if (!flatColor) {
+                    const Neighbourhood n = neighbourhood(t, b, x, y, needs);
+                    const Rgba c = fragments_.nominal(object, t.front, n.f, n.fx, n.fy);
+                    if (!constant) {
+                        writeNominal(p, c);
+                        continue;
+                    }
+                    flatColor = c;
+                }
+                writeNominal(p, *flatColor);
+            }
+        }
+    }
+
     // The traced pixel's fragment, as this pass saw it.
     void record(const SetupTriangle& tri, const double (&b)[3], const double (&e)[3], double depth,
                 const Coverage& cov, const Neighbourhood& n,
@@ -357,7 +401,7 @@ class Rasterizer {
     template <class Color>
     bool nominalFragment(std::size_t p, const Object* object, double depth, const DepthKey& k,
                          const Coverage& cov, Color color) {
-        if (bands_ == Bands::on && ordered_) {
+        if (ordered_) {
             if (cov.surely && passesClear(depth) && k < definiteKey_[p]) definiteKey_[p] = k;
             // Near a shared edge the neighbour may take the pixel instead: the pair's worse
             // key hides (beginPass), never this one's alone. One that fails the clear test
@@ -365,14 +409,22 @@ class Rasterizer {
             if (!cov.surely && cov.pairSurely)
                 pairAt(p).add(object, k, passesClear(depth), cov.byRule);
         }
-        if (!cov.byRule) return false;
-        if (c_.render.depthTest) {
-            if (!depthPasses(c_.render.depthFunc, depth, storedDepth_[p])) return false;
-            storedDepth_[p] = depth;
-        }
-        const Rgba c = color();
-        for (int ch = 0; ch < 4; ++ch) band_.nominal[p * 4 + ch] = static_cast<float>(c[ch]);
+        if (!cov.byRule || !replacesStoredDepth(p, depth)) return false;
+        writeNominal(p, color());
         return true;
+    }
+
+    // The nominal depth test at pixel p (4.1.6, the depth mask open): whether the fragment
+    // passes, and then its depth is the stored one.
+    bool replacesStoredDepth(std::size_t p, double depth) {
+        if (!c_.render.depthTest) return true;
+        if (!depthPasses(c_.render.depthFunc, depth, storedDepth_[p])) return false;
+        storedDepth_[p] = depth;
+        return true;
+    }
+
+    void writeNominal(std::size_t p, const Rgba& c) {
+        for (int ch = 0; ch < 4; ++ch) band_.nominal[p * 4 + ch] = static_cast<float>(c[ch]);
     }
 
     // Whether a fragment may be the visible one, given the fragment that surely covers the
