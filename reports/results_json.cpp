@@ -162,10 +162,20 @@ Json truthJson(const DifferenceStats& d, const std::optional<CoverageSplit>& reg
 Json artefactsJson(const InterpolationArtefacts& a) {
     Json j{{"case", a.caseId}, {"source", a.source}};
     if (!a.notExpressible.empty()) j["not_expressible"] = a.notExpressible;
-    j["images"] = {{"gouraud", a.gouraudImage}, {"phong", a.phongImage}, {"truth", a.truthImage}};
+    Json images = Json::object();
+    for (const auto& [key, path] :
+         {std::pair{"gouraud", &a.gouraudImage}, std::pair{"phong", &a.phongImage},
+          std::pair{"truth", &a.truthImage}})
+        if (!path->empty()) images[key] = *path;
+    j["images"] = images;
+    // Only what was compared: nothing without both views, nothing from the truth without
+    // one (a texture or a normal map, which the ray caster does not apply).
+    if (!a.notExpressible.empty()) return j;
     j["gouraud_phong"] = statsJson(a.gouraudPhong);
-    j["gouraud_truth"] = truthJson(a.gouraudTruth, a.gouraudTruthRegions);
-    j["phong_truth"] = truthJson(a.phongTruth, a.phongTruthRegions);
+    if (!a.truthImage.empty()) {
+        j["gouraud_truth"] = truthJson(a.gouraudTruth, a.gouraudTruthRegions);
+        j["phong_truth"] = truthJson(a.phongTruth, a.phongTruthRegions);
+    }
     j["highlight_energy_lost"] = number(a.highlightEnergyLost);
     return j;
 }

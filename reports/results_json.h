@@ -34,7 +34,8 @@ namespace shadecheck {
 //                       worst_pixel {x, y, nominal[4], lo[4], hi[4], driver[4], error_lsb,
 //                         cause (causeName)}: only when the case was compared (worst.x >= 0).
 //   artefacts[]         case, source ("reference" or "backend path"), not_expressible (only
-//                       when set), images {gouraud, phong, truth}, gouraud_phong,
+//                       when set), images {gouraud, phong, truth: those that exist}; unless
+//                       not_expressible: gouraud_phong, and where there is a truth
 //                       gouraud_truth, phong_truth {max_lsb, mean_lsb, p99_lsb, image (only
 //                       when written), regions (the truth's only, when known) {silhouette,
 //                       interior {pixels, max_lsb, mean_lsb, fraction_over_1_lsb},

@@ -190,6 +190,41 @@ TEST(ResultsJson, OnlyTheImagesThatExistAreNamed) {
               (std::set<std::string>{"reference", "driver", "error_exr"}));
 }
 
+// An artefact row states only what was compared: a source that cannot draw one of the
+// views has no differences at all, and a case without an analytic truth (a texture) has
+// none from the truth, rather than zeros that read as agreement.
+TEST(ResultsJson, AnArtefactRowHasOnlyTheDifferencesThatWereComputed) {
+    RunReport report = sampleReport();
+    InterpolationArtefacts textured = report.artefacts[0];
+    textured.caseId = "texture.torus";
+    textured.truthImage.clear();
+    textured.gouraudTruth = {};
+    textured.phongTruth = {};
+    textured.gouraudTruthRegions.reset();
+    report.artefacts.push_back(textured);
+    Json doc = parsed(report);
+    const Json& withTruth = doc["artefacts"][0];
+    EXPECT_EQ(keys(withTruth),
+              (std::set<std::string>{"case", "source", "images", "gouraud_phong", "gouraud_truth",
+                                     "phong_truth", "highlight_energy_lost"}));
+    EXPECT_EQ(withTruth["gouraud_truth"]["max_lsb"], 13.5);
+    const Json& notExpressible = doc["artefacts"][1];
+    EXPECT_EQ(keys(notExpressible),
+              (std::set<std::string>{"case", "source", "not_expressible", "images"}));
+    EXPECT_TRUE(notExpressible["images"].empty());
+    const Json& withoutTruth = doc["artefacts"][2];
+    EXPECT_EQ(keys(withoutTruth),
+              (std::set<std::string>{"case", "source", "images", "gouraud_phong",
+                                     "highlight_energy_lost"}));
+    EXPECT_EQ(keys(withoutTruth["images"]), (std::set<std::string>{"gouraud", "phong"}));
+    EXPECT_EQ(withoutTruth["gouraud_phong"]["max_lsb"], 12.5);
+    // Read back, the row is the same: what is absent reads as not computed.
+    Result<RunReport> read = parseResultsJson(resultsJson(report));
+    ASSERT_TRUE(read.ok()) << read.error().message;
+    EXPECT_EQ(resultsJson(*read), resultsJson(report));
+    EXPECT_TRUE(read->artefacts[2].truthImage.empty());
+}
+
 TEST(ResultsJson, NumbersThatAreNotFiniteAreNull) {
     RunReport report = sampleReport();
     report.results[0].judgement.maxErrorLsb = std::numeric_limits<double>::infinity();
