@@ -94,14 +94,6 @@ const Texture* textureOf(const Object& o) {
     return o.texture && !o.texture->image.texels.empty() ? &*o.texture : nullptr;
 }
 
-// The color sum (GL 2.1 section 3.9): primary plus secondary, clamped; alpha is primary's.
-Rgba colorSum(const Rgba& primary, const Rgba& secondary) {
-    Rgba r;
-    for (int ch = 0; ch < 3; ++ch) r[ch] = std::clamp(primary[ch] + secondary[ch], 0.0, 1.0);
-    r[3] = primary[3];
-    return r;
-}
-
 // The shading normal from a normal map (lecture section 8): the texel's RGB as a
 // tangent-space normal (2 c - 1), in the frame of the interpolated normal N and the
 // triangle's tangent T made orthogonal to it (Gram-Schmidt), B' = N x T' with the
@@ -233,6 +225,13 @@ FragmentStages<Interval>& stagesOf<Interval>(FragmentTrace& t) {
 }
 
 }  // namespace
+
+Rgba colorSum(const Rgba& primary, const Rgba& secondary) {
+    Rgba r;
+    for (int ch = 0; ch < 3; ++ch) r[ch] = std::clamp(primary[ch] + secondary[ch], 0.0, 1.0);
+    r[3] = primary[3];
+    return r;
+}
 
 FragmentStage::FragmentStage(const Case& c, const std::vector<EyeSpaceLight>& lights,
                              const PrecisionProfile& precision)

@@ -66,6 +66,9 @@ struct FragmentTrace {
     std::optional<TextureTrace> texture;
 };
 
+// The color sum (GL 2.1 section 3.9): primary plus secondary, clamped; alpha is primary's.
+Rgba colorSum(const Rgba& primary, const Rgba& secondary);
+
 class FragmentStage {
   public:
     FragmentStage(const Case& c, const std::vector<EyeSpaceLight>& lights,

@@ -324,7 +324,9 @@ class Rasterizer {
         bool owns[3];
         for (int k = 0; k < 3; ++k)
             owns[k] = ownsEdge(v[kTriangleEdges[k].first], v[kTriangleEdges[k].second]);
-        const bool constant = t.provoking && !object.texture && !object.normalMap;
+        const bool untextured = !object.texture && !object.normalMap;
+        const bool constant = t.provoking && untextured;
+        const bool smooth = !t.provoking && untextured && needs.shade;
         std::optional<Rgba> flatColor;
         const RowSpans spans(t, {});
         for (int y = y0; y <= y1; ++y) {
@@ -345,6 +347,10 @@ class Rasterizer {
                 if (c_.render.depthTest && !(depth >= 0.0 && depth <= 1.0)) continue;
                 const std::size_t p = band_.index(x, c_.height - 1 - y);
                 if (!replacesStoredDepth(p, depth)) continue;
+                if (smooth) {
+                    writeNominal(p, smoothColor(t, b));
+                    continue;
+                }
                 if (!flatColor) {
                     const Neighbourhood n = neighbourhood(t, b, x, y, needs);
                     const Rgba c = fragments_.nominal(object, t.front, n.f, n.fx, n.fy);
@@ -357,6 +363,22 @@ class Rasterizer {
                 writeNominal(p, *flatColor);
             }
         }
+    }
+
+    // Smooth shading without a texture: the nominal color is the interpolated vertex color,
+    // summed (3.9). The same arithmetic as interpolate() and the fragment stage, in the same
+    // order, without the inputs this fragment does not read.
+    static Rgba smoothColor(const SetupTriangle& t, const double (&b)[3]) {
+        const auto& v = t.v;
+        double w[3] = {b[0] * v[0].invW, b[1] * v[1].invW, b[2] * v[2].invW};
+        const double scale = 1.0 / (w[0] + w[1] + w[2]);
+        for (double& x : w) x *= scale;
+        double sum[kShadeChannels] = {};
+        for (int i = 0; i < 3; ++i) {
+            const Shade& s = t.front ? v[i].attributes->front : v[i].attributes->back;
+            for (int k = 0; k < kShadeChannels; ++k) sum[k] += w[i] * s[k].value;
+        }
+        return colorSum({sum[0], sum[1], sum[2], sum[3]}, {sum[4], sum[5], sum[6], 1.0});
     }
 
     // The traced pixel's fragment, as this pass saw it.
