@@ -367,7 +367,8 @@ class Rasterizer {
 
     // Smooth shading without a texture: the nominal color is the interpolated vertex color,
     // summed (3.9). The same arithmetic as interpolate() and the fragment stage, in the same
-    // order, without the inputs this fragment does not read.
+    // order, without the inputs this fragment does not read. Only the nominal image alone
+    // takes it, so that test_nominal_image holds it to the fragment stage's value.
     static Rgba smoothColor(const SetupTriangle& t, const double (&b)[3]) {
         const auto& v = t.v;
         double w[3] = {b[0] * v[0].invW, b[1] * v[1].invW, b[2] * v[2].invW};
