@@ -28,20 +28,17 @@ void parallelFor(std::size_t items, std::size_t minimumPerThread, const Body& bo
     for (std::thread& t : threads) t.join();
 }
 
-// Runs task(0) ... task(count - 1), each once, on at most `jobs` threads at once (in this
-// thread when jobs is 1); returns when all are done.
+// Runs task(0) ... task(count - 1), each once, on at most `jobs` threads at once, this
+// thread one of them (the only one when jobs is 1); returns when all are done.
 template <class Task>
 void forEachParallel(std::size_t count, std::size_t jobs, const Task& task) {
-    if (jobs <= 1 || count <= 1) {
-        for (std::size_t i = 0; i < count; ++i) task(i);
-        return;
-    }
     std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t i; (i = next.fetch_add(1)) < count;) task(i);
+    };
     std::vector<std::thread> threads;
-    for (std::size_t t = 0; t < std::min(jobs, count); ++t)
-        threads.emplace_back([&] {
-            for (std::size_t i; (i = next.fetch_add(1)) < count;) task(i);
-        });
+    for (std::size_t t = 1; t < std::min(jobs, count); ++t) threads.emplace_back(work);
+    work();
     for (std::thread& t : threads) t.join();
 }
 
