@@ -140,6 +140,13 @@ class Rasterizer {
         return {!phong, band, phong, textured, band || textured};
     }
 
+    // A fragment whose nominal color is its interpolated vertex color alone: smooth (not
+    // flat, not Phong) shading without a texture or normal map (smoothColor).
+    bool colorFromVerticesAlone(const SetupTriangle& t) const {
+        const bool phong = c_.render.lighting && c_.render.shadeModel == ShadeModel::phong;
+        return !t.provoking && !phong && !t.object->texture && !t.object->normalMap;
+    }
+
     // The fragment's inputs at window barycentrics b, added into f (zero): perspective-correct,
     // weighted by 1/w (lecture section 9); texture coordinates screen-linear where the case asks
     // for the affine artefact. A flat triangle takes its provoking vertex's color as it is.
@@ -249,6 +256,7 @@ class Rasterizer {
         // one band (the provoking vertex's, with no slope): each is evaluated once.
         const bool constant =
             t.provoking && !object.texture && !object.normalMap && trace_ == nullptr;
+        const bool smooth = colorFromVerticesAlone(t);
         std::optional<Rgba> flatColor;
         std::optional<FragmentBand> flatBand;
         const RowSpans spans(t, reach);
@@ -286,6 +294,7 @@ class Rasterizer {
                 if (pass_ == Pass::nominal) {
                     auto color = [&] {
                         if (flatColor) return *flatColor;
+                        if (smooth) return smoothColor(t, b);
                         const Neighbourhood n = inputs();
                         const Rgba c = fragments_.nominal(object, t.front, n.f, n.fx, n.fy);
                         if (constant) flatColor = c;
@@ -324,9 +333,8 @@ class Rasterizer {
         bool owns[3];
         for (int k = 0; k < 3; ++k)
             owns[k] = ownsEdge(v[kTriangleEdges[k].first], v[kTriangleEdges[k].second]);
-        const bool untextured = !object.texture && !object.normalMap;
-        const bool constant = t.provoking && untextured;
-        const bool smooth = !t.provoking && untextured && needs.shade;
+        const bool constant = t.provoking && !object.texture && !object.normalMap;
+        const bool smooth = colorFromVerticesAlone(t);
         std::optional<Rgba> flatColor;
         const RowSpans spans(t, {});
         for (int y = y0; y <= y1; ++y) {
@@ -367,8 +375,8 @@ class Rasterizer {
 
     // Smooth shading without a texture: the nominal color is the interpolated vertex color,
     // summed (3.9). The same arithmetic as interpolate() and the fragment stage, in the same
-    // order, without the inputs this fragment does not read. Only the nominal image alone
-    // takes it, so that test_nominal_image holds it to the fragment stage's value.
+    // order, without the inputs this fragment does not read: test_nominal_image holds it to
+    // the fragment stage's value, which the trace evaluates.
     static Rgba smoothColor(const SetupTriangle& t, const double (&b)[3]) {
         const auto& v = t.v;
         double w[3] = {b[0] * v[0].invW, b[1] * v[1].invW, b[2] * v[2].invW};

@@ -24,7 +24,8 @@ target_link_libraries(test_state_coverage PRIVATE shadecheck_image_io GTest::gte
 target_compile_definitions(test_state_coverage PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shadecheck_discover_tests(test_state_coverage LABELS unit)
 
-# renderNominal against the full reference's nominal image, over the whole catalogue.
+# renderNominal against the full reference's nominal image, and both against the fragment
+# stage as the trace evaluates it, over the whole catalogue.
 add_executable(test_nominal_image test_nominal_image.cpp)
 target_link_libraries(test_nominal_image PRIVATE shadecheck_image_io GTest::gtest_main)
 target_compile_definitions(test_nominal_image PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
