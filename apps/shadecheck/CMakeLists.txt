@@ -24,6 +24,7 @@ add_library(shadecheck_harness STATIC
     bench_stages.cpp
     bench_stats.cpp
     bench_studies.cpp
+    bench_target.cpp
     baseline.cpp
     cache_entry.cpp
     case_run.cpp

@@ -7,11 +7,13 @@
 
 #include "atomic_file.h"
 #include "bench_studies.h"
+#include "bench_target.h"
 
 namespace shadecheck {
 
 std::vector<std::string> benchStudyIds() {
-    return {"a_tessellation", "b_sizes", "c_reference_modes", "d_features", "e_stages"};
+    return {"a_tessellation", "b_sizes",  "c_reference_modes",
+            "d_features",     "e_stages", "f_target_torus"};
 }
 
 int benchCommand(const BenchOptions& o, std::ostream& out, std::ostream& err) {
@@ -29,12 +31,13 @@ int benchCommand(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     s.outDir = o.outDir;
     s.timeoutSeconds = o.timeoutSeconds;
 
-    // Every driver's renders of studies a, b and d first, each driver in its own process,
+    // Every driver's renders of studies a, b, d and f first, each driver in its own process,
     // before the reference's (which uses every core) runs in this one.
     DriverJobs jobs;
     TessellationPlan tessellation = planTessellation(s, jobs);
     SizesPlan sizes = planSizes(s, jobs);
     FeaturesPlan features = planFeatures(s, jobs);
+    TargetPlan target = planTarget(s, jobs);
     out << "bench: " << jobs.jobs().size() << " renders on each of " << s.drivers.size()
         << " drivers\n";
     out.flush();
@@ -63,6 +66,8 @@ int benchCommand(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     studies.push_back(finishFeatures(features, s, jobs));
     out << "e. stages\n" << std::flush;
     studies.push_back(runStages(s));
+    out << "f. the targets' torus\n" << std::flush;
+    studies.push_back(finishTarget(target, s, jobs));
 
     for (const BenchStudy& st : studies) {
         std::string path = (std::filesystem::path(o.outDir) / (st.id + ".csv")).string();

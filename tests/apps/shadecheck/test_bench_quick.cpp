@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -187,6 +188,36 @@ TEST_F(BenchQuick, StagesAreTheSixOfARun) {
     for (const std::vector<std::string>& r : t.rows) stages.push_back(r[t.column("stage")]);
     EXPECT_EQ(stages, (std::vector<std::string>{"parse", "geometry", "reference", "drivers",
                                                 "judge", "report"}));
+}
+
+// Study f: the reference's two modes and each backend's render of the targets' torus
+// (--quick: 256 x 256), each with its ratio to gl-llvmpipe's time.
+TEST_F(BenchQuick, TheTargetsTorusHasTheReferenceAndEveryBackendAgainstLlvmpipe) {
+    CsvTable t = table("f_target_torus");
+    expectNumbers("f_target_torus", t);
+    std::map<std::string, std::size_t> perSource;
+    std::optional<double> llvmpipe;
+    for (const std::vector<std::string>& r : t.rows) {
+        ++perSource[r[t.column("backend")] + " " + r[t.column("mode")]];
+        EXPECT_EQ(r[t.column("width")], "256");
+        if (r[t.column("backend")] == "gl-llvmpipe") llvmpipe = std::stod(r[t.column("time_ms")]);
+    }
+    EXPECT_EQ(perSource["reference nominal"], 1u);
+    EXPECT_EQ(perSource["reference nominal + band"], 1u);
+    for (const std::string& b : backends())
+        if (b != "reference") {
+            EXPECT_EQ(perSource[b + " render"], 1u) << b;
+        }
+    ASSERT_EQ(llvmpipe.has_value(), backends().count("gl-llvmpipe") == 1);
+    for (const std::vector<std::string>& r : t.rows) {
+        const std::string& ratio = r[t.column("ratio_to_gl_llvmpipe")];
+        if (!llvmpipe) {
+            EXPECT_EQ(ratio, "");
+            continue;
+        }
+        const double expected = std::stod(r[t.column("time_ms")]) / *llvmpipe;
+        EXPECT_NEAR(std::stod(ratio), expected, 1e-9 * expected) << r[t.column("backend")];
+    }
 }
 
 TEST_F(BenchQuick, ThePageNamesEveryStudyAndDrawsItsPlotsWithoutScript) {
