@@ -18,6 +18,9 @@ namespace {
 
 enum class Pass { nominal, band };
 
+// The widest box (pixels) whose rows the nominal image alone tests whole.
+constexpr int kNarrowBox = 4;
+
 // A band of image rows, in GL window coordinates (y up): [begin, end).
 struct Rows {
     int begin = 0;
@@ -336,9 +339,12 @@ class Rasterizer {
         const bool constant = t.provoking && !object.texture && !object.normalMap;
         const bool smooth = colorFromVerticesAlone(t);
         std::optional<Rgba> flatColor;
-        const RowSpans spans(t, {});
+        // A narrow box's rows are tested whole: its few pixels cost less than the row
+        // bounds (three divisions a row).
+        std::optional<RowSpans> spans;
+        if (rule.x1 - rule.x0 >= kNarrowBox) spans.emplace(t, std::array<double, 3>{});
         for (int y = y0; y <= y1; ++y) {
-            const Columns columns = spans.at(y);
+            const Columns columns = spans ? spans->at(y) : Columns{rule.x0, rule.x1};
             const int x1 = std::min(columns.end, rule.x1);
             for (int x = std::max(columns.begin, rule.x0); x <= x1; ++x) {
                 const double px = x + 0.5, py = y + 0.5;
