@@ -2,10 +2,12 @@
 
 #include <malloc.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
+#include <fstream>
 #include <string_view>
 
 namespace shadecheck {
@@ -15,6 +17,26 @@ void keepFreedMemory() {
     mallopt(M_MMAP_THRESHOLD, 1 << 30);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
 }
+
+#if !SHADECHECK_ASAN
+namespace {
+
+// Whether the process's address space is its own to spend: no limit on it or on the data
+// segment, and the kernel does not count untouched memory against a commit limit (mode 2 of
+// vm.overcommit_memory). Otherwise the heap's untouched extension would take from what the
+// drivers may need.
+bool addressSpaceIsFree() {
+    for (auto resource : {RLIMIT_AS, RLIMIT_DATA}) {
+        rlimit limit{};
+        if (getrlimit(resource, &limit) != 0 || limit.rlim_cur != RLIM_INFINITY) return false;
+    }
+    std::ifstream mode("/proc/sys/vm/overcommit_memory");
+    int overcommit = 0;
+    return !(mode >> overcommit) || overcommit != 2;
+}
+
+}  // namespace
+#endif
 
 bool adviseHugePages(std::size_t bytes) {
 #if SHADECHECK_ASAN
@@ -26,6 +48,7 @@ bool adviseHugePages(std::size_t bytes) {
     if (tunables &&
         std::string_view(tunables).find("glibc.malloc.hugetlb") != std::string_view::npos)
         return false;
+    if (!addressSpaceIsFree()) return false;
     // One block, below the mapping threshold, extends the heap by `bytes` without touching
     // its pages; freed, it joins the top of the heap, which is never trimmed below 1 GiB.
     void* block = std::malloc(bytes);

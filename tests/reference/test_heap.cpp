@@ -1,8 +1,9 @@
 // keepFreedMemory and adviseHugePages (heap.h), each in a child process of its own, since
 // both change the process's heap for good: a block allocated after the advice lies in a
-// mapping the kernel may back with huge pages (VmFlags "hg" in /proc/self/smaps), and a
-// setting of glibc.malloc.hugetlb in the environment is left alone.
+// mapping the kernel may back with huge pages (VmFlags "hg" in /proc/self/smaps); a setting
+// of glibc.malloc.hugetlb in the environment, or a limit on the address space, is left alone.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -39,7 +40,7 @@ std::string vmFlagsAt(const void* address) {
 // The flags of the middle of a 64 MB block allocated after adviseHugePages(256 MB), with
 // GLIBC_TUNABLES set to `tunables` (nullptr: unset), as a child process found them: "advised:
 // FLAGS" or "not advised: FLAGS".
-std::string flagsAfterAdvice(const char* tunables) {
+std::string flagsAfterAdvice(const char* tunables, bool limitAddressSpace = false) {
     int pipeEnds[2];
     if (pipe(pipeEnds) != 0) return "no pipe";
     const pid_t child = fork();
@@ -49,6 +50,11 @@ std::string flagsAfterAdvice(const char* tunables) {
             setenv("GLIBC_TUNABLES", tunables, 1);
         else
             unsetenv("GLIBC_TUNABLES");
+        if (limitAddressSpace) {
+            // A limit far above what the child uses: only its presence counts.
+            const rlimit limit{rlim_t{64} << 30, rlim_t{64} << 30};
+            setrlimit(RLIMIT_AS, &limit);
+        }
         keepFreedMemory();
         const bool advised = adviseHugePages(std::size_t{256} << 20);
         constexpr std::size_t kBytes = std::size_t{64} << 20;
@@ -84,6 +90,14 @@ constexpr bool kAdvises = true;
 TEST(Heap, ABlockAllocatedAfterTheAdviceMayBeHugePages) {
     if (!std::filesystem::exists("/sys/kernel/mm/transparent_hugepage"))
         GTEST_SKIP() << "this kernel has no transparent huge pages";
+    for (auto resource : {RLIMIT_AS, RLIMIT_DATA}) {
+        rlimit limit{};
+        if (getrlimit(resource, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+            GTEST_SKIP() << "this test runs under a limit on its address space or data";
+    }
+    int overcommit = 0;
+    if (std::ifstream("/proc/sys/vm/overcommit_memory") >> overcommit; overcommit == 2)
+        GTEST_SKIP() << "this kernel commits memory strictly (vm.overcommit_memory = 2)";
     for (const char* tunables : {static_cast<const char*>(nullptr), "glibc.malloc.arena_max=1"}) {
         const std::string text = flagsAfterAdvice(tunables);
         SCOPED_TRACE(tunables ? tunables : "(no tunables)");
@@ -100,6 +114,17 @@ TEST(Heap, ASettingInTheEnvironmentIsLeftAlone) {
         EXPECT_EQ(text.rfind("not advised: ", 0), 0u) << text;
         EXPECT_FALSE(hasHugePageFlag(text)) << text;
     }
+}
+
+// Under a limit on the address space (ulimit -v) the heap is not extended: its untouched
+// 768 MB would take from what the drivers may map.
+TEST(Heap, NothingIsAdvisedUnderAnAddressSpaceLimit) {
+    if (!kAdvises)
+        GTEST_SKIP() << "the sanitizer advises nothing, and its shadow memory cannot be mapped "
+                        "under an address-space limit";
+    const std::string text = flagsAfterAdvice(nullptr, true);
+    EXPECT_EQ(text.rfind("not advised: ", 0), 0u) << text;
+    EXPECT_FALSE(hasHugePageFlag(text)) << text;
 }
 
 }  // namespace
