@@ -162,6 +162,9 @@ class Rasterizer {
         const double(&tw)[3] =
             c_.render.texcoordInterpolation == TexcoordInterpolation::affine ? b : w;
         const bool blend = needs.shade && !t.provoking;
+        // The sums in locals, stored once: in f, each term would wait for the last one's store.
+        Vec3d pEye = f.pEye, nEye = f.nEye;
+        Vec2d texcoord = f.texcoord;
         for (int i = 0; i < 3; ++i) {
             const ClipVertex& a = *v[i].attributes;
             if (blend) {
@@ -172,15 +175,18 @@ class Rasterizer {
                     addWeightedValues(f.shade, s, w[i]);
             }
             if (needs.eye) {
-                f.pEye += a.pEye * w[i];
-                f.nEye += a.nEye * w[i];
+                pEye += a.pEye * w[i];
+                nEye += a.nEye * w[i];
             }
             if (needs.texcoord) {
-                f.texcoord.x += tw[i] * a.texcoord.x;
-                f.texcoord.y += tw[i] * a.texcoord.y;
+                texcoord.x += tw[i] * a.texcoord.x;
+                texcoord.y += tw[i] * a.texcoord.y;
             }
-            f.weights[static_cast<std::size_t>(i)] = w[i];
         }
+        f.pEye = pEye;
+        f.nEye = nEye;
+        f.texcoord = texcoord;
+        for (std::size_t i = 0; i < 3; ++i) f.weights[i] = w[i];
         if (needs.shade && t.provoking) f.shade = t.front ? t.provoking->front : t.provoking->back;
     }
 
