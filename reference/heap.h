@@ -35,9 +35,10 @@ constexpr std::size_t kAdvisedHeapBytes = std::size_t{768} << 20;
 // mode, the default here), unless GLIBC_TUNABLES already says how (glibc.malloc.hugetlb),
 // the address space or the data segment has a limit (ulimit -v, -d), or the kernel commits
 // memory strictly (vm.overcommit_memory = 2): a first block extends the heap by that much,
-// untouched, and goes back to its top, where keepFreedMemory keeps it. Renders then fault in 2 MB
-// at a time: a 1024 x 1024 torus of 131072 triangles takes 1.5 s to run instead of 2.1. Whether the
-// advice was taken. Call after keepFreedMemory, before any thread starts.
+// untouched, and goes back to its top, where keepFreedMemory keeps it. Renders then fault
+// in 2 MB at a time: `run` of a 1024 x 1024 torus of 131072 triangles takes 0.92 s instead
+// of 1.36-1.43 s. Whether the advice was taken. Call after keepFreedMemory, before any
+// thread starts.
 bool adviseHugePages(std::size_t bytes = kAdvisedHeapBytes);
 
 }  // namespace shadecheck
