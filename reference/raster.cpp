@@ -137,17 +137,22 @@ class Rasterizer {
     };
     Needs needsOf(const Object& o) const {
         if (trace_) return {};
-        const bool phong = c_.render.lighting && c_.render.shadeModel == ShadeModel::phong;
+        const bool phong = phongLit();
         const bool band = pass_ == Pass::band;
-        const bool textured = o.texture.has_value() || o.normalMap.has_value();
-        return {!phong, band, phong, textured, band || textured};
+        return {!phong, band, phong, textured(o), band || textured(o)};
     }
+
+    // Phong shading lights each pixel (without lighting it interpolates as smooth shading).
+    bool phongLit() const {
+        return c_.render.lighting && c_.render.shadeModel == ShadeModel::phong;
+    }
+    // Whether the object's fragments read a texture or a normal map.
+    static bool textured(const Object& o) { return o.texture || o.normalMap; }
 
     // A fragment whose nominal color is its interpolated vertex color alone: smooth (not
     // flat, not Phong) shading without a texture or normal map (smoothColor).
     bool colorFromVerticesAlone(const SetupTriangle& t) const {
-        const bool phong = c_.render.lighting && c_.render.shadeModel == ShadeModel::phong;
-        return !t.provoking && !phong && !t.object->texture && !t.object->normalMap;
+        return !t.provoking && !phongLit() && !textured(*t.object);
     }
 
     // The fragment's inputs at window barycentrics b, added into f (zero): perspective-correct,
@@ -263,8 +268,7 @@ class Rasterizer {
         for (std::size_t k = 0; k < 3; ++k) reach[k] = edgeTolerance_ * t.edgeLength[k];
         // Flat shading without a texture gives every fragment of the triangle one color and
         // one band (the provoking vertex's, with no slope): each is evaluated once.
-        const bool constant =
-            t.provoking && !object.texture && !object.normalMap && trace_ == nullptr;
+        const bool constant = t.provoking && !textured(object) && trace_ == nullptr;
         const bool smooth = colorFromVerticesAlone(t);
         std::optional<Rgba> flatColor;
         std::optional<FragmentBand> flatBand;
@@ -342,7 +346,7 @@ class Rasterizer {
         bool owns[3];
         for (int k = 0; k < 3; ++k)
             owns[k] = ownsEdge(v[kTriangleEdges[k].first], v[kTriangleEdges[k].second]);
-        const bool constant = t.provoking && !object.texture && !object.normalMap;
+        const bool constant = t.provoking && !textured(object);
         const bool smooth = colorFromVerticesAlone(t);
         std::optional<Rgba> flatColor;
         // A narrow box's rows are tested whole: its few pixels cost less than the row

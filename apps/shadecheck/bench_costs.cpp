@@ -21,8 +21,6 @@ struct Level {
     int n1, n2;
 };
 
-const std::string kReference = "reference";
-
 }  // namespace
 
 BenchStudy referenceModes(const BenchSettings& s) {

@@ -71,7 +71,6 @@ int tessellationSize(bool quick) {
 }
 
 // A driver's row name: "backend" or, where a study names the path apart, the backend.
-const std::string kReference = "reference";
 
 // The study-a error columns of an image against the truth.
 std::vector<std::string> errorColumns(const Image& image, const Image& truth,

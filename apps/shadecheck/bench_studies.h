@@ -16,6 +16,9 @@
 
 namespace shadecheck {
 
+// The reference's name in the studies' tables, beside the backends' names.
+inline constexpr const char* kReference = "reference";
+
 struct BenchSettings {
     bool quick = false;
     int repetitions = 3;               // timed renders per measurement (the median is reported)

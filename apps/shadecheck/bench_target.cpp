@@ -13,7 +13,6 @@ namespace shadecheck {
 namespace {
 
 constexpr const char* kTargetCase = "texture/modulate_lit_torus.toml";
-const std::string kReference = "reference";
 
 }  // namespace
 
