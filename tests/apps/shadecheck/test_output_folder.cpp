@@ -1,8 +1,10 @@
 // compare and merge refuse an output folder that is one of their inputs (issue 14,
 // findings 8 and 9): the same folder however it is spelt, or one inside the other.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <string>
 
 #include "output_folder.h"
 
@@ -14,7 +16,10 @@ namespace fs = std::filesystem;
 class OutputFolder : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / "shadecheck-output-folder";
+        // A folder for this process alone: ctest -j runs this suite's tests at once, each
+        // in a process of its own, and one's cleanup must not meet another's files.
+        dir_ =
+            fs::temp_directory_path() / ("shadecheck-output-folder-" + std::to_string(::getpid()));
         fs::remove_all(dir_);
         fs::create_directories(dir_ / "a" / "sub");
         fs::create_directories(dir_ / "b");
