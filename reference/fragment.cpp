@@ -74,10 +74,11 @@ TexelBand textureBand(const Texture& t, const FragmentInputs& f, const FragmentI
     return band;
 }
 
-// The nominal sample at the fragment; `trace` records its texels and weights.
+// The nominal sample at the fragment; `trace` records its texels and weights. Its scale
+// factor only where it decides the filter or the trace shows it (0, magnified, elsewhere).
 Rgba textureSample(const Texture& t, const FragmentInputs& f, const FragmentInputs& fx,
                    const FragmentInputs& fy, std::optional<TextureTrace>* trace = nullptr) {
-    const double rho = texelsPerPixel(t, f, fx, fy);
+    const double rho = filterDependsOnScale(t) || trace ? texelsPerPixel(t, f, fx, fy) : 0.0;
     Rgba value = sampleTexture(t, f.texcoord.x, f.texcoord.y, rho);
     if (trace) {
         TextureTrace& tr = trace->has_value() ? **trace : trace->emplace();
@@ -288,6 +289,15 @@ Rgba FragmentStage::nominal(const Object& o, bool front, const FragmentInputs& f
                             FragmentTrace* trace) const {
     bool ambiguous = false;
     return evaluate<double>(o, front, f, fx, fy, 0.0, trace, ambiguous);
+}
+
+Rgba FragmentStage::vertexColorNominal(const Object& o, const Rgba& primary, const Rgba& secondary,
+                                       const Vec2d& texcoord) const {
+    Rgba textured = primary;
+    if (const Texture* t = textureOf(o))
+        textured = textureEnvironment(t->envMode, t->format, primary,
+                                      sampleTexture(*t, texcoord.x, texcoord.y, 0.0));
+    return colorSum(textured, secondary);
 }
 
 FragmentBand FragmentStage::band(const Object& o, bool front, const FragmentInputs& f,

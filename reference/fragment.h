@@ -75,10 +75,18 @@ class FragmentStage {
                   const PrecisionProfile& precision);
 
     // `f` at the pixel center, `fx` and `fy` one pixel to the right and up (extrapolated
-    // on the triangle's plane): their differences are the screen derivatives.
-    // `trace`, where given, records each stage (shadecheck explain).
+    // on the triangle's plane): their differences are the screen derivatives. The nominal
+    // value reads fx and fy only for a texture whose filter depends on the scale factor
+    // (filterDependsOnScale) or for its trace. `trace`, where given, records each stage
+    // (shadecheck explain).
     Rgba nominal(const Object& o, bool front, const FragmentInputs& f, const FragmentInputs& fx,
                  const FragmentInputs& fy, FragmentTrace* trace = nullptr) const;
+    // The nominal value of a fragment that is not Phong-lit, from its interpolated vertex
+    // color (`primary`, `secondary`) and texture coordinates alone: for an object whose
+    // texture, if any, does not depend on the scale factor (filterDependsOnScale), so that
+    // the sample needs no derivatives. The same value as nominal() from those inputs.
+    Rgba vertexColorNominal(const Object& o, const Rgba& primary, const Rgba& secondary,
+                            const Vec2d& texcoord) const;
     // positionError: how far (pixels) a vertex may move by snapping and float error.
     FragmentBand band(const Object& o, bool front, const FragmentInputs& f,
                       const FragmentInputs& fx, const FragmentInputs& fy, double positionError,

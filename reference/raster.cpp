@@ -10,6 +10,7 @@
 #include "fragment.h"
 #include "parallel.h"
 #include "raster_setup.h"
+#include "texture.h"
 #include "vertex_stage.h"
 
 namespace shadecheck {
@@ -131,7 +132,8 @@ class Rasterizer {
     // and normal where Phong does; the texture coordinates where the object samples a
     // texture; the inputs one pixel right and up (their values only) for the band's slopes
     // and a texture's level of detail. The nominal value takes only the texture coordinates
-    // from those neighbours (its level of detail), the band also their color and eye space.
+    // from those neighbours, where the level of detail picks the filter; the band also their
+    // color and eye space.
     struct Needs {
         bool shade = true, shadeBands = true, eye = true, texcoord = true, derivatives = true;
     };
@@ -139,7 +141,9 @@ class Rasterizer {
         if (trace_) return {};
         const bool phong = phongLit();
         const bool band = pass_ == Pass::band;
-        return {!phong, band, phong, textured(o), band || textured(o)};
+        const bool scaleMatters = (o.texture && filterDependsOnScale(*o.texture)) ||
+                                  (o.normalMap && filterDependsOnScale(*o.normalMap));
+        return {!phong, band, phong, textured(o), band || scaleMatters};
     }
 
     // Phong shading lights each pixel (without lighting it interpolates as smooth shading).
@@ -149,10 +153,12 @@ class Rasterizer {
     // Whether the object's fragments read a texture or a normal map.
     static bool textured(const Object& o) { return o.texture || o.normalMap; }
 
-    // A fragment whose nominal color is its interpolated vertex color alone: smooth (not
-    // flat, not Phong) shading without a texture or normal map (smoothColor).
+    // A fragment whose nominal color follows from its vertex color and texture coordinates
+    // alone (vertexColor): flat or smooth shading, not Phong, with no texture or one whose
+    // sample needs no derivatives.
     bool colorFromVerticesAlone(const SetupTriangle& t) const {
-        return !t.provoking && !phongLit() && !textured(*t.object);
+        const Object& o = *t.object;
+        return !phongLit() && !(o.texture && filterDependsOnScale(*o.texture));
     }
 
     // The fragment's inputs at window barycentrics b, added into f (zero): perspective-correct,
@@ -269,7 +275,7 @@ class Rasterizer {
         // Flat shading without a texture gives every fragment of the triangle one color and
         // one band (the provoking vertex's, with no slope): each is evaluated once.
         const bool constant = t.provoking && !textured(object) && trace_ == nullptr;
-        const bool smooth = colorFromVerticesAlone(t);
+        const bool fromVertices = colorFromVerticesAlone(t);
         std::optional<Rgba> flatColor;
         std::optional<FragmentBand> flatBand;
         const RowSpans spans(t, reach);
@@ -307,9 +313,10 @@ class Rasterizer {
                 if (pass_ == Pass::nominal) {
                     auto color = [&] {
                         if (flatColor) return *flatColor;
-                        if (smooth) return smoothColor(t, b);
-                        const Neighbourhood n = inputs();
-                        const Rgba c = fragments_.nominal(object, t.front, n.f, n.fx, n.fy);
+                        const Rgba c = fromVertices ? vertexColor(t, b) : [&] {
+                            const Neighbourhood n = inputs();
+                            return fragments_.nominal(object, t.front, n.f, n.fx, n.fy);
+                        }();
                         if (constant) flatColor = c;
                         return c;
                     };
@@ -347,7 +354,7 @@ class Rasterizer {
         for (int k = 0; k < 3; ++k)
             owns[k] = ownsEdge(v[kTriangleEdges[k].first], v[kTriangleEdges[k].second]);
         const bool constant = t.provoking && !textured(object);
-        const bool smooth = colorFromVerticesAlone(t);
+        const bool fromVertices = colorFromVerticesAlone(t);
         std::optional<Rgba> flatColor;
         // A narrow box's rows are tested whole: its few pixels cost less than the row
         // bounds (three divisions a row).
@@ -371,8 +378,8 @@ class Rasterizer {
                 if (c_.render.depthTest && !(depth >= 0.0 && depth <= 1.0)) continue;
                 const std::size_t p = band_.index(x, c_.height - 1 - y);
                 if (!replacesStoredDepth(p, depth)) continue;
-                if (smooth) {
-                    writeNominal(p, smoothColor(t, b));
+                if (fromVertices && !constant) {
+                    writeNominal(p, vertexColor(t, b));
                     continue;
                 }
                 if (!flatColor) {
@@ -389,21 +396,37 @@ class Rasterizer {
         }
     }
 
-    // Smooth shading without a texture: the nominal color is the interpolated vertex color,
-    // summed (3.9). The same arithmetic as interpolate() and the fragment stage, in the same
-    // order, without the inputs this fragment does not read: test_nominal_image holds it to
-    // the fragment stage's value, which the trace evaluates.
-    static Rgba smoothColor(const SetupTriangle& t, const double (&b)[3]) {
+    // The nominal color of a fragment whose vertex color and texture coordinates decide it
+    // (colorFromVerticesAlone): the interpolated or provoking vertex color, textured and
+    // summed by the fragment stage. The same arithmetic as interpolate() in the same order,
+    // without the inputs this fragment does not read: test_nominal_image holds it to the
+    // fragment stage's value, which the trace evaluates from every input. Inlined: called,
+    // the untextured torus of bench study b took 11% longer.
+    [[gnu::always_inline]] Rgba vertexColor(const SetupTriangle& t, const double (&b)[3]) const {
         const auto& v = t.v;
         double w[3] = {b[0] * v[0].invW, b[1] * v[1].invW, b[2] * v[2].invW};
         const double scale = 1.0 / (w[0] + w[1] + w[2]);
         for (double& x : w) x *= scale;
         double sum[kShadeChannels] = {};
-        for (int i = 0; i < 3; ++i) {
-            const Shade& s = t.front ? v[i].attributes->front : v[i].attributes->back;
-            for (int k = 0; k < kShadeChannels; ++k) sum[k] += w[i] * s[k].value;
+        if (t.provoking) {
+            const Shade& s = t.front ? t.provoking->front : t.provoking->back;
+            for (int k = 0; k < kShadeChannels; ++k) sum[k] = s[k].value;
+        } else {
+            for (int i = 0; i < 3; ++i) {
+                const Shade& s = t.front ? v[i].attributes->front : v[i].attributes->back;
+                for (int k = 0; k < kShadeChannels; ++k) sum[k] += w[i] * s[k].value;
+            }
         }
-        return colorSum({sum[0], sum[1], sum[2], sum[3]}, {sum[4], sum[5], sum[6], 1.0});
+        const Rgba primary{sum[0], sum[1], sum[2], sum[3]}, secondary{sum[4], sum[5], sum[6], 1.0};
+        if (!t.object->texture) return colorSum(primary, secondary);
+        const double(&tw)[3] =
+            c_.render.texcoordInterpolation == TexcoordInterpolation::affine ? b : w;
+        Vec2d texcoord{};
+        for (int i = 0; i < 3; ++i) {
+            texcoord.x += tw[i] * v[i].attributes->texcoord.x;
+            texcoord.y += tw[i] * v[i].attributes->texcoord.y;
+        }
+        return fragments_.vertexColorNominal(*t.object, primary, secondary, texcoord);
     }
 
     // The traced pixel's fragment, as this pass saw it.

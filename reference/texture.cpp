@@ -310,6 +310,10 @@ TextureFilter filterAt(const Texture& tex, double rho) {
     return rho > 1.0 ? tex.minFilter : tex.magFilter;
 }
 
+bool filterDependsOnScale(const Texture& tex) {
+    return tex.minFilter != tex.magFilter;
+}
+
 TextureTaps textureTaps(const Texture& tex, double s, double t, double rho) {
     TextureTaps out;
     out.filter = filterAt(tex, rho);

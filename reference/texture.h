@@ -27,6 +27,9 @@ int wrapTexel(TextureWrap wrap, std::int64_t i, int size);
 // NEAREST_MIPMAP_NEAREST or NEAREST_MIPMAP_LINEAR; TextureFilter has no mipmap filters, so
 // here c = 0: magnified when rho <= 1. A rho that is not a number counts as magnified.
 TextureFilter filterAt(const Texture& tex, double rho);
+// Whether the scale factor decides the filter: the min and mag filters differ. Where they
+// are the same, a nominal sample needs no derivatives.
+bool filterDependsOnScale(const Texture& tex);
 
 // The filtered texel at (s, t), exactly by GL 2.1 sections 3.8.8 and 3.8.9 (equations 3.23,
 // 3.24 and 3.26), RGBA in [0, 1], alpha 1 for RGB textures. Coordinates that are not finite

@@ -6,6 +6,9 @@
 // the fragment stage gives for the fragment that wrote the pixel, as the trace evaluates it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <initializer_list>
+
 #include "case_loader.h"
 #include "case_parser.h"
 #include "geometry.h"
@@ -83,34 +86,43 @@ TEST(NominalImage, SmoothAndPhongDoNotDependOnTheProfile) {
     EXPECT_EQ(drawn, 2 * files->size());
 }
 
-// The rasterizer's shortcuts (a flat, untextured triangle evaluated once, a smooth,
-// untextured fragment's color taken straight from its vertices, the nominal image alone
-// interpolating only what it reads) give what the fragment stage gives: at a grid of pixels
-// of every case, flat, Gouraud and Phong shaded, the nominal value is the fragment stage's
-// value for the last fragment that wrote it, as the trace evaluates it from that fragment's
-// every interpolated input (trace.cpp, which takes no shortcut).
-TEST(NominalImage, EachPixelIsTheFragmentStagesValueForItsLastFragment) {
+// How many traced pixels a grid checked, and how many of them took each shortcut.
+struct Checked {
+    std::size_t written = 0;          // pixels some fragment wrote
+    std::size_t smooth = 0;           // ... smooth shaded, untextured
+    std::size_t fromVertexColor = 0;  // ... flat or smooth, textured
+};
+
+// At a grid x grid of pixels of every case (`textured`: of every case with a texture), drawn
+// with each of `models`, the nominal value is the fragment stage's value for the last
+// fragment that wrote it, as the trace evaluates it from that fragment's every interpolated
+// input (trace.cpp, which takes no shortcut).
+Checked checkTracedGrid(int grid, std::initializer_list<ShadeModel> models, bool textured) {
+    Checked out;
     Result<std::vector<CaseFile>> files =
         findCaseFiles(std::string(SHADECHECK_SOURCE_DIR) + "/cases");
-    ASSERT_TRUE(files.ok()) << formatError(files.error());
-    constexpr int kGrid = 3;  // kGrid x kGrid pixels a case and model
-    std::size_t written = 0, smooth = 0;
+    EXPECT_TRUE(files.ok()) << formatError(files.error());
+    if (!files.ok()) return out;
     for (const CaseFile& f : *files) {
         Result<Case> c = loadCase(f.path, f.id);
-        ASSERT_TRUE(c.ok()) << formatError(c.error());
+        EXPECT_TRUE(c.ok()) << formatError(c.error());
+        if (!c.ok()) continue;
         if (!c->perturbations.empty()) continue;  // the trace draws the perturbed reference
+        auto hasTexture = [](const Object& o) { return o.texture.has_value(); };
+        if (textured && std::none_of(c->objects.begin(), c->objects.end(), hasTexture)) continue;
         const SceneGeometry g = buildGeometry(*c);
-        for (ShadeModel model : {ShadeModel::flat, ShadeModel::smooth, ShadeModel::phong}) {
+        for (ShadeModel model : models) {
             Case v = *c;
             v.render.shadeModel = model;
             const Image alone = renderNominal(v, g, PrecisionProfile{});
             const BandImage full = renderReference(v, g, PrecisionProfile{});
-            for (int j = 0; j < kGrid; ++j)
-                for (int i = 0; i < kGrid; ++i) {
-                    const int x = (2 * i + 1) * v.width / (2 * kGrid);
-                    const int y = (2 * j + 1) * v.height / (2 * kGrid);
+            for (int j = 0; j < grid; ++j)
+                for (int i = 0; i < grid; ++i) {
+                    const int x = (2 * i + 1) * v.width / (2 * grid);
+                    const int y = (2 * j + 1) * v.height / (2 * grid);
                     Result<PixelTrace> t = tracePixel(v, g, PrecisionProfile{}, x, y);
-                    ASSERT_TRUE(t.ok()) << f.id;
+                    EXPECT_TRUE(t.ok()) << f.id;
+                    if (!t.ok()) continue;
                     const FragmentExplanation* last = nullptr;
                     for (const FragmentExplanation& e : t->fragments)
                         if (e.raster.nominal) last = &e;
@@ -123,14 +135,33 @@ TEST(NominalImage, EachPixelIsTheFragmentStagesValueForItsLastFragment) {
                         EXPECT_EQ(alone.pixel(x, y)[ch], toUnorm8(static_cast<float>(value)))
                             << f.id << " " << x << "," << y;
                     }
-                    ++written;
-                    smooth += model == ShadeModel::smooth && !v.objects.empty() &&
-                              !v.objects[last->raster.objectIndex].texture;
+                    ++out.written;
+                    const bool texture = v.objects[last->raster.objectIndex].texture.has_value();
+                    out.smooth += model == ShadeModel::smooth && !texture;
+                    out.fromVertexColor += model != ShadeModel::phong && texture;
                 }
         }
     }
-    EXPECT_GT(written, 1800u);  // 1926 of the 9 pixels x 3 models of each case
-    EXPECT_GT(smooth, 400u);    // 444: the smooth, untextured shortcut is among them
+    return out;
+}
+
+// The rasterizer's shortcuts (a flat, untextured triangle evaluated once, a fragment's color
+// taken straight from its vertex color and texture coordinates, the nominal image alone
+// interpolating only what it reads) give what the fragment stage gives, flat, Gouraud and
+// Phong shaded.
+TEST(NominalImage, EachPixelIsTheFragmentStagesValueForItsLastFragment) {
+    const Checked c =
+        checkTracedGrid(3, {ShadeModel::flat, ShadeModel::smooth, ShadeModel::phong}, false);
+    EXPECT_GT(c.written, 1800u);  // 1926 of the 9 pixels x 3 models of each case
+    EXPECT_GT(c.smooth, 400u);    // 444: the smooth, untextured shortcut is among them
+}
+
+// The same at a finer grid of the textured cases, flat and Gouraud shaded, where the color
+// comes from the vertex color and the texture coordinates alone: a 3 x 3 grid can miss the
+// texel a wrong coordinate takes (screen-linear ones, for one).
+TEST(NominalImage, EachTexturedPixelIsTheFragmentStagesValueForItsLastFragment) {
+    const Checked c = checkTracedGrid(6, {ShadeModel::flat, ShadeModel::smooth}, true);
+    EXPECT_GT(c.fromVertexColor, 1500u);  // 1544
 }
 
 }  // namespace

@@ -226,6 +226,19 @@ TEST(SampleTexture, ScaleFactorChoosesTheFilter) {
     EXPECT_TRUE(near(sampleTexture(tex, 0.5, 0.25, 0.25), blend(0.5, 0.0)));
 }
 
+// A sample needs its scale factor exactly where some scale magnifies and another minifies
+// with different filters.
+TEST(SampleTexture, DependsOnScaleExactlyWhereTheFiltersDiffer) {
+    for (TextureFilter min : {TextureFilter::nearest, TextureFilter::linear})
+        for (TextureFilter mag : {TextureFilter::nearest, TextureFilter::linear}) {
+            Texture tex = twoByTwo(mag, TextureWrap::repeat);
+            tex.minFilter = min;
+            const bool differs = filterAt(tex, 0.5) != filterAt(tex, 2.0);
+            EXPECT_EQ(filterDependsOnScale(tex), differs);
+            EXPECT_EQ(differs, min != mag);
+        }
+}
+
 // --- The band.
 
 TEST(SampleTextureBand, ContainsTheNominalValue) {
