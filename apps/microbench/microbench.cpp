@@ -271,10 +271,24 @@ std::string lectureTorus(int size) {
            "shininess = 20\n";
 }
 
+// The target torus (bench study f's case, cases/texture/modulate_lit_torus.toml):
+// 256 x 256 segments, Gouraud-lit and textured by a checker with MODULATE, at Arg x Arg.
+std::string targetTorus(int size) {
+    return "summary = \"microbench: the target torus\"\n[image]\nwidth = " + std::to_string(size) +
+           "\nheight = " + std::to_string(size) +
+           "\n[camera]\nprojection = \"perspective\"\nfovy = 40\nnear = 1\nfar = 20\n"
+           "eye = [0, 3, 4]\ncenter = [0, 0, 0]\n[render]\nlighting = true\n"
+           "depth_test = true\n[[lights]]\nspace = \"world\"\nposition = [2, 3, 2, 1]\n"
+           "[[objects]]\nshape = \"torus\"\nR1 = 1\nR2 = 0.4\nN1 = 256\nN2 = 256\n"
+           "[objects.texture]\nsource = \"checker\"\nwidth = 64\nheight = 16\n"
+           "squares = [16, 4]\ncolor0 = [1, 0.9019607843137255, 0.6, 1]\n"
+           "color1 = [0.30196078431372547, 0.4, 0.9019607843137255, 1]\n";
+}
+
 template <bool Band>
-void torusImage(benchmark::State& state) {
+void referenceImage(benchmark::State& state, std::string (*scene)(int)) {
     const int size = static_cast<int>(state.range(0));
-    const Case c = caseOf(lectureTorus(size));
+    const Case c = caseOf(scene(size));
     const SceneGeometry g = buildGeometry(c);
     const PrecisionProfile profile;
     for (auto _ : state) {
@@ -287,13 +301,21 @@ void torusImage(benchmark::State& state) {
     state.SetLabel(std::string("per pixel, ") + (Band ? "nominal + band" : "nominal"));
 }
 void torusNominal(benchmark::State& s) {
-    torusImage<false>(s);
+    referenceImage<false>(s, lectureTorus);
 }
 void torusBand(benchmark::State& s) {
-    torusImage<true>(s);
+    referenceImage<true>(s, lectureTorus);
+}
+void targetTorusNominal(benchmark::State& s) {
+    referenceImage<false>(s, targetTorus);
+}
+void targetTorusBand(benchmark::State& s) {
+    referenceImage<true>(s, targetTorus);
 }
 BENCHMARK(torusNominal)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(torusBand)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(targetTorusNominal)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(targetTorusBand)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The judge of a 256 x 256 image against its band (band and strict modes).
 void judgeImage(benchmark::State& state) {

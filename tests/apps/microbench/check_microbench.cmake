@@ -6,7 +6,10 @@ set(expected
     phongFragmentNominal phongFragmentBand
     bilinearSample bilinearSampleBand
     triangleSetup/128 triangleSetup/1
-    judgeImage/0 judgeImage/1)
+    judgeImage/0 judgeImage/1
+    torusNominal/256/real_time torusNominal/1024/real_time
+    torusBand/256/real_time torusBand/1024/real_time
+    targetTorusNominal/1024/real_time targetTorusBand/1024/real_time)
 execute_process(COMMAND "${MICROBENCH}" --benchmark_min_time=0.001 --benchmark_format=console
                 RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE errors)
 if(NOT rc EQUAL 0)
