@@ -25,14 +25,6 @@ CameraMatrices cameraMatrices(const Camera& camera, int width, int height) {
     return out;
 }
 
-Vec4d windowFromClip(const Vec4d& clip, int width, int height) {
-    // Perspective division, then the viewport (0, 0, width, height) and depth range [0, 1]
-    // (GL 2.1 section 2.11.1).
-    double invW = 1.0 / clip.w;
-    double xd = clip.x * invW, yd = clip.y * invW, zd = clip.z * invW;
-    return {(xd + 1.0) * 0.5 * width, (yd + 1.0) * 0.5 * height, (zd + 1.0) * 0.5, invW};
-}
-
 EyeLight eyeLight(const Light& light, const glm::dmat4& eyeFromWorld) {
     glm::dmat4 eyeFromSet = light.space == LightSpace::world ? eyeFromWorld : glm::dmat4(1.0);
     // GL 2.1 section 2.14.2: the position by the modelview, the spot direction by its
