@@ -59,13 +59,15 @@ class Setup {
             }
             if (n < 3) return;
         }
-        std::array<Vec4d, 8> win{};
-        for (std::size_t i = 0; i < n; ++i)
-            win[i] = windowFromClip(poly[i]->clip, c_.width, c_.height);
+        std::array<WindowVertex, 8> win;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec4d w = windowFromClip(poly[i]->clip, c_.width, c_.height);
+            win[i] = {w.x, w.y, w.z, w.w, poly[i]};
+        }
         double area = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
-            const Vec4d& a = win[i];
-            const Vec4d& b = win[(i + 1) % n];
+            const WindowVertex& a = win[i];
+            const WindowVertex& b = win[(i + 1) % n];
             area += a.x * b.y - b.x * a.y;
         }
         // The facing, from the clipped polygon's signed area (2.6.1): counter-clockwise is
@@ -73,12 +75,9 @@ class Setup {
         const bool counterClockwise = area > 0.0, clockwise = area < 0.0;
         const bool front = (c_.render.frontFace == FrontFace::ccw ? counterClockwise : clockwise) ||
                            !c_.lightModel.twoSide;
-        auto wv = [&](std::size_t k) {
-            return WindowVertex{win[k].x, win[k].y, win[k].z, win[k].w, poly[k]};
-        };
         for (std::size_t i = 1; i + 1 < n; ++i) {
             SetupTriangle t;
-            t.v = {wv(0), wv(i), wv(i + 1)};
+            t.v = {win[0], win[i], win[i + 1]};
             t.front = front;
             t.object = p.object;
             t.sequence = sequence;
