@@ -13,10 +13,11 @@ struct SurfacePoint {
     Vec2d texcoord;
 };
 
-// Appends triangles in object space, transforming them into world space.
+// Appends triangles in object space, transforming them into world space, and each vertex's
+// first copy (SceneGeometry::firstCopy).
 class MeshWriter {
   public:
-    MeshWriter(const Object& object, std::vector<Vertex>& out)
+    MeshWriter(const Object& object, SceneGeometry& out)
         : worldFromObject_(object.transform.worldFromObject()),
           normalFromObject_(normalMatrix(worldFromObject_)),
           color_(object.color),
@@ -24,18 +25,47 @@ class MeshWriter {
           texcoordOffset_(object.texcoordOffset),
           out_(out) {}
 
-    // One triangle a, b, c in this order (GL's provoking vertex is c). Degenerate
+    // Surface points that triangles share, each one's vertex made once.
+    class Points {
+      public:
+        Points(const MeshWriter& mesh, std::size_t count) : mesh_(mesh) {
+            at_.reserve(count);
+            vertices_.reserve(count);
+            emittedAt_.reserve(count);
+        }
+        void add(const SurfacePoint& p) {
+            at_.push_back(p);
+            vertices_.push_back(mesh_.vertex(p));
+            emittedAt_.push_back(kNone);
+        }
+        const SurfacePoint& operator[](std::size_t k) const { return at_[k]; }
+
+      private:
+        friend class MeshWriter;
+        static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+        const MeshWriter& mesh_;
+        std::vector<SurfacePoint> at_;
+        std::vector<Vertex> vertices_;
+        std::vector<std::uint32_t> emittedAt_;  // where each one's first copy went
+    };
+
+    // The triangle of points a, b, c in this order (GL's provoking vertex is c). Degenerate
     // triangles, as at a sphere's poles, are dropped.
-    void triangle(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c) {
-        triangle(a, b, c, vertex(a), vertex(b), vertex(c));
+    void triangle(Points& points, std::size_t a, std::size_t b, std::size_t c) {
+        if (length(cross(points[b].position - points[a].position,
+                         points[c].position - points[a].position)) == 0.0)
+            return;
+        for (std::size_t k : {a, b, c}) {
+            std::uint32_t& first = points.emittedAt_[k];
+            if (first == Points::kNone) first = static_cast<std::uint32_t>(out_.vertices.size());
+            out_.firstCopy.push_back(first);
+            out_.vertices.push_back(points.vertices_[k]);
+        }
     }
-    // The same with the three points' vertices already made by vertex().
-    void triangle(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c,
-                  const Vertex& va, const Vertex& vb, const Vertex& vc) {
-        if (length(cross(b.position - a.position, c.position - a.position)) == 0.0) return;
-        out_.insert(out_.end(), {va, vb, vc});
+    void reserve(std::size_t triangles) {
+        out_.vertices.reserve(out_.vertices.size() + 3 * triangles);
+        out_.firstCopy.reserve(out_.vertices.capacity());
     }
-    void reserve(std::size_t triangles) { out_.reserve(out_.size() + 3 * triangles); }
 
     // A point's vertex in world space, as the float inputs GL takes.
     Vertex vertex(const SurfacePoint& p) const {
@@ -49,12 +79,13 @@ class MeshWriter {
                       {f(color_.x), f(color_.y), f(color_.z), f(color_.w)}};
     }
 
+  private:
     glm::dmat4 worldFromObject_;
     glm::dmat3 normalFromObject_;
     Vec4d color_;
     Vec2d texcoordScale_;
     Vec2d texcoordOffset_;
-    std::vector<Vertex>& out_;
+    SceneGeometry& out_;
 };
 
 // A parametric surface sampled on a (nu + 1) x (nv + 1) grid, two triangles per cell split
@@ -64,15 +95,9 @@ template <class Surface>
 void grid(MeshWriter& mesh, int nu, int nv, Surface surface) {
     // Each grid point and its vertex once: a point is in up to six triangles.
     const std::size_t row = static_cast<std::size_t>(nv) + 1;
-    std::vector<SurfacePoint> points;
-    std::vector<Vertex> vertices;
-    points.reserve((static_cast<std::size_t>(nu) + 1) * row);
-    vertices.reserve(points.capacity());
+    MeshWriter::Points points(mesh, (static_cast<std::size_t>(nu) + 1) * row);
     for (int i = 0; i <= nu; ++i)
-        for (int j = 0; j <= nv; ++j) {
-            points.push_back(surface(i, j));
-            vertices.push_back(mesh.vertex(points.back()));
-        }
+        for (int j = 0; j <= nv; ++j) points.add(surface(i, j));
     auto index = [&](int i, int j) {
         return static_cast<std::size_t>(i) * row + static_cast<std::size_t>(j);
     };
@@ -84,8 +109,7 @@ void grid(MeshWriter& mesh, int nu, int nv, Surface surface) {
             const SurfacePoint &p00 = points[k00], &p10 = points[k10], &p11 = points[k11],
                                &p01 = points[k01];
             auto triangle = [&](std::size_t a, std::size_t b, std::size_t c) {
-                mesh.triangle(points[a], points[b], points[c], vertices[a], vertices[b],
-                              vertices[c]);
+                mesh.triangle(points, a, b, c);
             };
             // The cell's orientation from its diagonals: robust where an edge collapses, as
             // at a sphere's pole.
@@ -137,14 +161,19 @@ void emit(const PlaneGrid& p, MeshWriter& mesh) {
 void emit(const Quad& q, MeshWriter& mesh) {
     double hx = 0.5 * q.size.x, hy = 0.5 * q.size.y;
     Vec3d n{0.0, 0.0, 1.0};
-    SurfacePoint bl{{-hx, -hy, 0.0}, n, {0.0, 0.0}}, br{{hx, -hy, 0.0}, n, {1.0, 0.0}},
-        tr{{hx, hy, 0.0}, n, {1.0, 1.0}}, tl{{-hx, hy, 0.0}, n, {0.0, 1.0}};
+    MeshWriter::Points corners(mesh, 4);
+    constexpr std::size_t bl = 0, br = 1, tr = 2, tl = 3;
+    corners.add({{-hx, -hy, 0.0}, n, {0.0, 0.0}});
+    corners.add({{hx, -hy, 0.0}, n, {1.0, 0.0}});
+    corners.add({{hx, hy, 0.0}, n, {1.0, 1.0}});
+    corners.add({{-hx, hy, 0.0}, n, {0.0, 1.0}});
+    mesh.reserve(2);
     if (q.diagonal == Diagonal::bottomLeftToTopRight) {
-        mesh.triangle(bl, br, tr);
-        mesh.triangle(bl, tr, tl);
+        mesh.triangle(corners, bl, br, tr);
+        mesh.triangle(corners, bl, tr, tl);
     } else {
-        mesh.triangle(bl, br, tl);
-        mesh.triangle(br, tr, tl);
+        mesh.triangle(corners, bl, br, tl);
+        mesh.triangle(corners, br, tr, tl);
     }
 }
 
@@ -164,7 +193,7 @@ SceneGeometry buildGeometry(const Case& c) {
     for (std::size_t k = 0; k < c.objects.size(); ++k) {
         const Object& object = c.objects[k];
         std::size_t first = g.vertices.size();
-        MeshWriter mesh(object, g.vertices);
+        MeshWriter mesh(object, g);
         std::visit([&](const auto& shape) { emit(shape, mesh); }, object.shape);
         g.draws.push_back({first, g.vertices.size() - first, k});
     }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct Draw {
 struct SceneGeometry {
     std::vector<Vertex> vertices;
     std::vector<Draw> draws;
+    // Per vertex, where buildGeometry made them: the first vertex of its draw made from the
+    // same surface point (itself for that one), a copy of its bytes. Empty for geometry made
+    // otherwise, whose equal vertices the vertex stage finds itself.
+    std::vector<std::uint32_t> firstCopy;
 };
 
 // The lecture's torus surface, section 4 (object space, double precision).

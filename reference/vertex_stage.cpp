@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <utility>
 
 #include "parallel.h"
@@ -146,15 +147,19 @@ VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
     const bool perVertexLighting = c.render.lighting && c.render.shadeModel != ShadeModel::phong;
     const LightingOptions options = LightingOptions::of(c.render);
 
-    // Each distinct vertex once, with the object it belongs to.
+    // Each distinct vertex once, with the object it belongs to: the geometry's own copies
+    // where it names them, else those of equal bytes.
     const std::vector<Vertex>& all = geometry.vertices;
     out.vertexOf.resize(all.size());
     std::vector<std::size_t> firstOf;           // per distinct vertex: its geometry vertex
     std::vector<std::size_t> objectOfDistinct;  // and its object
-    DistinctVertices distinct(all.size());
+    const bool named = geometry.firstCopy.size() == all.size();
+    std::optional<DistinctVertices> distinct;
+    if (!named) distinct.emplace(all.size());
     for (const Draw& d : geometry.draws)
         for (std::size_t i = d.firstVertex; i < d.firstVertex + d.vertexCount; ++i) {
-            const std::size_t first = distinct.first(all, i, d.objectIndex);
+            const std::size_t first =
+                named ? geometry.firstCopy[i] : distinct->first(all, i, d.objectIndex);
             if (first == i) {
                 out.vertexOf[i] = static_cast<std::uint32_t>(firstOf.size());
                 firstOf.push_back(i);

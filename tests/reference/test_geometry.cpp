@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <set>
 #include <tuple>
@@ -76,6 +77,35 @@ TEST(Torus, MeshIsTheLecturesGridTwoTrianglesPerCell) {
     // Every cell (i, j), i < N1, j < N2, contributes its corners: all (N1 + 1) x (N2 + 1)
     // grid points appear.
     EXPECT_EQ(seen.size(), static_cast<std::size_t>((t.N1 + 1) * (t.N2 + 1)));
+}
+
+// Each vertex's first copy (SceneGeometry::firstCopy) is an earlier or the same vertex of
+// its draw with the same bytes, and a first copy is its own: for every shape.
+TEST(Geometry, EachVertexNamesAnEarlierCopyOfItsBytesInItsDraw) {
+    Case c;
+    for (Shape shape : {Shape{Torus{1.0, 0.4, 12, 8}}, Shape{Sphere{1.0, 8, 6}},
+                        Shape{PlaneGrid{{2.0, 1.0}, 3, 2}}, Shape{Quad{}}}) {
+        Object o;
+        o.shape = shape;
+        c.objects.push_back(o);
+        c.objects.push_back(o);  // a second object in the same place: its own copies
+    }
+    const SceneGeometry g = buildGeometry(c);
+    ASSERT_EQ(g.firstCopy.size(), g.vertices.size());
+    std::size_t copies = 0;
+    for (const Draw& d : g.draws)
+        for (std::size_t i = d.firstVertex; i < d.firstVertex + d.vertexCount; ++i) {
+            const std::size_t first = g.firstCopy[i];
+            ASSERT_GE(first, d.firstVertex) << i;
+            ASSERT_LE(first, i) << i;
+            EXPECT_EQ(g.firstCopy[first], first) << i;
+            EXPECT_EQ(std::memcmp(&g.vertices[first], &g.vertices[i], sizeof(Vertex)), 0) << i;
+            copies += first != i;
+        }
+    // Each object's grid points, twice (each object has its own): the torus's 13 x 9, the
+    // sphere's 9 x 7 but one point at each pole that only collapsed (dropped) triangles
+    // have, the plane's 4 x 3, the quad's 4 corners.
+    EXPECT_EQ(g.vertices.size() - copies, 2u * (13 * 9 + (9 * 7 - 2) + 4 * 3 + 4));
 }
 
 TEST(Geometry, TrianglesFaceOutwardCounterClockwise) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <glm/glm.hpp>
 
 #include "geometry.h"
@@ -76,6 +78,33 @@ TEST(VertexStage, ATorusGridPointIsLitOnceForTheTrianglesThatShareIt) {
         ASSERT_NEAR(got.x, clip.x, 1e-12) << i;
         ASSERT_NEAR(got.y, clip.y, 1e-12) << i;
         ASSERT_NEAR(got.w, clip.w, 1e-12) << i;
+    }
+}
+
+// The geometry's own copies (firstCopy) and the vertex stage's search for equal bytes give
+// every geometry vertex the same transformed and lit values.
+TEST(VertexStage, TheGeometrysCopiesAreTheVerticesOfEqualBytes) {
+    Case c = litTorus(12, 8);
+    Object sphere;
+    sphere.shape = Sphere{0.5, 8, 6};
+    c.objects.push_back(sphere);
+    const SceneGeometry named = buildGeometry(c);
+    ASSERT_EQ(named.firstCopy.size(), named.vertices.size());
+    SceneGeometry searched = named;
+    searched.firstCopy.clear();
+    const VertexStage a = runVertexStage(c, named, PrecisionProfile{});
+    const VertexStage b = runVertexStage(c, searched, PrecisionProfile{});
+    EXPECT_EQ(a.vertices.size(), 13u * 9 + (9u * 7 - 2));  // the sphere: not 2 pole points
+    for (std::size_t i = 0; i < named.vertices.size(); ++i) {
+        const ClipVertex &x = a.at(i), &y = b.at(i);
+        EXPECT_EQ(std::memcmp(&x.clip, &y.clip, sizeof x.clip), 0) << i;
+        EXPECT_EQ(std::memcmp(&x.pEye, &y.pEye, sizeof x.pEye), 0) << i;
+        EXPECT_EQ(std::memcmp(&x.nEye, &y.nEye, sizeof x.nEye), 0) << i;
+        for (int k = 0; k < kShadeChannels; ++k) {
+            EXPECT_EQ(x.front[k].value, y.front[k].value) << i;
+            EXPECT_EQ(x.front[k].band.lo, y.front[k].band.lo) << i;
+            EXPECT_EQ(x.front[k].band.hi, y.front[k].band.hi) << i;
+        }
     }
 }
 
