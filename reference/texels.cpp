@@ -105,29 +105,10 @@ TexelImage generateTexels(const Texture& tex) {
     return image;
 }
 
-namespace {
-
-// k / 255 for every 8-bit value, as the division gives it (IEEE division is correctly
-// rounded, at compile time as at run time): a texel is read four times per bilinear tap.
-constexpr std::array<double, 256> kUnormValues = [] {
-    std::array<double, 256> v{};
-    for (int k = 0; k < 256; ++k) v[static_cast<std::size_t>(k)] = k / 255.0;
-    return v;
-}();
-
-}  // namespace
-
 Rgba texelAt(const TexelImage& image, int i, int j) {
     if (!isUsable(image) || i < 0 || j < 0 || i >= image.width || j >= image.height)
         return {0.0, 0.0, 0.0, 1.0};
-    const std::size_t at = (static_cast<std::size_t>(j) * static_cast<std::size_t>(image.width) +
-                            static_cast<std::size_t>(i)) *
-                           static_cast<std::size_t>(image.channels());
-    // Whole, not channel by channel: a value stored in parts and read whole waits for the
-    // parts (store forwarding), which was half of a bilinear sample's time.
-    const std::uint8_t* t = &image.texels[at];
-    const double alpha = image.channels() == 4 ? kUnormValues[t[3]] : 1.0;
-    return {kUnormValues[t[0]], kUnormValues[t[1]], kUnormValues[t[2]], alpha};
+    return texelWithin(image, i, j);
 }
 
 // --- Client memory for glTexImage2D.

@@ -32,6 +32,27 @@ TexelImage generateTexels(const Texture& tex);
 // match its size: (0, 0, 0, 1).
 Rgba texelAt(const TexelImage& image, int i, int j);
 
+// k / 255 for every 8-bit value, as the division gives it (IEEE division is correctly
+// rounded, at compile time as at run time): a texel is read four times per bilinear tap.
+inline constexpr std::array<double, 256> kUnormValues = [] {
+    std::array<double, 256> v{};
+    for (int k = 0; k < 256; ++k) v[static_cast<std::size_t>(k)] = k / 255.0;
+    return v;
+}();
+
+// texelAt for an image known to be usable (isUsable) and (i, j) known to lie in it, as the
+// filters' wrapped indices do: without the checks, inline.
+inline Rgba texelWithin(const TexelImage& image, int i, int j) {
+    const std::size_t at = (static_cast<std::size_t>(j) * static_cast<std::size_t>(image.width) +
+                            static_cast<std::size_t>(i)) *
+                           static_cast<std::size_t>(image.channels());
+    // Whole, not channel by channel: a value stored in parts and read whole waits for the
+    // parts (store forwarding), which was half of a bilinear sample's time.
+    const std::uint8_t* t = &image.texels[at];
+    const double alpha = image.channels() == 4 ? kUnormValues[t[3]] : 1.0;
+    return {kUnormValues[t[0]], kUnormValues[t[1]], kUnormValues[t[2]], alpha};
+}
+
 // Whether the image has a size of at least 1x1 and exactly the texels that size takes.
 bool isUsable(const TexelImage& image);
 

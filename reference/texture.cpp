@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <tuple>
+#include <utility>
 
 namespace shadecheck {
 namespace {
@@ -51,34 +53,43 @@ std::int64_t floorToInt(double x) {
     return static_cast<std::int64_t>(std::floor(x));
 }
 
-// The texels one filter takes at unnormalized (u, v), and their weights (GL 2.1 section
-// 3.8.8).
-void takeTexels(const Texture& tex, TextureTaps& out) {
-    const TexelImage& image = tex.image;
-    const int w = image.width, h = image.height;
-    auto tap = [&](int i, int j, double weight) {
-        out.slots[out.count++] = {i, j, weight, texelAt(image, i, j)};
-    };
+// LINEAR's fractions: alpha = frac(u - 1/2), beta = frac(v - 1/2).
+struct LinearFractions {
+    double alpha = 0.0, beta = 0.0;
+};
+
+// Calls tap(i, j, weight) for each texel `filter` takes at unnormalized (u, v) of a usable
+// image, in the order of equation 3.26's terms (GL 2.1 section 3.8.8); LINEAR's fractions.
+template <class Tap>
+LinearFractions forEachTap(const Texture& tex, TextureFilter filter, double u, double v,
+                           const Tap& tap) {
+    const int w = tex.image.width, h = tex.image.height;
     // Step 1, NEAREST (equations 3.23, 3.24): i = floor(u), j = floor(v), wrapped.
-    if (out.filter == TextureFilter::nearest) {
-        tap(wrapTexel(tex.wrapS, floorToInt(out.u), w), wrapTexel(tex.wrapT, floorToInt(out.v), h),
-            1.0);
-        return;
+    if (filter == TextureFilter::nearest) {
+        tap(wrapTexel(tex.wrapS, floorToInt(u), w), wrapTexel(tex.wrapT, floorToInt(v), h), 1.0);
+        return {};
     }
     // Step 2, LINEAR: i0 = floor(u - 1/2), i1 = i0 + 1, alpha = frac(u - 1/2), the same in v
     // with beta, and the four texels weighted by equation 3.26.
-    const double x = out.u - 0.5, y = out.v - 0.5;
+    const double x = u - 0.5, y = v - 0.5;
     const double fx = std::floor(x), fy = std::floor(y);
     const auto i0 = static_cast<std::int64_t>(fx), j0 = static_cast<std::int64_t>(fy);
     const int ia = wrapTexel(tex.wrapS, i0, w), ib = wrapTexel(tex.wrapS, i0 + 1, w);
     const int ja = wrapTexel(tex.wrapT, j0, h), jb = wrapTexel(tex.wrapT, j0 + 1, h);
     const double alpha = x - fx, beta = y - fy;
-    out.alpha = alpha;
-    out.beta = beta;
     tap(ia, ja, (1.0 - alpha) * (1.0 - beta));
     tap(ib, ja, alpha * (1.0 - beta));
     tap(ia, jb, (1.0 - alpha) * beta);
     tap(ib, jb, alpha * beta);
+    return {alpha, beta};
+}
+
+// The coordinates sampled: (0, 0) for those that are not finite, unnormalized (3.8.8).
+std::pair<double, double> unnormalizedCoordinates(const Texture& tex, double s, double t) {
+    if (!std::isfinite(s)) s = 0.0;
+    if (!std::isfinite(t)) t = 0.0;
+    return {unnormalized(tex.wrapS, s, tex.image.width),
+            unnormalized(tex.wrapT, t, tex.image.height)};
 }
 
 // --- The band.
@@ -221,7 +232,8 @@ void addCoveredTexels(const Texture& tex, const AxisTexels& runS, const AxisTexe
                       Hull& hull) {
     const TexelImage& image = tex.image;
     forEachTexel(runT, tex.wrapT, image.height, [&](int j) {
-        forEachTexel(runS, tex.wrapS, image.width, [&](int i) { hull.add(texelAt(image, i, j)); });
+        forEachTexel(runS, tex.wrapS, image.width,
+                     [&](int i) { hull.add(texelWithin(image, i, j)); });
     });
 }
 
@@ -255,8 +267,8 @@ Hull filterBand(const Texture& tex, TextureFilter filter, const AxisRange& range
             const Cell& ct = axisT.cells[static_cast<std::size_t>(b)];
             const int ja = wrapTexel(tex.wrapT, ct.cell, image.height);
             const int jb = wrapTexel(tex.wrapT, ct.cell + 1, image.height);
-            const Rgba t00 = texelAt(image, ia, ja), t10 = texelAt(image, ib, ja);
-            const Rgba t01 = texelAt(image, ia, jb), t11 = texelAt(image, ib, jb);
+            const Rgba t00 = texelWithin(image, ia, ja), t10 = texelWithin(image, ib, ja);
+            const Rgba t01 = texelWithin(image, ia, jb), t11 = texelWithin(image, ib, jb);
             for (double alpha : {cs.alphaLo, cs.alphaHi})
                 for (double beta : {ct.alphaLo, ct.alphaHi})
                     hull.add(bilinear(t00, t10, t01, t11, alpha, beta));
@@ -318,24 +330,28 @@ TextureTaps textureTaps(const Texture& tex, double s, double t, double rho) {
     TextureTaps out;
     out.filter = filterAt(tex, rho);
     if (!isUsable(tex.image)) return out;
-    if (!std::isfinite(s)) s = 0.0;
-    if (!std::isfinite(t)) t = 0.0;
-    out.u = unnormalized(tex.wrapS, s, tex.image.width);
-    out.v = unnormalized(tex.wrapT, t, tex.image.height);
-    takeTexels(tex, out);
+    std::tie(out.u, out.v) = unnormalizedCoordinates(tex, s, t);
+    const LinearFractions f =
+        forEachTap(tex, out.filter, out.u, out.v, [&](int i, int j, double w) {
+            out.slots[out.count++] = {i, j, w, texelWithin(tex.image, i, j)};
+        });
+    out.alpha = f.alpha;
+    out.beta = f.beta;
     return out;
 }
 
 Rgba sampleTexture(const Texture& tex, double s, double t, double rho) {
-    const TextureTaps sample = textureTaps(tex, s, t, rho);
-    const std::span<const TexelTap> taps = sample.taps();
-    if (taps.empty()) return {0.0, 0.0, 0.0, 1.0};
-    // The weighted sum in the taps' order (equation 3.26's).
+    if (!isUsable(tex.image)) return {0.0, 0.0, 0.0, 1.0};
+    const auto [u, v] = unnormalizedCoordinates(tex, s, t);
+    // The weighted sum in the taps' order (equation 3.26's), as the taps come: textureTaps'
+    // texels and weights, without keeping them.
     Rgba out{};
-    for (int ch = 0; ch < 4; ++ch) {
-        out[ch] = taps[0].weight * taps[0].texel[ch];
-        for (std::size_t k = 1; k < taps.size(); ++k) out[ch] += taps[k].weight * taps[k].texel[ch];
-    }
+    bool first = true;
+    forEachTap(tex, filterAt(tex, rho), u, v, [&](int i, int j, double w) {
+        const Rgba texel = texelWithin(tex.image, i, j);
+        for (int ch = 0; ch < 4; ++ch) out[ch] = first ? w * texel[ch] : out[ch] + w * texel[ch];
+        first = false;
+    });
     return out;
 }
 
