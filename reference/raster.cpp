@@ -598,7 +598,7 @@ BandImage drawPasses(const Case& c, const SceneGeometry& geometry, const VertexS
     const int height = setup.stripHeight;
     auto drawStrip = [&](std::size_t s, Rows rows, Pass pass) {
         if (pass == Pass::nominal) raster.clear(rows);
-        for (std::uint32_t t : setup.strips[s]) raster.rasterize(setup.triangles[t], rows);
+        for (const SetupTriangle* t : setup.strips[s]) raster.rasterize(*t, rows);
     };
     for (Pass pass : {Pass::nominal, Pass::band}) {
         if (pass == Pass::band && bands == Bands::off) break;

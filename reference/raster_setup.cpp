@@ -137,7 +137,7 @@ class Setup {
 // its key as (triangle, edge), so it holds no copy of the key.
 class EdgeTable {
   public:
-    explicit EdgeTable(const std::vector<SetupTriangle>& triangles) : triangles_(triangles) {
+    explicit EdgeTable(const std::vector<SetupTriangle*>& triangles) : triangles_(triangles) {
         std::size_t capacity = 16;
         while (capacity < 2 * 3 * triangles.size()) capacity *= 2;
         slots_.resize(capacity);
@@ -166,8 +166,8 @@ class EdgeTable {
         EdgeUse use;
     };
     std::pair<const WindowVertex&, const WindowVertex&> ends(std::size_t t, int e) const {
-        return {triangles_[t].v[kTriangleEdges[e].first],
-                triangles_[t].v[kTriangleEdges[e].second]};
+        return {triangles_[t]->v[kTriangleEdges[e].first],
+                triangles_[t]->v[kTriangleEdges[e].second]};
     }
     static std::size_t hash(const EdgeKey& k) {
         std::uint64_t h = 0;
@@ -180,18 +180,21 @@ class EdgeTable {
         }
         return static_cast<std::size_t>(h);
     }
-    const std::vector<SetupTriangle>& triangles_;
+    const std::vector<SetupTriangle*>& triangles_;
     std::vector<Slot> slots_;
     std::size_t mask_ = 0;
 };
 
-void markSharedEdges(std::vector<SetupTriangle>& triangles) {
+void markSharedEdges(std::vector<std::vector<SetupTriangle>>& parts) {
+    std::vector<SetupTriangle*> triangles;
+    for (std::vector<SetupTriangle>& part : parts)
+        for (SetupTriangle& t : part) triangles.push_back(&t);
     EdgeTable table(triangles);
     std::vector<std::uint32_t> slots(3 * triangles.size());
     for (std::size_t t = 0; t < triangles.size(); ++t)
         for (int e = 0; e < 3; ++e) slots[3 * t + e] = table.add(t, e);
     for (std::size_t t = 0; t < triangles.size(); ++t)
-        for (int e = 0; e < 3; ++e) triangles[t].shared[e] = table.sealed(slots[3 * t + e]);
+        for (int e = 0; e < 3; ++e) triangles[t]->shared[e] = table.sealed(slots[3 * t + e]);
 }
 
 }  // namespace
@@ -260,37 +263,30 @@ TriangleSetup setUpTriangles(const Case& c, const SceneGeometry& geometry, const
         for (std::size_t i = d.firstVertex; i + 2 < d.firstVertex + d.vertexCount; i += 3)
             primitives.push_back({i, &c.objects[d.objectIndex]});
 
-    // The primitives in contiguous chunks, one a thread, joined in draw order.
+    // The primitives in contiguous chunks, one a thread, in draw order.
     const Setup setup(c, stage, precision, margin, forBands);
     const std::size_t chunks = workerCount(primitives.size(), 4096);
-    std::vector<std::vector<SetupTriangle>> parts(chunks);
     TriangleSetup out;
+    out.parts.resize(chunks);
     out.clipped.resize(chunks);
     forEachParallel(chunks, chunks, [&](std::size_t k) {
         const std::size_t begin = primitives.size() * k / chunks;
         const std::size_t end = primitives.size() * (k + 1) / chunks;
-        // The first chunk has room for all (most primitives make one triangle): the others
-        // are appended to it, and it is not copied. Room not written is never touched.
-        parts[k].reserve(k == 0 ? primitives.size() : end - begin);
+        out.parts[k].reserve(end - begin);  // most primitives make one triangle
         for (std::size_t i = begin; i < end; ++i)
-            setup.primitive(primitives[i], i, parts[k], out.clipped[k]);
+            setup.primitive(primitives[i], i, out.parts[k], out.clipped[k]);
     });
-    out.triangles = std::move(parts[0]);
-    for (std::size_t k = 1; k < chunks; ++k) {
-        out.triangles.insert(out.triangles.end(), parts[k].begin(), parts[k].end());
-        parts[k] = {};
-    }
 
-    if (forBands) markSharedEdges(out.triangles);
+    if (forBands) markSharedEdges(out.parts);
 
     const int strips = (c.height + out.stripHeight - 1) / out.stripHeight;
     out.strips.resize(static_cast<std::size_t>(strips));
-    for (std::size_t t = 0; t < out.triangles.size(); ++t) {
-        const SetupTriangle& tri = out.triangles[t];
-        if (tri.y0 > tri.y1) continue;
-        for (int s = tri.y0 / out.stripHeight; s <= tri.y1 / out.stripHeight; ++s)
-            out.strips[static_cast<std::size_t>(s)].push_back(static_cast<std::uint32_t>(t));
-    }
+    for (const std::vector<SetupTriangle>& part : out.parts)
+        for (const SetupTriangle& tri : part) {
+            if (tri.y0 > tri.y1) continue;
+            for (int s = tri.y0 / out.stripHeight; s <= tri.y1 / out.stripHeight; ++s)
+                out.strips[static_cast<std::size_t>(s)].push_back(&tri);
+        }
     return out;
 }
 

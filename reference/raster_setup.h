@@ -88,10 +88,12 @@ class RowSpans {
 };
 
 struct TriangleSetup {
-    std::vector<SetupTriangle> triangles;  // in draw order
+    // In draw order: the triangles of one part, then of the next. Each thread's part stays
+    // where it was set up (joined into one vector, they were a serial copy of them all).
+    std::vector<std::vector<SetupTriangle>> parts;
     int stripHeight = 16;
-    std::vector<std::vector<std::uint32_t>> strips;  // per strip of rows: triangle indices
-    std::vector<std::deque<ClipVertex>> clipped;     // the vertices clipping made
+    std::vector<std::vector<const SetupTriangle*>> strips;  // per strip of rows, in draw order
+    std::vector<std::deque<ClipVertex>> clipped;            // the vertices clipping made
 };
 
 // Every primitive of the geometry set up. `margin`: pixels beyond its edges a triangle may
