@@ -141,9 +141,8 @@ class Rasterizer {
         if (trace_) return {};
         const bool phong = phongLit();
         const bool band = pass_ == Pass::band;
-        const bool scaleMatters = (o.texture && filterDependsOnScale(*o.texture)) ||
-                                  (o.normalMap && filterDependsOnScale(*o.normalMap));
-        return {!phong, band, phong, textured(o), band || scaleMatters};
+        return {!phong, band, phong, textured(o),
+                band || scaleMatters(o.texture) || scaleMatters(o.normalMap)};
     }
 
     // Phong shading lights each pixel (without lighting it interpolates as smooth shading).
@@ -153,12 +152,38 @@ class Rasterizer {
     // Whether the object's fragments read a texture or a normal map.
     static bool textured(const Object& o) { return o.texture || o.normalMap; }
 
-    // A fragment whose nominal color follows from its vertex color and texture coordinates
-    // alone (vertexColor): flat or smooth shading, not Phong, with no texture or one whose
-    // sample needs no derivatives.
-    bool colorFromVerticesAlone(const SetupTriangle& t) const {
-        const Object& o = *t.object;
-        return !phongLit() && !(o.texture && filterDependsOnScale(*o.texture));
+    // Whether a nominal sample of the texture needs the neighbours' texture coordinates:
+    // the scale factor picks its filter.
+    static bool scaleMatters(const std::optional<Texture>& t) {
+        return t && filterDependsOnScale(*t);
+    }
+
+    // How a triangle's fragments get their nominal color (nominalColor). Flat shading
+    // without a texture gives them all one color (the provoking vertex's, with no slope),
+    // evaluated once. A fragment's color follows from its vertex color and texture
+    // coordinates alone (vertexColor) in flat or smooth shading, not Phong, with no texture
+    // or one whose sample needs no derivatives. nominalColor is inlined as vertexColor is:
+    // called, it cost the untextured torus of bench study b up to 15%.
+    struct TriangleColor {
+        bool constant = false;
+        bool fromVertices = false;
+        std::optional<Rgba> flat;  // the constant color, once evaluated
+    };
+    TriangleColor triangleColor(const SetupTriangle& t) const {
+        return {t.provoking && !textured(*t.object) && trace_ == nullptr,
+                !phongLit() && !scaleMatters(t.object->texture),
+                {}};
+    }
+    [[gnu::always_inline]] Rgba nominalColor(const SetupTriangle& t, const double (&b)[3], int x,
+                                             int y, const Needs& needs,
+                                             TriangleColor& color) const {
+        if (color.flat) return *color.flat;
+        const Rgba c = color.fromVertices ? vertexColor(t, b) : [&] {
+            const Neighbourhood n = neighbourhood(t, b, x, y, needs);
+            return fragments_.nominal(*t.object, t.front, n.f, n.fx, n.fy);
+        }();
+        if (color.constant) color.flat = c;
+        return c;
     }
 
     // The fragment's inputs at window barycentrics b, added into f (zero): perspective-correct,
@@ -272,11 +297,8 @@ class Rasterizer {
         // The edge tolerance as a value of each edge function: distance times length.
         std::array<double, 3> reach{};
         for (std::size_t k = 0; k < 3; ++k) reach[k] = edgeTolerance_ * t.edgeLength[k];
-        // Flat shading without a texture gives every fragment of the triangle one color and
-        // one band (the provoking vertex's, with no slope): each is evaluated once.
-        const bool constant = t.provoking && !textured(object) && trace_ == nullptr;
-        const bool fromVertices = colorFromVerticesAlone(t);
-        std::optional<Rgba> flatColor;
+        // A flat triangle without a texture has one band, as it has one color: evaluated once.
+        TriangleColor color = triangleColor(t);
         std::optional<FragmentBand> flatBand;
         const RowSpans spans(t, reach);
         for (int y = y0; y <= y1; ++y) {
@@ -311,16 +333,9 @@ class Rasterizer {
                 const DepthKey k = depthKey(c_.render, depth, t.exactDepth, t.sequence);
                 const bool traced = trace_ && x == tracedX_ && y == tracedY_;
                 if (pass_ == Pass::nominal) {
-                    auto color = [&] {
-                        if (flatColor) return *flatColor;
-                        const Rgba c = fromVertices ? vertexColor(t, b) : [&] {
-                            const Neighbourhood n = inputs();
-                            return fragments_.nominal(object, t.front, n.f, n.fx, n.fy);
-                        }();
-                        if (constant) flatColor = c;
-                        return c;
-                    };
-                    const bool wrote = nominalFragment(p, t.object, depth, k, cov, color);
+                    const bool wrote = nominalFragment(p, t.object, depth, k, cov, [&] {
+                        return nominalColor(t, b, x, y, needs, color);
+                    });
                     if (traced) nominalWins_.push_back(wrote);
                 } else {
                     std::optional<Neighbourhood> n;
@@ -329,7 +344,7 @@ class Rasterizer {
                         n = inputs();
                         const FragmentBand fb =
                             fragments_.band(object, t.front, n->f, n->fx, n->fy, positionError_);
-                        if (constant) flatBand = fb;
+                        if (color.constant) flatBand = fb;
                         return fb;
                     };
                     std::optional<FragmentBand> fb = bandFragment(p, depth, k, cov, bandOf);
@@ -345,17 +360,14 @@ class Rasterizer {
     // decides them with bands.
     void rasterizeNominal(const SetupTriangle& t, Rows rows) {
         const auto& v = t.v;
-        const Object& object = *t.object;
-        const Needs needs = needsOf(object);
+        const Needs needs = needsOf(*t.object);
         const PixelBox rule = centersNearVertices(t);
         const int y0 = std::max(rule.y0, rows.begin);
         const int y1 = std::min(rule.y1, rows.end - 1);
         bool owns[3];
         for (int k = 0; k < 3; ++k)
             owns[k] = ownsEdge(v[kTriangleEdges[k].first], v[kTriangleEdges[k].second]);
-        const bool constant = t.provoking && !textured(object);
-        const bool fromVertices = colorFromVerticesAlone(t);
-        std::optional<Rgba> flatColor;
+        TriangleColor color = triangleColor(t);
         // A narrow box's rows are tested whole: its few pixels cost less than the row
         // bounds (three divisions a row).
         std::optional<RowSpans> spans;
@@ -378,26 +390,13 @@ class Rasterizer {
                 if (c_.render.depthTest && !(depth >= 0.0 && depth <= 1.0)) continue;
                 const std::size_t p = band_.index(x, c_.height - 1 - y);
                 if (!replacesStoredDepth(p, depth)) continue;
-                if (fromVertices && !constant) {
-                    writeNominal(p, vertexColor(t, b));
-                    continue;
-                }
-                if (!flatColor) {
-                    const Neighbourhood n = neighbourhood(t, b, x, y, needs);
-                    const Rgba c = fragments_.nominal(object, t.front, n.f, n.fx, n.fy);
-                    if (!constant) {
-                        writeNominal(p, c);
-                        continue;
-                    }
-                    flatColor = c;
-                }
-                writeNominal(p, *flatColor);
+                writeNominal(p, nominalColor(t, b, x, y, needs, color));
             }
         }
     }
 
     // The nominal color of a fragment whose vertex color and texture coordinates decide it
-    // (colorFromVerticesAlone): the interpolated or provoking vertex color, textured and
+    // (TriangleColor::fromVertices): the interpolated or provoking vertex color, textured and
     // summed by the fragment stage. The same arithmetic as interpolate() in the same order,
     // without the inputs this fragment does not read: test_nominal_image holds it to the
     // fragment stage's value, which the trace evaluates from every input. Inlined: called,

@@ -70,8 +70,6 @@ int tessellationSize(bool quick) {
     return quick ? 96 : 256;
 }
 
-// A driver's row name: "backend" or, where a study names the path apart, the backend.
-
 // The study-a error columns of an image against the truth.
 std::vector<std::string> errorColumns(const Image& image, const Image& truth,
                                       const CoverageRegions& regions) {
