@@ -2,7 +2,7 @@
 
 # The reference's version, for the reference cache (reference_cache.h): the hash of the
 # reference's sources, of the variants' code that changes a case before the reference draws
-# it, and of the compiler and its flags, computed again whenever one of them changes.
+# it, of the coverage regions' code (cached too), and of the compiler and its flags, computed again whenever one of them changes.
 include(${PROJECT_SOURCE_DIR}/cmake/SourceHash.cmake)
 file(GLOB reference_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reference/*.cpp
      ${PROJECT_SOURCE_DIR}/reference/*.h)
@@ -10,7 +10,8 @@ set(reference_version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/reference_ver
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
 source_hash(${reference_version_header} NAME kReferenceVersion BASE ${PROJECT_SOURCE_DIR}
     INPUTS ${reference_sources} ${CMAKE_CURRENT_SOURCE_DIR}/variant.cpp
-           ${CMAKE_CURRENT_SOURCE_DIR}/variant.h
+           ${CMAKE_CURRENT_SOURCE_DIR}/variant.h ${CMAKE_CURRENT_SOURCE_DIR}/coverage_regions.cpp
+           ${CMAKE_CURRENT_SOURCE_DIR}/coverage_regions.h
     EXTRA "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}")
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 

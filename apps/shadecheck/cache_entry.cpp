@@ -8,7 +8,7 @@ namespace shadecheck {
 namespace {
 
 constexpr std::string_view kMagic = "shdcache";
-enum class PayloadKind : std::uint32_t { image = 1, band = 2 };
+enum class PayloadKind : std::uint32_t { image = 1, band = 2, regions = 3 };
 constexpr std::size_t kHeaderSize = 8 + 4 + 4 + 32 + 8 + 32;
 // A side longer than this is no image of the suite's (cases are far smaller).
 constexpr std::int64_t kMaxSide = 1 << 15;
@@ -100,14 +100,23 @@ std::optional<std::string_view> payloadOf(std::string_view entry, const Digest& 
     return payload;
 }
 
-// The width and height at the payload's front, if both lie in 1..kMaxSide.
-std::optional<std::size_t> pixelCount(Reader& r, int& width, int& height) {
+// The payload of an entry of this kind under this key, read past its width and height, which
+// it sets if both lie in 1..kMaxSide; and the number of pixels they make.
+struct Pixels {
+    Reader rest;
+    std::size_t count;
+};
+std::optional<Pixels> pixelsOf(std::string_view entry, const Digest& key, PayloadKind kind,
+                               int& width, int& height) {
+    std::optional<std::string_view> payload = payloadOf(entry, key, kind);
+    if (!payload) return std::nullopt;
+    Reader r(*payload);
     const auto w = static_cast<std::int64_t>(static_cast<std::int32_t>(r.u(4)));
     const auto h = static_cast<std::int64_t>(static_cast<std::int32_t>(r.u(4)));
     if (!r.ok() || w < 1 || h < 1 || w > kMaxSide || h > kMaxSide) return std::nullopt;
     width = static_cast<int>(w);
     height = static_cast<int>(h);
-    return static_cast<std::size_t>(w * h);
+    return Pixels{r, static_cast<std::size_t>(w * h)};
 }
 
 void putSize(std::string& out, int width, int height) {
@@ -136,31 +145,34 @@ std::string encodeEntry(const Digest& key, const BandImage& band) {
     return withHeader(key, PayloadKind::band, payload);
 }
 
+std::string encodeEntry(const Digest& key, const CoverageRegions& regions) {
+    std::string payload;
+    putSize(payload, regions.width, regions.height);
+    putBytes(payload, regions.region.data(), regions.region.size());
+    return withHeader(key, PayloadKind::regions, payload);
+}
+
 std::optional<Image> decodeImageEntry(std::string_view entry, const Digest& key) {
-    std::optional<std::string_view> payload = payloadOf(entry, key, PayloadKind::image);
-    if (!payload) return std::nullopt;
-    Reader r(*payload);
     Image image;
-    std::optional<std::size_t> n = pixelCount(r, image.width, image.height);
-    if (!n) return std::nullopt;
-    std::string_view rgba = r.take(*n * 4);
+    std::optional<Pixels> p = pixelsOf(entry, key, PayloadKind::image, image.width, image.height);
+    if (!p) return std::nullopt;
+    auto& [r, n] = *p;
+    std::string_view rgba = r.take(n * 4);
     if (!r.atEnd()) return std::nullopt;
     image.rgba.assign(rgba.begin(), rgba.end());
     return image;
 }
 
 std::optional<BandImage> decodeBandEntry(std::string_view entry, const Digest& key) {
-    std::optional<std::string_view> payload = payloadOf(entry, key, PayloadKind::band);
-    if (!payload) return std::nullopt;
-    Reader r(*payload);
     BandImage band;
-    std::optional<std::size_t> n = pixelCount(r, band.width, band.height);
-    if (!n) return std::nullopt;
-    r.floats(band.nominal, *n * 4);
-    r.floats(band.lo, *n * 4);
-    r.floats(band.hi, *n * 4);
-    std::string_view widest = r.take(*n);
-    std::string_view ambiguous = r.take(*n);
+    std::optional<Pixels> p = pixelsOf(entry, key, PayloadKind::band, band.width, band.height);
+    if (!p) return std::nullopt;
+    auto& [r, n] = *p;
+    r.floats(band.nominal, n * 4);
+    r.floats(band.lo, n * 4);
+    r.floats(band.hi, n * 4);
+    std::string_view widest = r.take(n);
+    std::string_view ambiguous = r.take(n);
     if (!r.atEnd()) return std::nullopt;
     for (char c : widest) {
         const auto cause = static_cast<std::uint8_t>(c);
@@ -172,6 +184,23 @@ std::optional<BandImage> decodeBandEntry(std::string_view entry, const Digest& k
         band.coverageAmbiguous.push_back(static_cast<std::uint8_t>(c));
     }
     return band;
+}
+
+std::optional<CoverageRegions> decodeRegionsEntry(std::string_view entry, const Digest& key) {
+    CoverageRegions regions;
+    std::optional<Pixels> p =
+        pixelsOf(entry, key, PayloadKind::regions, regions.width, regions.height);
+    if (!p) return std::nullopt;
+    auto& [r, n] = *p;
+    std::string_view bytes = r.take(n);
+    if (!r.atEnd()) return std::nullopt;
+    regions.region.reserve(n);
+    for (char c : bytes) {
+        const auto region = static_cast<std::uint8_t>(c);
+        if (region > static_cast<std::uint8_t>(Region::silhouette)) return std::nullopt;
+        regions.region.push_back(static_cast<Region>(region));
+    }
+    return regions;
 }
 
 }  // namespace shadecheck

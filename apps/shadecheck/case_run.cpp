@@ -124,7 +124,7 @@ class CaseRunner {
             if (!plan_.variants.empty())
                 regions_ = std::async(std::launch::async, [this] {
                                awaitBands();
-                               return caseRegions(pc_.c, pc_.geometry);
+                               return cx_.cache.regions(pc_);
                            }).share();
         }
     }

@@ -100,6 +100,7 @@ std::optional<Digest> cacheKey(const std::string& referenceVersion, const Prepar
             h.add(variantName(variant));
             break;
         case CacheProduct::analyticTruth:
+        case CacheProduct::coverageRegions:
             break;
     }
     return h.finish();
@@ -210,6 +211,15 @@ Image ReferenceCache::analyticTruth(const PreparedCase& pc) {
                             Variant::asWritten);
         },
         [&] { return renderAnalytic(pc.c); }, decodeImageEntry);
+}
+
+CoverageRegions ReferenceCache::regions(const PreparedCase& pc) {
+    return fetch<CoverageRegions>(
+        [&] {
+            return cacheKey(version_, pc, CacheProduct::coverageRegions, PrecisionProfile{},
+                            Variant::asWritten);
+        },
+        [&] { return caseRegions(pc.c, pc.geometry); }, decodeRegionsEntry);
 }
 
 }  // namespace shadecheck

@@ -1,13 +1,15 @@
 // The reference's work of a run kept on disk, so that an unchanged case is not computed again
-// on the next run: the bands (one per precision profile), the variants' nominal images and
-// the analytic truth. An entry (cache_entry.h) is filed under the SHA-256 of
-//   * the reference's version: the hash of reference/*.cpp, *.h and the variants' code
-//     (apps/shadecheck/variant.*) with the compiler and its flags, computed at build time,
-//     so any change to the reference misses without anyone bumping a number;
+// on the next run: the bands (one per precision profile), the variants' nominal images, the
+// analytic truth and the coverage regions that split the artefact views' errors from it.
+// An entry (cache_entry.h) is filed under the SHA-256 of
+//   * the reference's version: the hash of reference/*.cpp, *.h, the variants' code and the
+//     coverage regions' (apps/shadecheck/variant.*, coverage_regions.*) with the compiler
+//     and its flags, computed at build time, so any change to the reference misses without
+//     anyone bumping a number;
 //   * the case file's bytes and id, and every texture's and normal map's texels as loaded
 //     (what the reference reads: a file's decoded texels, a procedural texture's output);
 //   * the product: a band and every field of its profile, a variant's nominal image and
-//     its variant, or the analytic truth.
+//     its variant, the analytic truth or the coverage regions.
 // Entries are written whole or not at all (writeFileAtomically); one that cannot be read,
 // or is short, corrupt or foreign, is a miss, computed again and rewritten. A hit refreshes
 // the entry's time, and past the size limit the entries used longest ago are removed.
@@ -25,6 +27,7 @@
 
 #include "band.h"
 #include "content_hash.h"
+#include "coverage_regions.h"
 #include "image.h"
 #include "precision.h"
 #include "variant.h"
@@ -56,6 +59,8 @@ class ReferenceCache {
     Image variantImage(const PreparedCase& pc, Variant v);
     // renderAnalytic(c).
     Image analyticTruth(const PreparedCase& pc);
+    // caseRegions(c, geometry).
+    CoverageRegions regions(const PreparedCase& pc);
 
     bool on() const { return !folder_.empty(); }
     std::size_t hits() const { return hits_; }
@@ -84,7 +89,7 @@ class ReferenceCache {
 
 // The key of a product of a case (exposed for the tests); none when the case file cannot be
 // read (a case made in memory has none): the product is then computed and not stored.
-enum class CacheProduct { band, variantImage, analyticTruth };
+enum class CacheProduct { band, variantImage, analyticTruth, coverageRegions };
 std::optional<Digest> cacheKey(const std::string& referenceVersion, const PreparedCase& pc,
                                CacheProduct product, const PrecisionProfile& profile,
                                Variant variant);

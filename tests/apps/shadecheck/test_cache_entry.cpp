@@ -40,6 +40,14 @@ Image sampleImage() {
     return img;
 }
 
+// 3 x 2 pixels of every region, in no order a rule would give.
+CoverageRegions sampleRegions() {
+    return {3,
+            2,
+            {Region::interior, Region::background, Region::silhouette, Region::silhouette,
+             Region::interior, Region::background}};
+}
+
 bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
@@ -67,6 +75,19 @@ TEST(CacheEntry, AnImageComesBackByteForByte) {
     EXPECT_EQ(back->rgba, img.rgba);
 }
 
+TEST(CacheEntry, CoverageRegionsComeBackPixelForPixel) {
+    const CoverageRegions regions = sampleRegions();
+    std::optional<CoverageRegions> back =
+        decodeRegionsEntry(encodeEntry(keyOf(9), regions), keyOf(9));
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->width, 3);
+    EXPECT_EQ(back->height, 2);
+    EXPECT_EQ(back->region, regions.region);
+    const std::string e = encodeEntry(keyOf(9), regions);
+    EXPECT_EQ(e.size(), 88u + 8u + 6u);                        // a byte a pixel
+    EXPECT_EQ(e.substr(12, 4), std::string("\x03\0\0\0", 4));  // payload kind 3
+}
+
 TEST(CacheEntry, TheHeaderIsAsDocumented) {
     const std::string e = encodeEntry(keyOf(3), sampleImage());
     ASSERT_EQ(e.size(), 88u + 8u + 24u);
@@ -92,6 +113,12 @@ TEST(CacheEntry, AnyByteChangedAnywhereIsNoEntry) {
         damaged[i] = static_cast<char>(damaged[i] ^ 0x01);
         EXPECT_FALSE(decodeImageEntry(damaged, keyOf(4))) << "byte " << i;
     }
+    const std::string regions = encodeEntry(keyOf(4), sampleRegions());
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+        std::string damaged = regions;
+        damaged[i] = static_cast<char>(damaged[i] ^ 0x02);
+        EXPECT_FALSE(decodeRegionsEntry(damaged, keyOf(4))) << "byte " << i;
+    }
 }
 
 TEST(CacheEntry, AShortOrLongEntryIsNoEntry) {
@@ -102,6 +129,10 @@ TEST(CacheEntry, AShortOrLongEntryIsNoEntry) {
     const std::string image = encodeEntry(keyOf(5), sampleImage());
     for (std::size_t n = 0; n < image.size(); ++n)
         EXPECT_FALSE(decodeImageEntry(image.substr(0, n), keyOf(5))) << n << " bytes";
+    const std::string regions = encodeEntry(keyOf(5), sampleRegions());
+    for (std::size_t n = 0; n < regions.size(); ++n)
+        EXPECT_FALSE(decodeRegionsEntry(regions.substr(0, n), keyOf(5))) << n << " bytes";
+    EXPECT_FALSE(decodeRegionsEntry(regions + '\0', keyOf(5)));
 }
 
 TEST(CacheEntry, AForeignEntryIsNoEntry) {
@@ -111,6 +142,10 @@ TEST(CacheEntry, AForeignEntryIsNoEntry) {
     EXPECT_FALSE(decodeImageEntry(image, keyOf(7)));
     EXPECT_FALSE(decodeImageEntry(band, keyOf(6)));  // another kind
     EXPECT_FALSE(decodeBandEntry(image, keyOf(6)));
+    const std::string regions = encodeEntry(keyOf(6), sampleRegions());
+    EXPECT_FALSE(decodeRegionsEntry(regions, keyOf(7)));
+    EXPECT_FALSE(decodeRegionsEntry(image, keyOf(6)));
+    EXPECT_FALSE(decodeImageEntry(regions, keyOf(6)));
     EXPECT_FALSE(decodeBandEntry("", keyOf(6)));
     EXPECT_FALSE(decodeBandEntry(std::string(200, 'x'), keyOf(6)));
 }
@@ -131,6 +166,12 @@ TEST(CacheEntry, AConsistentEntryWithBadFieldsIsNoEntry) {
     img.width = 0;
     img.rgba.clear();
     EXPECT_FALSE(decodeImageEntry(encodeEntry(keyOf(8), img), keyOf(8)));
+    CoverageRegions regions = sampleRegions();
+    regions.region[4] = static_cast<Region>(3);  // no region
+    EXPECT_FALSE(decodeRegionsEntry(encodeEntry(keyOf(8), regions), keyOf(8)));
+    regions = sampleRegions();
+    regions.region.pop_back();
+    EXPECT_FALSE(decodeRegionsEntry(encodeEntry(keyOf(8), regions), keyOf(8)));
 }
 
 TEST(ContentHash, FieldsAreDelimitedAndSha256IsTheStandardOne) {

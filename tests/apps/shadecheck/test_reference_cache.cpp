@@ -10,6 +10,7 @@
 
 #include "analytic.h"
 #include "case_loader.h"
+#include "coverage_regions.h"
 #include "geometry.h"
 #include "image_io.h"
 #include "pipeline.h"
@@ -20,7 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A lit, textured sphere: a band, two variants and an analytic truth, in 16 x 16 pixels.
+// A lit, textured sphere: a band, two variants, an analytic truth and its coverage regions,
+// in 16 x 16 pixels.
 constexpr const char* kTexturedSphere = R"(summary = "a lit, textured sphere"
 [image]
 width = 16
@@ -116,7 +118,11 @@ TEST_F(ReferenceCacheTest, AHitGivesExactlyWhatAFreshRenderGives) {
     const Image freshPhong =
         renderReference(caseForVariant(pc.c, Variant::phong), pc.geometry, {}).nominalImage();
     const Image freshTruth = renderAnalytic(pc.c);
-    ASSERT_NE(freshGouraud.rgba, freshPhong.rgba);  // the two variants are told apart
+    const CoverageRegions freshRegions = caseRegions(pc.c, pc.geometry);
+    ASSERT_NE(freshGouraud.rgba, freshPhong.rgba);        // the two variants are told apart
+    ASSERT_GT(freshRegions.count(Region::interior), 0u);  // and the regions are all there
+    ASSERT_GT(freshRegions.count(Region::silhouette), 0u);
+    ASSERT_GT(freshRegions.count(Region::background), 0u);
 
     {
         ReferenceCache first = cache();
@@ -124,9 +130,10 @@ TEST_F(ReferenceCacheTest, AHitGivesExactlyWhatAFreshRenderGives) {
         EXPECT_EQ(first.variantImage(pc, Variant::gouraud).rgba, freshGouraud.rgba);
         EXPECT_EQ(first.variantImage(pc, Variant::phong).rgba, freshPhong.rgba);
         EXPECT_EQ(first.analyticTruth(pc).rgba, freshTruth.rgba);
+        EXPECT_EQ(first.regions(pc).region, freshRegions.region);
         EXPECT_EQ(first.hits(), 0u);
-        EXPECT_EQ(first.misses(), 4u);
-        EXPECT_EQ(entries(), 4u);
+        EXPECT_EQ(first.misses(), 5u);
+        EXPECT_EQ(entries(), 5u);
     }
     ReferenceCache second = cache();  // the next run
     const BandImage band = second.band(pc, p);
@@ -136,10 +143,14 @@ TEST_F(ReferenceCacheTest, AHitGivesExactlyWhatAFreshRenderGives) {
     const Image truth = second.analyticTruth(pc);
     EXPECT_EQ(truth.width, 16);
     EXPECT_EQ(truth.rgba, freshTruth.rgba);
-    EXPECT_EQ(second.hits(), 4u);
+    const CoverageRegions regions = second.regions(pc);
+    EXPECT_EQ(regions.width, 16);
+    EXPECT_EQ(regions.height, 16);
+    EXPECT_EQ(regions.region, freshRegions.region);
+    EXPECT_EQ(second.hits(), 5u);
     EXPECT_EQ(second.misses(), 0u);
     EXPECT_EQ(second.summary(),
-              "reference cache " + (dir_ / "cache").string() + ": 4 hits, 0 misses");
+              "reference cache " + (dir_ / "cache").string() + ": 5 hits, 0 misses");
 }
 
 TEST_F(ReferenceCacheTest, ACaseByteATexelOrTheVersionChangedMisses) {
@@ -196,6 +207,7 @@ TEST_F(ReferenceCacheTest, EveryNumberOfTheProfileAndEveryProductHasItsOwnKey) {
     keys.push_back(key(CacheProduct::variantImage, base, Variant::gouraud));
     keys.push_back(key(CacheProduct::variantImage, base, Variant::phong));
     keys.push_back(key(CacheProduct::analyticTruth, base, Variant::asWritten));
+    keys.push_back(key(CacheProduct::coverageRegions, base, Variant::asWritten));
     for (std::size_t i = 0; i < keys.size(); ++i)
         for (std::size_t j = i + 1; j < keys.size(); ++j)
             EXPECT_NE(keys[i], keys[j]) << i << " " << j;

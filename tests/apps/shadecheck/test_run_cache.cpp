@@ -66,15 +66,16 @@ TEST_F(RunCache, ASecondRunIsByteIdenticalAndComputesNothingAgain) {
     RunOptions first = options({"provoking"}, "first");
     first.cacheDir = (dir_ / "cache").string();
     EXPECT_EQ(run(first), 1) << out_.str() << err_.str();  // the "wrong" case fails
-    // The quads: a band and the analytic truth each; the Gouraud sphere: a band, phong and
-    // the truth, its Gouraud view being its band's nominal image (one backend: one profile).
-    EXPECT_NE(out_.str().find(": 0 hits, 7 misses"), std::string::npos) << out_.str();
-    EXPECT_EQ(cacheEntries(), 7u);
+    // The quads: a band and the analytic truth each; the Gouraud sphere: a band, phong, the
+    // truth and the coverage regions, its Gouraud view being its band's nominal image (one
+    // backend: one profile).
+    EXPECT_NE(out_.str().find(": 0 hits, 8 misses"), std::string::npos) << out_.str();
+    EXPECT_EQ(cacheEntries(), 8u);
 
     RunOptions second = first;
     second.outDir = (dir_ / "second").string();
     EXPECT_EQ(run(second), 1) << out_.str() << err_.str();
-    EXPECT_NE(out_.str().find(": 7 hits, 0 misses"), std::string::npos) << out_.str();
+    EXPECT_NE(out_.str().find(": 8 hits, 0 misses"), std::string::npos) << out_.str();
 
     const std::map<std::string, std::string> a = files("first"), b = files("second");
     EXPECT_GT(a.size(), 10u);
