@@ -33,6 +33,8 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # Debian's libre2-dev ships no CMake config, only pkg-config.
 pkg_check_modules(RE2 REQUIRED IMPORTED_TARGET re2)
 find_package(PNG REQUIRED)
+# libdeflate writes the PNGs' zlib streams (reference/png_encoder.h); pkg-config only in 1.14.
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(OpenEXR CONFIG REQUIRED)
 # OpenImageIO only as an independent decoder in tests (tests/reference/CMakeLists.txt).
 # Debian's OpenImageIO config names a missing /usr/include/opencv4 (platform-notes.md):

@@ -30,5 +30,6 @@ target_include_directories(shadecheck_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 find_package(Threads REQUIRED)
 target_link_libraries(shadecheck_reference PUBLIC PkgConfig::TOMLPP Threads::Threads glm::glm)
 
-add_library(shadecheck_image_io STATIC image_io.cpp case_loader.cpp)
-target_link_libraries(shadecheck_image_io PUBLIC shadecheck_reference PRIVATE PNG::PNG OpenEXR::OpenEXR)
+add_library(shadecheck_image_io STATIC image_io.cpp png_encoder.cpp case_loader.cpp)
+target_link_libraries(shadecheck_image_io PUBLIC shadecheck_reference
+                      PRIVATE PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR)

@@ -20,6 +20,8 @@
 #include <set>
 #include <utility>
 
+#include "png_encoder.h"
+
 namespace shadecheck {
 
 namespace {
@@ -180,40 +182,6 @@ bool decodeRows(PngBytes* bytes, png_bytep* rows, png_uint_32 width, png_uint_32
     return true;
 }
 
-// Encodes `rows` (RGBA, 8 bits a channel) as a PNG in `file`: every row filtered by Sub (the
-// difference to the pixel on its left), deflated at zlib's level 4. Measured on this machine
-// against libpng's defaults (level 6, an adaptive choice among the five filters), on the 654
-// distinct images of a default run and the 13 of a 1024 x 1024 lit, textured torus:
-//   level 6, adaptive: 405 ms, 1.25 MB;  torus 1075 ms, 2.87 MB
-//   level 6, Sub:      286 ms, 1.21 MB;  torus 723 ms, 2.62 MB
-//   level 4, Sub:      203 ms, 1.28 MB;  torus 298 ms, 3.03 MB
-// Level 1 would take 13% (default run) and 39% (torus) less time than level 4, for files 18%
-// and 29% larger; level 4 keeps a default run's folder under 10 MB.
-// Returns false with `errors` set.
-bool encodePng(std::FILE* file, png_bytep* rows, png_uint_32 width, png_uint_32 height,
-               PngErrors* errors) {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, errors, pngError, pngWarning);
-    if (!png) {
-        std::snprintf(errors->message, sizeof errors->message, "out of memory");
-        return false;
-    }
-    png_infop info = png_create_info_struct(png);
-    if (!info || setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        return false;
-    }
-    png_init_io(png, file);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-    png_set_compression_level(png, 4);
-    png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    png_write_image(png, rows);
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-    return true;
-}
-
 // The rows of an image's pixels, row 0 (the top) first. libpng takes them as non-const
 // pointers whether it writes them or only reads them.
 std::vector<png_bytep> rowPointers(const Image& image) {
@@ -270,17 +238,16 @@ Result<void> writePng(const std::string& path, const Image& image) {
         image.rgba.size() !=
             static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
         return Error{"an empty or malformed image", {path}};
+    const std::vector<unsigned char> png = encodePng(image);
+    if (png.empty()) return Error{"out of memory encoding the PNG", {path}};
     return writeWhole(path, [&](const std::string& tmp) -> Result<void> {
         std::FILE* file = std::fopen(tmp.c_str(), "wbe");
         if (!file) return Error{std::strerror(errno), {path}};
-        std::vector<png_bytep> rows = rowPointers(image);
-        PngErrors errors;
-        const bool encoded = encodePng(file, rows.data(), static_cast<png_uint_32>(image.width),
-                                       static_cast<png_uint_32>(image.height), &errors);
-        const int flushError = std::fflush(file) == 0 ? 0 : errno;
+        const bool written =
+            std::fwrite(png.data(), 1, png.size(), file) == png.size() && std::fflush(file) == 0;
+        const int error = written ? 0 : errno;
         std::fclose(file);
-        if (!encoded) return Error{errors.message, {path}};
-        if (flushError) return Error{std::strerror(flushError), {path}};
+        if (!written) return Error{std::strerror(error), {path}};
         return {};
     });
 }

@@ -1,6 +1,7 @@
-// PNG files through libpng, OpenEXR files through OpenEXR: the codecs OpenImageIO itself uses,
-// called directly. Linking OpenImageIO loads about 270 shared libraries, which cost every
-// process 0.45 s of start-up here (docs/design.md); libpng and OpenEXR load 7.
+// PNG files read through libpng and written by png_encoder.h, OpenEXR files through OpenEXR:
+// the codecs OpenImageIO itself uses, called directly. Linking OpenImageIO loads about 270
+// shared libraries, which cost every process 0.45 s of start-up here (docs/design.md);
+// libpng, libdeflate and OpenEXR load 8.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +30,8 @@ Result<Image> readPng(const std::string& path, int maxSide);
 // checked, then the image decoded. `name` is the file the errors name.
 Result<Image> decodePng(const std::vector<unsigned char>& bytes, int maxSide,
                         const std::string& name);
-// Writes the file whole or not at all (a temporary file renamed into place).
+// Writes encodePng's bytes (png_encoder.h) to the file, whole or not at all (a temporary file
+// renamed into place).
 Result<void> writePng(const std::string& path, const Image& image);
 
 // A float image as OpenEXR (32-bit float, ZIP-compressed scanlines):

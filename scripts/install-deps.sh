@@ -12,7 +12,7 @@ packages=(
     libosmesa6-dev libegl-dev libgl1-mesa-dri libglm-dev
     libvulkan-dev mesa-vulkan-drivers glslc glslang-tools spirv-tools vulkan-tools
     vulkan-validationlayers
-    libpng-dev libopenexr-dev zlib1g-dev
+    libpng-dev libdeflate-dev libopenexr-dev zlib1g-dev
     # an independent decoder of the PNG and EXR files, in tests (test_image_io_oiio)
     libopenimageio-dev openimageio-tools
     libtomlplusplus-dev nlohmann-json3-dev libcli11-dev

@@ -37,9 +37,9 @@ target_link_libraries(test_reference PRIVATE shadecheck_reference glm::glm GTest
 # Label sanitize: also run in the sanitize preset's build (AddressSanitizer, UBSan).
 shadecheck_discover_tests(test_reference LABELS unit sanitize)
 
-# PNG and OpenEXR files, and case loading with textures.
+# PNG and OpenEXR files, the PNG encoder, and case loading with textures.
 find_package(ZLIB REQUIRED)
-add_executable(test_image_io test_image_io.cpp test_case_loader.cpp)
+add_executable(test_image_io test_image_io.cpp test_png_encoder.cpp test_case_loader.cpp)
 target_link_libraries(test_image_io PRIVATE shadecheck_image_io ZLIB::ZLIB GTest::gtest_main)
 shadecheck_discover_tests(test_image_io LABELS unit)
 # The files image_io writes, read by an independent implementation (OpenImageIO), and the
