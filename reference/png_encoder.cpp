@@ -39,14 +39,17 @@ bool opaque(const Image& image) {
 }
 
 // The rows as the zlib stream takes them: each a filter type byte (Sub) and its pixels'
-// `channels` bytes, each less the byte `channels` before it (0 for the first pixel).
-std::vector<unsigned char> subFilteredRows(const Image& image, std::size_t channels) {
+// `channels` bytes, each less the byte `channels` before it (0 for the first pixel). Every
+// byte is written, so none is zeroed first (a 1024 x 1024 image's rows are 3 or 4 MB).
+std::unique_ptr<unsigned char[]> subFilteredRows(const Image& image, std::size_t channels,
+                                                 std::size_t& size) {
     const auto width = static_cast<std::size_t>(image.width);
     const std::size_t rowBytes = 1 + width * channels;
-    std::vector<unsigned char> out(rowBytes * static_cast<std::size_t>(image.height));
+    size = rowBytes * static_cast<std::size_t>(image.height);
+    auto out = std::make_unique_for_overwrite<unsigned char[]>(size);
     for (std::size_t y = 0; y < static_cast<std::size_t>(image.height); ++y) {
         const std::uint8_t* in = image.rgba.data() + y * width * 4;
-        unsigned char* row = out.data() + y * rowBytes;
+        unsigned char* row = out.get() + y * rowBytes;
         row[0] = kFilterSub;
         for (std::size_t x = 0; x < width; ++x)
             for (std::size_t c = 0; c < channels; ++c) {
@@ -69,15 +72,16 @@ std::vector<unsigned char> encodePng(const Image& image) {
             static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
         return {};
     const bool alpha = !opaque(image);
-    const std::vector<unsigned char> rows = subFilteredRows(image, alpha ? 4 : 3);
+    std::size_t rowsSize = 0;
+    const std::unique_ptr<unsigned char[]> rows = subFilteredRows(image, alpha ? 4 : 3, rowsSize);
 
     std::unique_ptr<libdeflate_compressor, FreeCompressor> compressor(
         libdeflate_alloc_compressor(kDeflateLevel));
     if (!compressor) return {};
-    std::vector<unsigned char> stream(
-        libdeflate_zlib_compress_bound(compressor.get(), rows.size()));
-    const std::size_t streamSize = libdeflate_zlib_compress(
-        compressor.get(), rows.data(), rows.size(), stream.data(), stream.size());
+    const std::size_t bound = libdeflate_zlib_compress_bound(compressor.get(), rowsSize);
+    const auto stream = std::make_unique_for_overwrite<unsigned char[]>(bound);
+    const std::size_t streamSize =
+        libdeflate_zlib_compress(compressor.get(), rows.get(), rowsSize, stream.get(), bound);
     if (streamSize == 0) return {};
 
     std::vector<unsigned char> png(std::begin(kSignature), std::end(kSignature));
@@ -88,7 +92,7 @@ std::vector<unsigned char> encodePng(const Image& image) {
     header.insert(header.end(), {8, alpha ? kTruecolorAlpha : kTruecolor, 0, 0, 0});
     putChunk(png, "IHDR", header.data(), header.size());
     for (std::size_t at = 0; at < streamSize; at += kMaxIdatBytes)
-        putChunk(png, "IDAT", stream.data() + at, std::min(kMaxIdatBytes, streamSize - at));
+        putChunk(png, "IDAT", stream.get() + at, std::min(kMaxIdatBytes, streamSize - at));
     putChunk(png, "IEND", nullptr, 0);
     return png;
 }
