@@ -32,9 +32,12 @@ class Setup {
     // The primitive's fan triangles appended to `out`; vertices clipping makes go to `store`.
     void primitive(const Primitive& p, std::size_t sequence, std::vector<SetupTriangle>& out,
                    std::deque<ClipVertex>& store) const {
-        const std::array<const ClipVertex*, 3> tri = {&stage_.at(p.firstVertex),
-                                                      &stage_.at(p.firstVertex + 1),
-                                                      &stage_.at(p.firstVertex + 2)};
+        const std::array<std::uint32_t, 3> distinct = {stage_.vertexOf[p.firstVertex],
+                                                       stage_.vertexOf[p.firstVertex + 1],
+                                                       stage_.vertexOf[p.firstVertex + 2]};
+        const std::array<const ClipVertex*, 3> tri = {&stage_.vertices[distinct[0]],
+                                                      &stage_.vertices[distinct[1]],
+                                                      &stage_.vertices[distinct[2]]};
         // Flat shading: the provoking vertex, GL's last (section 2.14.7), or the first where
         // the API being judged takes that one. Clipping keeps its color on every new vertex.
         const ClipVertex* provoking = nullptr;
@@ -43,26 +46,23 @@ class Setup {
                 tri[precision_.provokingVertex == PrecisionProfile::ProvokingVertex::last ? 2 : 0];
         // Most triangles lie within the near and far planes: those need no clipping, and no
         // copies of their vertices. A triangle clipped by two planes has at most 5 vertices.
-        std::array<const ClipVertex*, 8> poly{};
+        std::array<WindowVertex, 8> win;
         std::size_t n = 3;
-        std::copy(tri.begin(), tri.end(), poly.begin());
         auto inside = [](const ClipVertex* v) {
             return v->clip.w + v->clip.z >= 0.0 && v->clip.w - v->clip.z >= 0.0;
         };
-        if (!std::all_of(tri.begin(), tri.end(), inside)) {
+        if (std::all_of(tri.begin(), tri.end(), inside)) {
+            for (std::size_t i = 0; i < 3; ++i) win[i] = stage_.window[distinct[i]];
+        } else {
             std::vector<ClipVertex> clipped =
                 clipNearFar({*tri[0], *tri[1], *tri[2]}, c_.render.texcoordInterpolation);
-            n = std::min(clipped.size(), poly.size());
+            n = std::min(clipped.size(), win.size());
+            if (n < 3) return;
             for (std::size_t i = 0; i < n; ++i) {
                 store.push_back(clipped[i]);
-                poly[i] = &store.back();
+                const Vec4d w = windowFromClip(store.back().clip, c_.width, c_.height);
+                win[i] = {w.x, w.y, w.z, w.w, &store.back()};
             }
-            if (n < 3) return;
-        }
-        std::array<WindowVertex, 8> win;
-        for (std::size_t i = 0; i < n; ++i) {
-            const Vec4d w = windowFromClip(poly[i]->clip, c_.width, c_.height);
-            win[i] = {w.x, w.y, w.z, w.w, poly[i]};
         }
         double area = 0.0;
         for (std::size_t i = 0; i < n; ++i) {

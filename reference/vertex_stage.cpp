@@ -169,6 +169,7 @@ VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
             }
         }
     out.vertices.resize(firstOf.size());
+    out.window.resize(firstOf.size());
     // Each vertex on its own: the vertices are split between the cores.
     parallelFor(firstOf.size(), 1024, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
@@ -180,6 +181,8 @@ VertexStage runVertexStage(const Case& c, const SceneGeometry& geometry,
             v.nEye = unit(transform<double>(normal4, vx.normal, 0.0, 0.0));
             v.clip = transform(out.camera.clipFromEye, Vec4d{v.pEye.x, v.pEye.y, v.pEye.z, 1.0});
             v.texcoord = {vx.texcoord[0], vx.texcoord[1]};
+            const Vec4d w = windowFromClip(v.clip, c.width, c.height);
+            out.window[i] = {w.x, w.y, w.z, w.w, &v};
             if (!perVertexLighting) {
                 v.front = v.back = unlitShade(vx);
                 continue;

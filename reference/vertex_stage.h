@@ -9,6 +9,7 @@
 
 #include "camera.h"
 #include "case.h"
+#include "edges.h"
 #include "geometry.h"
 #include "lighting.h"
 #include "precision.h"
@@ -34,12 +35,23 @@ std::vector<ClipVertex> clipNearFar(
     TexcoordInterpolation texcoords = TexcoordInterpolation::perspective);
 
 struct VertexStage {
+    // Moved, never copied: `window` points into `vertices`.
+    VertexStage() = default;
+    VertexStage(VertexStage&&) = default;
+    VertexStage& operator=(VertexStage&&) = default;
+    VertexStage(const VertexStage&) = delete;
+    VertexStage& operator=(const VertexStage&) = delete;
+
     CameraMatrices camera;
     std::vector<EyeSpaceLight> lights;  // in eye space
     // One per distinct vertex of an object: the triangles of a mesh share most of their
     // vertices (a torus's grid point is in six), and each is transformed and lit once.
     std::vector<ClipVertex> vertices;
     std::vector<std::uint32_t> vertexOf;  // per geometry vertex, into `vertices`
+    // Per distinct vertex, where it lies in window space (windowFromClip of its clip
+    // position, the case's viewport), its attributes those of `vertices`: once per vertex
+    // rather than once for each of its triangles. A vertex clipping makes has its own.
+    std::vector<WindowVertex> window;
 
     const ClipVertex& at(std::size_t geometryVertex) const {
         return vertices[vertexOf[geometryVertex]];
