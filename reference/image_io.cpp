@@ -182,10 +182,9 @@ bool decodeRows(PngBytes* bytes, png_bytep* rows, png_uint_32 width, png_uint_32
     return true;
 }
 
-// The rows of an image's pixels, row 0 (the top) first. libpng takes them as non-const
-// pointers whether it writes them or only reads them.
-std::vector<png_bytep> rowPointers(const Image& image) {
-    auto* pixels = const_cast<std::uint8_t*>(image.rgba.data());
+// The rows of an image's pixels, row 0 (the top) first, as libpng's reader fills them.
+std::vector<png_bytep> rowPointers(Image& image) {
+    std::uint8_t* pixels = image.rgba.data();
     std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
     for (std::size_t y = 0; y < rows.size(); ++y)
         rows[y] = pixels + y * static_cast<std::size_t>(image.width) * 4;
@@ -239,7 +238,7 @@ Result<void> writePng(const std::string& path, const Image& image) {
             static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
         return Error{"an empty or malformed image", {path}};
     const std::vector<unsigned char> png = encodePng(image);
-    if (png.empty()) return Error{"out of memory encoding the PNG", {path}};
+    if (png.empty()) return Error{"no memory to deflate the PNG", {path}};
     return writeWhole(path, [&](const std::string& tmp) -> Result<void> {
         std::FILE* file = std::fopen(tmp.c_str(), "wbe");
         if (!file) return Error{std::strerror(errno), {path}};

@@ -22,7 +22,7 @@ namespace shadecheck {
 //   this, libdeflate level 2:            645-666 ms, 6.07 MB;  torus 154 ms, 2.94 MB
 // Deflating alone, levels 3, 4 and 6 took 9-11%, 17-22% and 62-99% longer than level 2 for
 // files 1% larger to 12% smaller. Empty where the image is malformed (its size disagrees
-// with its pixels, or a side is below 1) or memory runs out.
+// with its pixels, or a side is below 1) or libdeflate cannot allocate its compressor.
 std::vector<unsigned char> encodePng(const Image& image);
 
 }  // namespace shadecheck

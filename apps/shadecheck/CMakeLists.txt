@@ -2,7 +2,8 @@
 
 # The reference's version, for the reference cache (reference_cache.h): the hash of the
 # reference's sources, of the variants' code that changes a case before the reference draws
-# it, of the coverage regions' code (cached too), and of the compiler and its flags, computed again whenever one of them changes.
+# it, of the coverage regions' code (cached too), and of the compiler and its flags, computed
+# again whenever one of them changes.
 include(${PROJECT_SOURCE_DIR}/cmake/SourceHash.cmake)
 file(GLOB reference_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reference/*.cpp
      ${PROJECT_SOURCE_DIR}/reference/*.h)

@@ -26,7 +26,8 @@ TEST(NegativeCases, EachIsDetectedAgainstTheReferencesOwnImage) {
         const PrecisionProfile profile;
         SceneGeometry g = buildGeometry(*c);
         Image asWritten = renderReference(*c, g, profile).nominalImage();
-        Result<PixelJudgement> own = judge(renderReference(*c, g, profile), asWritten, JudgeMode::band);
+        Result<PixelJudgement> own =
+            judge(renderReference(*c, g, profile), asWritten, JudgeMode::band);
         Result<PixelJudgement> perturbed =
             judge(renderPerturbedReference(*c, g, profile), asWritten, JudgeMode::band);
         ASSERT_TRUE(own.ok() && perturbed.ok()) << f.id;

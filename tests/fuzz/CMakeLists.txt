@@ -55,12 +55,14 @@ foreach(name case_parser results_json)
 endforeach()
 
 # The PNG reader (texture files): image_io.cpp compiled here under the same flags, over the
-# system's libpng and OpenEXR (not instrumented: what is checked is the code around them).
-add_executable(fuzz_png_reader fuzz_png_reader.cpp ${root}/reference/image_io.cpp)
+# system's libpng, libdeflate and OpenEXR (not instrumented: what is checked is the code around
+# them), and png_encoder.cpp, which its writePng calls.
+add_executable(fuzz_png_reader fuzz_png_reader.cpp ${root}/reference/image_io.cpp
+               ${root}/reference/png_encoder.cpp)
 target_include_directories(fuzz_png_reader PRIVATE ${root}/reference)
 target_compile_options(fuzz_png_reader PRIVATE
     -fsanitize=fuzzer-no-link ${SHADECHECK_FUZZ_SANITIZERS} -fno-omit-frame-pointer)
-target_link_libraries(fuzz_png_reader PRIVATE PNG::PNG OpenEXR::OpenEXR)
+target_link_libraries(fuzz_png_reader PRIVATE PNG::PNG PkgConfig::DEFLATE OpenEXR::OpenEXR)
 target_link_options(fuzz_png_reader PRIVATE -fsanitize=fuzzer ${SHADECHECK_FUZZ_SANITIZERS})
 
 # A bounded run of each target on a fresh corpus seeded from its seeds; fails on any crash,

@@ -23,9 +23,9 @@ TEST(PrecisionReason, OneClausePerNumberInOrderWithoutTheEmptyOnes) {
 TEST(PrecisionReason, EveryNumberOfTheNominalProfileHasOne) {
     PrecisionProfile p;
     p.reasons = nominalReasons();
-    for (const std::string* r : {&p.reasons.subpixel, &p.reasons.subtexel,
-                                 &p.reasons.filteredValue, &p.reasons.color,
-                                 &p.reasons.relativeError, &p.reasons.provokingVertex})
+    for (const std::string* r :
+         {&p.reasons.subpixel, &p.reasons.subtexel, &p.reasons.filteredValue, &p.reasons.color,
+          &p.reasons.relativeError, &p.reasons.provokingVertex})
         EXPECT_FALSE(r->empty());
 }
 
