@@ -4,8 +4,8 @@
 set -euo pipefail
 
 packages=(
-    # toolchain
-    build-essential cmake pkg-config git
+    # toolchain, and the formatter of the sources (tests/cmake/check_format.cmake)
+    build-essential cmake pkg-config git clang-format-14
     # the sanitizer build (preset sanitize): Clang, its sanitizer runtimes, llvm-symbolizer
     clang libclang-rt-14-dev llvm-14
     # libraries the code links

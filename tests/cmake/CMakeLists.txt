@@ -20,3 +20,11 @@ add_test(NAME ci.shards
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/ci-shards
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_ci_shards.cmake)
 set_tests_properties(ci.shards PROPERTIES LABELS "unit;gl" TIMEOUT 180)
+
+# The sources as .clang-format formats them (Debian's clang-format-14, scripts/install-deps.sh).
+find_program(SHADECHECK_CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
+add_test(NAME build.format
+         COMMAND "${CMAKE_COMMAND}" -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DCLANG_FORMAT=${SHADECHECK_CLANG_FORMAT}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+set_tests_properties(build.format PROPERTIES LABELS unit TIMEOUT 120)
