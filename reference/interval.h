@@ -70,8 +70,11 @@ inline Interval operator-(const Interval& a, const Interval& b) {
 inline Interval operator*(const Interval& a, const Interval& b) {
     // Even 0 times an unspecified value is unspecified (it may be NaN).
     if (!a.bounded() || !b.bounded()) return Interval::anything();
-    double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
-    return interval_detail::widen(*std::min_element(p, p + 4), *std::max_element(p, p + 4),
+    // The least and greatest of the four products, the first of equals (as min_element and
+    // max_element take them, which compiled to two loops with a branch an element).
+    const double p0 = a.lo * b.lo, p1 = a.lo * b.hi, p2 = a.hi * b.lo, p3 = a.hi * b.hi;
+    return interval_detail::widen(std::min(std::min(p0, p1), std::min(p2, p3)),
+                                  std::max(std::max(p0, p1), std::max(p2, p3)),
                                   std::max(a.eps, b.eps));
 }
 // Division by an interval that holds 0 has no bound: the result is everything (GL leaves
