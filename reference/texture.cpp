@@ -343,13 +343,12 @@ Rgba sampleTexture(const Texture& tex, double s, double t, double rho) {
     if (!isUsable(tex.image)) return {0.0, 0.0, 0.0, 1.0};
     const auto [u, v] = unnormalizedCoordinates(tex, s, t);
     // The weighted sum in the taps' order (equation 3.26's), as the taps come: textureTaps'
-    // texels and weights, without keeping them.
+    // texels and weights, without keeping them. Weights and texels are at least +0, so the
+    // first term added to 0 is that term exactly.
     Rgba out{};
-    bool first = true;
     forEachTap(tex, filterAt(tex, rho), u, v, [&](int i, int j, double w) {
         const Rgba texel = texelWithin(tex.image, i, j);
-        for (int ch = 0; ch < 4; ++ch) out[ch] = first ? w * texel[ch] : out[ch] + w * texel[ch];
-        first = false;
+        for (int ch = 0; ch < 4; ++ch) out[ch] += w * texel[ch];
     });
     return out;
 }
